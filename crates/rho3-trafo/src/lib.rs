@@ -1,5 +1,75 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
-//! tmp
+//! # rho3-trafo: the Bosch rho3 transformation T35 for the PIAP 120/150 kg robot
+//!
+//! A `no_std`, allocation-free, `unsafe`-free reimplementation of the Pascal module that PIAP
+//! (Warsaw) wrote in 1996 for the rho3 controller: `VTRANP35` (machine axes to the TCP),
+//! `RTRANP35` (the reverse, iterative: the fifth axis is eccentric, so the wrist is not
+//! spherical), `TRAFO_INIT35` and the seed's `ARC_TAN`, over `#[repr(C)]` mirrors of the
+//! Bosch records ([`layout`]) that match Free Pascal 3.2 with `{$PACKRECORDS C}` byte for byte.
+//!
+//! ## Conventions
+//! - Lengths in mm. Angles in degrees at the interface (`MK`, `RK`), radians inside.
+//! - `MK[0..6]` are the measuring-system values of axes 1–6; with the coupling factors
+//!   F1..F4 and the sign `PM_1` they give the DH joint variables θ (spec §2).
+//! - The DH model is `A_i = Rz(θ_i + θ_i0)·Tz(d_i)·Tx(a_i)·Rx(α_i)` ([`dk`]).
+//! - `RK` is X, Y, Z of the TCP in the robot coordinate system (RKS), then O, A, T as
+//!   intrinsic Z-Y'-X'' angles, `R = Rz(O)·Ry(A)·Rx(T)`. The TCP is `RKSYS·T(θ)·G_MATRIX`.
+//! - Indices are 0-based here (Pascal `MK[1]` is `mk[0]`); see [`consts`] for named indices.
+//! - `TRANS_ERR` codes are in [`error`]; on failure the output array is left untouched.
+//!
+//! ## Example
+//! ```
+//! use rho3_trafo::{T35, TTRAN, REALFELD};
+//!
+//! let mut t35 = T35::default();
+//! let tran = TTRAN::t35([450.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0], [0.0; 4], 1, 6);
+//! t35.trafo_init35(&tran, 1).unwrap();
+//!
+//! let mut mk: REALFELD = [0.0; 20];
+//! mk[..6].copy_from_slice(&[10.0, 20.0, -30.0, 40.0, 50.0, 60.0]);
+//! let mut rk: REALFELD = [0.0; 20];
+//! t35.vtranp35(&mk, &mut rk, 1).unwrap();          // axes -> TCP
+//!
+//! let mut back: REALFELD = [0.0; 20];
+//! back[..6].copy_from_slice(&[9.0, 21.0, -29.0, 41.0, 49.0, 61.0]); // old axes, near
+//! let iterations = t35.rtranp35(&rk, &mut back, 1).unwrap();   // TCP -> axes
+//! assert!(iterations <= 10);
+//! for i in 0..6 {
+//!     assert!((back[i] - mk[i]).abs() < 1e-9);
+//! }
+//! ```
+
+pub mod arctan;
+pub mod consts;
+pub mod dk;
+pub mod error;
+pub mod frame;
+pub mod ik;
 pub mod layout;
+pub mod trafo;
+
+pub use arctan::ARC_TAN;
+pub use error::{trans_err_text, TransErr, TRANS_OK};
+pub use layout::*;
+pub use trafo::{kin_index, rtran, set_limits, trafo_init35, trf_cnt_next, vtran, Limits, T35};
+
+impl TTRAN {
+    /// An all-zero record.
+    pub fn zeroed() -> TTRAN {
+        zerocopy::FromZeros::new_zeroed()
+    }
+
+    /// A T35 record from arm lengths L1..L7 (mm), coupling factors F1..F4, `PM_1` and `AXANZ`,
+    /// with no base offset and no tool.
+    pub fn t35(l: [f64; 7], f: [f64; 4], pm_1: i8, axanz: i8) -> TTRAN {
+        let mut t = TTRAN::zeroed();
+        t.RTYP = consts::RTYP_T35;
+        t.RESERV1_BYTE = pm_1;
+        t.RESERV2_BYTE = axanz;
+        t.ACHS_LANG.vec_mut()[..7].copy_from_slice(&l);
+        t.KOPPL_FAKTOR.vec_mut()[..4].copy_from_slice(&f);
+        t
+    }
+}

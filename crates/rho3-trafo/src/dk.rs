@@ -1,0 +1,299 @@
+//! The PIAP 120/150 kg arm: its Denavit–Hartenberg model and the closed-form direct
+//! kinematics.
+//!
+//! `A_i = Rz(θ_i + θ_i0) · Tz(d_i) · Tx(a_i) · Rx(α_i)` with the table of spec §2:
+//!
+//! | i | θ_i0 | d_i | a_i | α_i |
+//! |---|------|-----|-----|-----|
+//! | 1 | +90° | L1 | L3 | +90° |
+//! | 2 | +90° | 0 | L2 | 0 |
+//! | 3 | 0 | 0 | L4 | +90° |
+//! | 4 | +90° | L5 | L6 | +90° |
+//! | 5 | 0 | 0 | −L6 | −90° |
+//! | 6 | 0 | L7 | 0 | 0 |
+//!
+//! The products are expanded by hand, as the Bosch code does: the arm lies in the vertical
+//! plane through axis 1 spanned by `x1 = (−s1, c1, 0)` and `z0`, and the wrist point
+//! `W = O3 + L5·z3` (on axis 4) depends on θ1..θ3 only.
+
+use crate::frame::{Frame, Mat3, Vec3};
+use crate::layout::TARM_L;
+
+/// The arm lengths and the constants derived from them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arm {
+    /// Base height along axis 1 (mm).
+    pub l1: f64,
+    /// Lower arm (mm).
+    pub l2: f64,
+    /// Shoulder offset (mm).
+    pub l3: f64,
+    /// Forearm offset along x3 (mm).
+    pub l4: f64,
+    /// Forearm length along axis 4 (mm).
+    pub l5: f64,
+    /// Eccentricity of axis 5 (mm).
+    pub l6: f64,
+    /// Flange distance along axis 6 (mm).
+    pub l7: f64,
+    /// `sqrt(L4² + L5²)`, axis 3 to the wrist point (mm).
+    pub l56: f64,
+    /// `atan2(L4, L5)` (rad): the wrist point's angle in the forearm frame.
+    pub gamma: f64,
+}
+
+impl Arm {
+    /// From the `L1..L7` view of `ACHS_LANG`.
+    pub fn new(l: &TARM_L) -> Arm {
+        Arm {
+            l1: l.L1,
+            l2: l.L2,
+            l3: l.L3,
+            l4: l.L4,
+            l5: l.L5,
+            l6: l.L6,
+            l7: l.L7,
+            l56: libm::sqrt(l.L4 * l.L4 + l.L5 * l.L5),
+            gamma: libm::atan2(l.L4, l.L5),
+        }
+    }
+
+    /// The most the wrist point can lie from the flange origin: `L7 + 2·L6` (mm).
+    pub fn r_wrist(&self) -> f64 {
+        self.l7 + 2.0 * self.l6
+    }
+}
+
+/// Sines and cosines of the arm joints, θ2 + θ3 combined as the seed's s3/c3.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmSinCos {
+    /// sin θ1.
+    pub s1: f64,
+    /// cos θ1.
+    pub c1: f64,
+    /// sin θ2.
+    pub s2: f64,
+    /// cos θ2.
+    pub c2: f64,
+    /// sin(θ2 + θ3).
+    pub s23: f64,
+    /// cos(θ2 + θ3).
+    pub c23: f64,
+}
+
+impl ArmSinCos {
+    /// From θ1, θ2, θ3 (rad).
+    pub fn new(t1: f64, t2: f64, t3: f64) -> ArmSinCos {
+        ArmSinCos {
+            s1: libm::sin(t1),
+            c1: libm::cos(t1),
+            s2: libm::sin(t2),
+            c2: libm::cos(t2),
+            s23: libm::sin(t2 + t3),
+            c23: libm::cos(t2 + t3),
+        }
+    }
+}
+
+/// `R0_3`, the orientation of frame 3, columns x3, y3, z3.
+#[inline]
+pub fn r03(a: &ArmSinCos) -> Mat3 {
+    [
+        [a.s1 * a.s23, a.c1, -a.s1 * a.c23],
+        [-a.c1 * a.s23, a.s1, a.c1 * a.c23],
+        [a.c23, 0.0, a.s23],
+    ]
+}
+
+/// The wrist point W (mm): the point of axis 4 at `L5` from frame 3.
+#[inline]
+pub fn wrist_point(arm: &Arm, a: &ArmSinCos) -> Vec3 {
+    let rho = arm.l3 - arm.l2 * a.s2 - arm.l4 * a.s23 + arm.l5 * a.c23;
+    [
+        -a.s1 * rho,
+        a.c1 * rho,
+        arm.l1 + arm.l2 * a.c2 + arm.l4 * a.c23 + arm.l5 * a.s23,
+    ]
+}
+
+/// `R3_6` from the wrist sines and cosines.
+#[inline]
+pub fn r36(s4: f64, c4: f64, s5: f64, c5: f64, s6: f64, c6: f64) -> Mat3 {
+    [
+        [-s4 * c5 * c6 - c4 * s6, s4 * c5 * s6 - c4 * c6, s4 * s5],
+        [c4 * c5 * c6 - s4 * s6, -c4 * c5 * s6 - s4 * c6, -c4 * s5],
+        [s5 * c6, -s5 * s6, c5],
+    ]
+}
+
+/// The flange origin relative to W, in frame 3 (mm): `L6·(x4 − x5) + L7·z5`.
+#[inline]
+pub fn flange_from_wrist(arm: &Arm, s4: f64, c4: f64, s5: f64, c5: f64) -> Vec3 {
+    let v = 1.0 - c5;
+    [
+        -arm.l6 * s4 * v + arm.l7 * s4 * s5,
+        arm.l6 * c4 * v - arm.l7 * c4 * s5,
+        -arm.l6 * s5 + arm.l7 * c5,
+    ]
+}
+
+/// Direct kinematics: the flange frame in the robot-foot frame for the DH joint variables
+/// θ1..θ6 (rad). Also returns the arm sines and cosines, which VTRAN exports.
+pub fn dk(arm: &Arm, th: &[f64; 6]) -> (Frame, ArmSinCos) {
+    let a = ArmSinCos::new(th[0], th[1], th[2]);
+    let (s4, c4) = (libm::sin(th[3]), libm::cos(th[3]));
+    let (s5, c5) = (libm::sin(th[4]), libm::cos(th[4]));
+    let (s6, c6) = (libm::sin(th[5]), libm::cos(th[5]));
+    let r0_3 = r03(&a);
+    let w = wrist_point(arm, &a);
+    let p3 = flange_from_wrist(arm, s4, c4, s5, c5);
+    let d = crate::frame::mat_vec(&r0_3, &p3);
+    let r = crate::frame::mat_mul(&r0_3, &r36(s4, c4, s5, c5, s6, c6));
+    (
+        Frame {
+            r,
+            p: [w[0] + d[0], w[1] + d[1], w[2] + d[2]],
+        },
+        a,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frame::{mat_mul, Frame};
+
+    pub(crate) fn piap120() -> Arm {
+        Arm::new(&TARM_L {
+            L1: 450.0,
+            L2: 1150.0,
+            L3: 350.0,
+            L4: 41.0,
+            L5: 1200.0,
+            L6: 120.0,
+            L7: 80.0,
+            L8: 0.0,
+        })
+    }
+
+    /// `Rz(θ) · Tz(d) · Tx(a) · Rx(α)`, straight from the definition.
+    fn dh(theta: f64, d: f64, a: f64, alpha: f64) -> Frame {
+        let (st, ct) = (theta.sin(), theta.cos());
+        let (sa, ca) = (alpha.sin(), alpha.cos());
+        Frame {
+            r: [
+                [ct, -st * ca, st * sa],
+                [st, ct * ca, -ct * sa],
+                [0.0, sa, ca],
+            ],
+            p: [a * ct, a * st, d],
+        }
+    }
+
+    pub(crate) fn dk_product(arm: &Arm, th: &[f64; 6]) -> Frame {
+        let h = core::f64::consts::FRAC_PI_2;
+        let a = [
+            dh(th[0] + h, arm.l1, arm.l3, h),
+            dh(th[1] + h, 0.0, arm.l2, 0.0),
+            dh(th[2], 0.0, arm.l4, h),
+            dh(th[3] + h, arm.l5, arm.l6, h),
+            dh(th[4], 0.0, -arm.l6, -h),
+            dh(th[5], arm.l7, 0.0, 0.0),
+        ];
+        a.iter().skip(1).fold(a[0], |acc, x| acc.mul(x))
+    }
+
+    #[test]
+    fn closed_form_equals_product_on_a_grid() {
+        let arm = piap120();
+        let mut worst: f64 = 0.0;
+        for k in 0..500 {
+            let f = k as f64;
+            let th = [
+                f * 0.37,
+                f * -0.21 + 0.1,
+                f * 0.53,
+                f * 1.7,
+                f * 0.91 - 2.0,
+                f * -2.3,
+            ];
+            let (c, _) = dk(&arm, &th);
+            let p = dk_product(&arm, &th);
+            for i in 0..3 {
+                worst = worst.max((c.p[i] - p.p[i]).abs() / 1000.0);
+                for j in 0..3 {
+                    worst = worst.max((c.r[i][j] - p.r[i][j]).abs());
+                }
+            }
+        }
+        assert!(worst < 1e-12, "worst relative deviation {worst}");
+    }
+
+    #[test]
+    fn seed_equations_16_to_27_with_l1_l7_zero() {
+        // The seed's (16)-(27), s3/c3 read as sin/cos(θ2+θ3). Its printed p_x, p_y carry OCR
+        // slips; n, o, a and p_z are compared as printed, p_x and p_y rederived.
+        let arm = Arm::new(&TARM_L {
+            L1: 0.0,
+            L2: 1150.0,
+            L3: 350.0,
+            L4: 41.0,
+            L5: 1200.0,
+            L6: 120.0,
+            L7: 0.0,
+            L8: 0.0,
+        });
+        let th = [0.3, -0.4, 0.9, 1.2, 0.7, -0.5];
+        let (f, _) = dk(&arm, &th);
+        let (s1, c1) = (th[0].sin(), th[0].cos());
+        let (s2, c2) = (th[1].sin(), th[1].cos());
+        let (s3, c3) = ((th[1] + th[2]).sin(), (th[1] + th[2]).cos());
+        let (s4, c4) = (th[3].sin(), th[3].cos());
+        let (s5, c5) = (th[4].sin(), th[4].cos());
+        let (s6, c6) = (th[5].sin(), th[5].cos());
+        let (l2, l3, l4, l5, l6) = (arm.l2, arm.l3, arm.l4, arm.l5, arm.l6);
+        let nz = (-c3 * s4 * c5 + s3 * s5) * c6 - c3 * c4 * s6;
+        let oz = -(-c3 * s4 * c5 + s3 * s5) * s6 - c3 * c4 * c6;
+        let ax = -(-s1 * s3 * s4 + c1 * c4) * s5 - s1 * c3 * c5;
+        let ay = -(c1 * s3 * s4 + s1 * c4) * s5 + c1 * c3 * c5;
+        let az = c3 * s4 * s5 + s3 * c5;
+        let nx =
+            ((-s1 * s3 * s4 + c1 * c4) * c5 - s1 * c3 * s5) * c6 + (-s1 * s3 * c4 - c1 * s4) * s6;
+        let pz = c3 * s4 * c5 * l6 - s3 * s5 * l6 - c3 * s4 * l6 + s3 * l5 + c3 * l4 + c2 * l2;
+        let rho = l3 - s3 * l4 - s2 * l2 + c3 * l5;
+        let px = -(-s1 * s3 * s4 + c1 * c4) * c5 * l6
+            + s1 * c3 * s5 * l6
+            + (-s1 * s3 * s4 + c1 * c4) * l6
+            - s1 * rho;
+        let expect = [
+            (f.r[2][0], nz),
+            (f.r[2][1], oz),
+            (f.r[0][2], ax),
+            (f.r[1][2], ay),
+            (f.r[2][2], az),
+            (f.r[0][0], nx),
+            (f.p[2], pz),
+            (f.p[0], px),
+        ];
+        for (k, (got, want)) in expect.iter().enumerate() {
+            assert!(
+                (got - want).abs() < 1e-9,
+                "term {k}: got {got}, seed {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn wrist_point_is_on_axis_4_and_independent_of_the_wrist() {
+        let arm = piap120();
+        let a = ArmSinCos::new(0.2, 0.3, -0.4);
+        let w = wrist_point(&arm, &a);
+        let f = dk_product(&arm, &[0.2, 0.3, -0.4, 0.0, 0.0, 0.0]);
+        // With θ5 = 0 the flange is W + L7·z6, z6 = z3.
+        let z = [f.r[0][2], f.r[1][2], f.r[2][2]];
+        for i in 0..3 {
+            assert!((f.p[i] - arm.l7 * z[i] - w[i]).abs() < 1e-9);
+        }
+        let _ = mat_mul(&f.r, &f.r);
+    }
+}

@@ -1,0 +1,431 @@
+//! `VTRANP35`, `RTRANP35` and `TRAFO_INIT35` over one kinematics slot: degrees, the axis
+//! coupling with `PM_1`, base and tool frames, old values, unwrapping and `TRANS_ERR`.
+
+use crate::consts::*;
+use crate::dk::{dk, Arm};
+use crate::error::{TransErr, TRANS_OK};
+use crate::frame::{oat_from_rot, rot_oat, unwrap_near, Frame};
+use crate::ik::{self, IkParams};
+use crate::layout::*;
+
+/// Sign and coupling factors of the slot, for the coupling in both directions.
+#[derive(Clone, Copy, Debug)]
+struct Coupling {
+    pm: f64,
+    f1: f64,
+    f2: f64,
+    f3: f64,
+    f4: f64,
+}
+
+impl Coupling {
+    fn of(g: &TTRAFO_GLOBAL) -> Coupling {
+        let f = g.KOPPL.f();
+        Coupling {
+            pm: g.VAR.v34().PM_1 as f64,
+            f1: f.F1,
+            f2: f.F2,
+            f3: f.F3,
+            f4: f.F4,
+        }
+    }
+
+    /// Measuring-system values MK1..6 (rad) to DH joint variables G1..G6 (rad).
+    fn couple(&self, mk: &[f64; 6]) -> [f64; 6] {
+        let pm = self.pm;
+        [
+            pm * mk[0],
+            pm * mk[1],
+            pm * (mk[2] + self.f4 * mk[1]),
+            pm * mk[3],
+            pm * (mk[4] + self.f1 * mk[3]),
+            pm * (mk[5] + self.f2 * mk[3] + self.f3 * mk[4]),
+        ]
+    }
+
+    /// The skeleton's `ENTKOPPLUNG`: G1..G6 (rad, unwrapped) to MK1..6 (rad), with the
+    /// coupled MK3, MK5, MK6 brought near their old values.
+    ///
+    /// Deviation: MK6 is formed after MK5 has been unwrapped. The skeleton forms it before,
+    /// which moves G6 by F3·360° whenever MK5 wraps.
+    fn decouple(&self, g: &[f64; 6], mk_old: &[f64; 6]) -> [f64; 6] {
+        let pm = self.pm;
+        let mk1 = pm * g[0];
+        let mk2 = pm * g[1];
+        let mk3 = unwrap_near(pm * g[2] - self.f4 * mk2, mk_old[2]);
+        let mk4 = pm * g[3];
+        let mk5 = unwrap_near(pm * g[4] - self.f1 * mk4, mk_old[4]);
+        let mk6 = unwrap_near(pm * g[5] - self.f2 * mk4 - self.f3 * mk5, mk_old[5]);
+        [mk1, mk2, mk3, mk4, mk5, mk6]
+    }
+}
+
+/// The number of axes the slot moves (`AXANZ`, 6..20).
+fn axanz(g: &TTRAFO_GLOBAL) -> usize {
+    g.AXANZ.clamp(AXANZ_MIN, AXANZ_MAX) as usize
+}
+
+/// `Err` unless the slot was initialised by [`trafo_init35`].
+fn check_initialised(g: &TTRAFO_GLOBAL) -> Result<(), TransErr> {
+    if g.RTYP == RTYP_T35 {
+        Ok(())
+    } else {
+        Err(TransErr::NotInitialised)
+    }
+}
+
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Degrees to radians of the first six values.
+fn rad6(v: &REALFELD) -> [f64; 6] {
+    core::array::from_fn(|i| v[i] * DEG_TO_RAD)
+}
+
+/// The IK parameters stored in case 34 of the slot.
+pub fn ik_params(g: &TTRAFO_GLOBAL) -> IkParams {
+    let v = g.VAR.v34();
+    IkParams {
+        tol_pos: v.TOL_POS,
+        eps_wrist: v.EPS_WRIST,
+        eps_axis1: v.EPS_AXIS1,
+        eps_axis2: v.EPS_AXIS2,
+        eps_stretched: v.EPS_AUSGESTRECKT,
+        eps_folded: v.EPS_EINGEKLAFFT,
+        max_iter: v.MAX_ITER,
+    }
+}
+
+/// Records the outcome in the slot's `TRANS_ERR`.
+fn record<T>(g: &mut TTRAFO_GLOBAL, r: Result<T, TransErr>) -> Result<T, TransErr> {
+    g.TRANS_ERR = match &r {
+        Ok(_) => TRANS_OK,
+        Err(e) => e.code(),
+    };
+    r
+}
+
+/// `VTRANP35` on one slot: machine axes `mk` (degrees) to the TCP in the RKS, written to
+/// `rk` (X, Y, Z in mm, O, A, T in degrees, external axes copied).
+///
+/// The incoming `rk[3..6]` are the old O, A, T. On failure `rk` is left exactly as it was.
+/// Always sets `g.TRANS_ERR`. Does not count `TRF_CNT`; [`T35::vtranp35`] does.
+pub fn vtran(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Result<(), TransErr> {
+    let r = vtran_inner(g, mk, rk);
+    record(g, r)
+}
+
+fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Result<(), TransErr> {
+    check_initialised(g)?;
+    let n = axanz(g);
+    if !all_finite(&mk[..n]) || !all_finite(&rk[RK_O..=RK_T]) {
+        return Err(TransErr::NonFinite);
+    }
+    let th = Coupling::of(g).couple(&rad6(mk));
+    let arm = Arm::new(g.ARM.l());
+    let (flange, sc) = dk(&arm, &th);
+    let tcp = Frame::from_homo(&g.RKSYS)
+        .mul(&flange)
+        .mul(&Frame::from_homo(&g.G_MATRIX));
+    let old = [
+        rk[RK_O] * DEG_TO_RAD,
+        rk[RK_A] * DEG_TO_RAD,
+        rk[RK_T] * DEG_TO_RAD,
+    ];
+    let oat =
+        oat_from_rot(&tcp.r, old, g.VAR.v34().EPS_CA).ok_or(TransErr::DegenerateOrientation)?;
+    let e = g.SINCOS_EXPORT.sc_mut();
+    (e.SIN1, e.SIN2, e.SIN3) = (sc.s1, sc.s2, sc.s23);
+    (e.COS1, e.COS2, e.COS3) = (sc.c1, sc.c2, sc.c23);
+    (e.WIN1, e.WIN2, e.WIN3) = (th[0], th[1], th[1] + th[2]);
+    rk[RK_X] = tcp.p[0];
+    rk[RK_Y] = tcp.p[1];
+    rk[RK_Z] = tcp.p[2];
+    rk[RK_O] = oat.oat[0] * RAD_TO_DEG;
+    rk[RK_A] = oat.oat[1] * RAD_TO_DEG;
+    rk[RK_T] = oat.oat[2] * RAD_TO_DEG;
+    rk[AX_EXT..n].copy_from_slice(&mk[AX_EXT..n]);
+    Ok(())
+}
+
+/// `RTRANP35` on one slot: the TCP `rk` (mm, degrees) to machine axes, written to `mk`
+/// (degrees, external axes copied from `rk`).
+///
+/// The incoming `mk[0..6]` are the old axes: the IK starts from them, every branch is
+/// chosen nearest to them and every result is unwrapped to within ±180° of them. On failure
+/// `mk` is left exactly as it was. Always sets `g.TRANS_ERR`; on success also `IK_ITER` and
+/// `EPS_RELI`. Returns the outer iterations used.
+pub fn rtran(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Result<i16, TransErr> {
+    let r = rtran_inner(g, rk, mk);
+    record(g, r)
+}
+
+fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Result<i16, TransErr> {
+    check_initialised(g)?;
+    let n = axanz(g);
+    if !all_finite(&rk[..n]) || !all_finite(&mk[..AX_EXT]) {
+        return Err(TransErr::NonFinite);
+    }
+    let cp = Coupling::of(g);
+    let mk_old = rad6(mk);
+    let g_old = cp.couple(&mk_old);
+    let g3_norm_old = crate::frame::normalise(g_old[2]);
+    let v34 = g.VAR.v34();
+    // As the skeleton: the tolerance of the side the old elbow is on.
+    let eps_reli = if g3_norm_old > 0.0 && g3_norm_old < core::f64::consts::PI {
+        v34.EPS_AUSGESTRECKT
+    } else {
+        v34.EPS_EINGEKLAFFT
+    };
+    let tcp = Frame {
+        r: rot_oat(
+            rk[RK_O] * DEG_TO_RAD,
+            rk[RK_A] * DEG_TO_RAD,
+            rk[RK_T] * DEG_TO_RAD,
+        ),
+        p: [rk[RK_X], rk[RK_Y], rk[RK_Z]],
+    };
+    let flange = Frame::from_homo(&g.I_RKSYS)
+        .mul(&tcp)
+        .mul(&Frame::from_homo(&g.IG_MATRIX));
+    let arm = Arm::new(g.ARM.l());
+    let sol = ik::solve(&arm, &ik_params(g), &flange, &g_old)?;
+    let th: [f64; 6] = core::array::from_fn(|i| unwrap_near(sol.theta[i], g_old[i]));
+    let out = cp.decouple(&th, &mk_old);
+    for i in 0..AX_EXT {
+        mk[i] = out[i] * RAD_TO_DEG;
+    }
+    mk[AX_EXT..n].copy_from_slice(&rk[AX_EXT..n]);
+    let v = g.VAR.v34_mut();
+    v.IK_ITER = sol.iterations;
+    v.EPS_RELI = eps_reli;
+    Ok(sol.iterations)
+}
+
+/// `TRAFO_INIT35`: validates `tran` and fills `g` from it (matrices, case 34, default
+/// tolerances). On error `g` is left untouched.
+///
+/// Rules: `RTYP` = 35; `PM_1` (`RESERV1_BYTE`) ±1; `AXANZ` (`RESERV2_BYTE`) 6..20; L1..L7
+/// finite and ≥ 0 with L2 > 0 and L4² + L5² > 0; L8 = 0; F1..F4 finite, F5..F8 = 0;
+/// `RK_OFFSET` and `FLANSCH_KORR` finite.
+pub fn trafo_init35(tran: &TTRAN, g: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
+    validate_tran(tran)?;
+    let mut s = TTRAFO_GLOBAL::zeroed();
+    s.GK_ERLAUBT = tran.GK_ERLAUBT;
+    s.AXANZ = tran.RESERV2_BYTE as i16;
+    s.ARM = tran.ACHS_LANG;
+    s.KOPPL = tran.KOPPL_FAKTOR;
+    let off = &tran.RK_OFFSET;
+    let oat = [
+        off[RK_O] * DEG_TO_RAD,
+        off[RK_A] * DEG_TO_RAD,
+        off[RK_T] * DEG_TO_RAD,
+    ];
+    (s.X0, s.Y0, s.Z0) = (off[RK_X], off[RK_Y], off[RK_Z]);
+    (s.O10, s.O20, s.O30) = (oat[0], oat[1], oat[2]);
+    let sc = s.SICO.sc_mut();
+    (sc.SIN1, sc.SIN2, sc.SIN3) = (libm::sin(oat[0]), libm::sin(oat[1]), libm::sin(oat[2]));
+    (sc.COS1, sc.COS2, sc.COS3) = (libm::cos(oat[0]), libm::cos(oat[1]), libm::cos(oat[2]));
+    (sc.WIN1, sc.WIN2, sc.WIN3) = (oat[0], oat[1], oat[2]);
+    let base = Frame::from_xyz_oat([off[RK_X], off[RK_Y], off[RK_Z]], oat);
+    s.RKSYS = base.to_homo();
+    s.I_RKSYS = base.inverse().to_homo();
+    s.RKSYS_VEC = *off;
+    s.RKS_SA = libm::sin(oat[1]);
+    s.RKS_CA = libm::cos(oat[1]);
+    let t = &tran.FLANSCH_KORR;
+    let tool = Frame::from_xyz_oat(
+        [t[RK_X], t[RK_Y], t[RK_Z]],
+        [
+            t[RK_O] * DEG_TO_RAD,
+            t[RK_A] * DEG_TO_RAD,
+            t[RK_T] * DEG_TO_RAD,
+        ],
+    );
+    s.G_MATRIX = tool.to_homo();
+    s.IG_MATRIX = tool.inverse().to_homo();
+    let arm = Arm::new(tran.ACHS_LANG.l());
+    let v = s.VAR.v34_mut();
+    v.L56 = arm.l56;
+    v.L2Q = arm.l2 * arm.l2;
+    v.L3Q = arm.l56 * arm.l56;
+    v.L2_MAL_2 = 2.0 * arm.l2;
+    v.PM_1 = tran.RESERV1_BYTE;
+    v.EPS_LHW = DEFAULT_EPS_LHW;
+    v.EPS_RELI = DEFAULT_EPS_AUSGESTRECKT;
+    v.EPS_EINGEKLAFFT = DEFAULT_EPS_EINGEKLAFFT;
+    v.EPS_AUSGESTRECKT = DEFAULT_EPS_AUSGESTRECKT;
+    v.TOL_POS = DEFAULT_TOL_POS;
+    v.EPS_WRIST = DEFAULT_EPS_WRIST;
+    v.EPS_AXIS1 = DEFAULT_EPS_AXIS1;
+    v.EPS_AXIS2 = DEFAULT_EPS_AXIS2;
+    v.EPS_CA = DEFAULT_EPS_CA;
+    v.GAMMA = arm.gamma;
+    v.R_WRIST = arm.r_wrist();
+    v.MAX_ITER = DEFAULT_MAX_ITER;
+    v.IK_ITER = 0;
+    s.RTYP = RTYP_T35;
+    *g = s;
+    Ok(())
+}
+
+fn validate_tran(t: &TTRAN) -> Result<(), TransErr> {
+    let bad = Err(TransErr::InvalidMachineData);
+    if t.RTYP != RTYP_T35 || (t.RESERV1_BYTE != 1 && t.RESERV1_BYTE != -1) {
+        return bad;
+    }
+    if !(AXANZ_MIN..=AXANZ_MAX).contains(&(t.RESERV2_BYTE as i16)) {
+        return bad;
+    }
+    let l = t.ACHS_LANG.vec();
+    if !all_finite(l) || l[..7].iter().any(|&x| x < 0.0) || l[7] != 0.0 {
+        return bad;
+    }
+    let al = t.ACHS_LANG.l();
+    if al.L2 <= 0.0 || al.L4 * al.L4 + al.L5 * al.L5 <= 0.0 {
+        return bad;
+    }
+    let f = t.KOPPL_FAKTOR.vec();
+    if !all_finite(f) || f[4..].iter().any(|&x| x != 0.0) {
+        return bad;
+    }
+    if !all_finite(&t.RK_OFFSET) || !all_finite(&t.FLANSCH_KORR) {
+        return bad;
+    }
+    Ok(())
+}
+
+/// Tolerances and bound of the IK that machine data may set (`[limits]`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// `TOL_POS` (mm).
+    pub tol_pos: f64,
+    /// `EPS_WRIST` (dimensionless).
+    pub eps_wrist: f64,
+    /// `EPS_AXIS1` (mm).
+    pub eps_axis1: f64,
+    /// `EPS_AXIS2` (mm).
+    pub eps_axis2: f64,
+    /// `EPS_AUSGESTRECKT` (dimensionless).
+    pub eps_stretched: f64,
+    /// `EPS_EINGEKLAFFT` (dimensionless).
+    pub eps_folded: f64,
+    /// `EPS_CA` (dimensionless).
+    pub eps_ca: f64,
+    /// `MAX_ITER` (outer iterations), 1..=[`MAX_ITER_LIMIT`].
+    pub max_iter: i16,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            tol_pos: DEFAULT_TOL_POS,
+            eps_wrist: DEFAULT_EPS_WRIST,
+            eps_axis1: DEFAULT_EPS_AXIS1,
+            eps_axis2: DEFAULT_EPS_AXIS2,
+            eps_stretched: DEFAULT_EPS_AUSGESTRECKT,
+            eps_folded: DEFAULT_EPS_EINGEKLAFFT,
+            eps_ca: DEFAULT_EPS_CA,
+            max_iter: DEFAULT_MAX_ITER,
+        }
+    }
+}
+
+/// Writes `lim` into case 34 of an initialised slot. Every tolerance must be finite and > 0
+/// and `max_iter` in 1..=[`MAX_ITER_LIMIT`]; otherwise code 10 and the slot is untouched.
+pub fn set_limits(g: &mut TTRAFO_GLOBAL, lim: &Limits) -> Result<(), TransErr> {
+    check_initialised(g)?;
+    let tols = [
+        lim.tol_pos,
+        lim.eps_wrist,
+        lim.eps_axis1,
+        lim.eps_axis2,
+        lim.eps_stretched,
+        lim.eps_folded,
+        lim.eps_ca,
+    ];
+    if tols.iter().any(|x| !(x.is_finite() && *x > 0.0))
+        || !(1..=MAX_ITER_LIMIT).contains(&lim.max_iter)
+    {
+        return Err(TransErr::InvalidMachineData);
+    }
+    let v = g.VAR.v34_mut();
+    v.TOL_POS = lim.tol_pos;
+    v.EPS_WRIST = lim.eps_wrist;
+    v.EPS_AXIS1 = lim.eps_axis1;
+    v.EPS_AXIS2 = lim.eps_axis2;
+    v.EPS_AUSGESTRECKT = lim.eps_stretched;
+    v.EPS_EINGEKLAFFT = lim.eps_folded;
+    v.EPS_CA = lim.eps_ca;
+    v.MAX_ITER = lim.max_iter;
+    Ok(())
+}
+
+/// The seed's 16-bit call counter step: `TRF_CNT := TRF_CNT + 1`, wrapping from 32767 to
+/// −32768 as the unchecked Pascal increment does.
+pub const fn trf_cnt_next(c: i16) -> i16 {
+    c.wrapping_add(1)
+}
+
+/// The index into `FTRAFO_GLOBAL` of a Pascal KIN (1..10).
+pub fn kin_index(kin: i8) -> Result<usize, TransErr> {
+    if kin >= 1 && kin as usize <= MAX_KIN {
+        Ok(kin as usize - 1)
+    } else {
+        Err(TransErr::KinOutOfRange)
+    }
+}
+
+/// The whole module state as the Pascal unit has it: `TRAFO_GLOBAL`, `TRANS_ERR`, `TRF_CNT`.
+///
+/// The safe Rust API is reentrant: each `T35` value is independent.
+#[derive(Clone, Debug)]
+#[allow(non_snake_case)]
+pub struct T35 {
+    /// The ten kinematics slots, KIN 1..10 at index 0..9.
+    pub TRAFO_GLOBAL: FTRAFO_GLOBAL,
+    /// The global `TRANS_ERR` of the last call.
+    pub TRANS_ERR: i16,
+    /// The VTRAN call counter.
+    pub TRF_CNT: i16,
+}
+
+impl Default for T35 {
+    fn default() -> Self {
+        T35 {
+            TRAFO_GLOBAL: [TTRAFO_GLOBAL::zeroed(); MAX_KIN],
+            TRANS_ERR: TRANS_OK,
+            TRF_CNT: 0,
+        }
+    }
+}
+
+impl T35 {
+    fn finish<T>(&mut self, r: Result<T, TransErr>) -> Result<T, TransErr> {
+        self.TRANS_ERR = match &r {
+            Ok(_) => TRANS_OK,
+            Err(e) => e.code(),
+        };
+        r
+    }
+
+    /// `VTRANP35(MK, RK, KIN)`; counts `TRF_CNT` on every call, as the seed's first statement.
+    pub fn vtranp35(&mut self, mk: &REALFELD, rk: &mut REALFELD, kin: i8) -> Result<(), TransErr> {
+        self.TRF_CNT = trf_cnt_next(self.TRF_CNT);
+        let r = kin_index(kin).and_then(|k| vtran(&mut self.TRAFO_GLOBAL[k], mk, rk));
+        self.finish(r)
+    }
+
+    /// `RTRANP35(RK, MK, KIN)`; returns the outer iterations used.
+    pub fn rtranp35(&mut self, rk: &REALFELD, mk: &mut REALFELD, kin: i8) -> Result<i16, TransErr> {
+        let r = kin_index(kin).and_then(|k| rtran(&mut self.TRAFO_GLOBAL[k], rk, mk));
+        self.finish(r)
+    }
+
+    /// `TRAFO_INIT35(TRAN, KIN)`.
+    pub fn trafo_init35(&mut self, tran: &TTRAN, kin: i8) -> Result<(), TransErr> {
+        let r = kin_index(kin).and_then(|k| trafo_init35(tran, &mut self.TRAFO_GLOBAL[k]));
+        self.finish(r)
+    }
+}
