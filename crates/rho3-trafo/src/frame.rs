@@ -113,6 +113,16 @@ pub fn mat_vec(m: &Mat3, v: &Vec3) -> Vec3 {
     ]
 }
 
+/// `mᵀ · v`.
+#[inline]
+pub fn mat_tvec(m: &Mat3, v: &Vec3) -> Vec3 {
+    [
+        m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
+        m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
+        m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2],
+    ]
+}
+
 /// `mᵀ`.
 #[inline]
 pub fn transpose(m: &Mat3) -> Mat3 {

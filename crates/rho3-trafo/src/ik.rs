@@ -1,25 +1,29 @@
-//! Inverse kinematics of the PIAP arm: the report's two-level iteration, accelerated.
+//! Inverse kinematics of the PIAP arm: the report's two-level method, made exact and fast.
 //!
-//! The unknown is the wrist point W (on axis 4, mm). One outer iteration is the report's
-//! fig. 3 loop: θ1..θ3 in closed form from W (level 1), θ4..θ6 in closed form from the
-//! orientation `R3_6 = R0_3ᵀ·R` (level 2), and from those the wrist point `g(W)` that the
-//! eccentric axis 5 implies. A solution is a fixed point `g(W) = W`, and `|g(W) − W|` is
-//! exactly the flange position error `|P0 − P|` of the angles that W gives.
+//! 1. **Start (the report's step 1).** The wrist point W (on axis 4) is computed from the
+//!    target with the old θ4..θ6, and θ1..θ3 follow from W in closed form, each branch
+//!    (axis 1 front/back, elbow) chosen nearest the old values.
+//! 2. **Level 2 (the report's step 2).** For given θ1..θ3, θ4..θ6 follow from the orientation
+//!    `R3_6 = R0_3ᵀ·R` in closed form, the wrist flip chosen nearest the old values. The
+//!    orientation is then exact by construction.
+//! 3. **Correction.** What is left is the position residual of the arm angles,
+//!    `F(θ1..θ3) = P0 − P`: the flange position of (θ1..θ3 with their level-2 wrist) minus the
+//!    target. It is driven to zero by Newton's method on θ1..θ3, with the 3×3 Jacobian formed
+//!    by forward differences along exact joint rotations (no trigonometry) and solved as
+//!    damped least squares, so that a rank-deficient Jacobian (W on axis 1 with L6 = 0) keeps
+//!    the undetermined angle at its old value. Steps are limited to [`MAX_STEP_RAD`].
 //!
-//! Plain fixed-point iteration converges linearly (|g'| ≈ L6/L5). Broyden's method on the
-//! residual `F(W) = g(W) − W`, started from the plain step (`H0 = −I`), converges
-//! superlinearly at the cost of one evaluation of g per outer iteration; see
-//! `docs/kinematics.md` for the measured counts. The iteration count is bounded by
-//! `MAX_ITER`. Everything is deterministic: no randomness, no restarts.
-//!
-//! One evaluation of g needs four square roots and no trigonometric function: the angles
-//! are formed with `atan2` once, after convergence.
+//! The report's plain alternation of steps 1 and 2 converges only linearly and diverges near
+//! the stretched arm and near axis 1, where the closed-form arm angles are ill-conditioned;
+//! the residual in θ1..θ3 stays well-conditioned there. The outer iterations (evaluations of
+//! F) are bounded by `MAX_ITER`; `docs/kinematics.md` gives the measured distribution.
+//! Everything is deterministic: no randomness, no restarts, a fixed operation order.
 
 use core::f64::consts::PI;
 
-use crate::dk::{flange_from_wrist, r03, Arm, ArmSinCos};
+use crate::dk::{flange_from_wrist, r03, wrist_point, Arm, ArmSinCos};
 use crate::error::TransErr;
-use crate::frame::{ang_dist, mat_tmul, mat_vec, normalise, Frame, Mat3, Vec3};
+use crate::frame::{ang_dist, mat_mul, mat_tmul, mat_tvec, mat_vec, Frame, Mat3, Vec3};
 
 /// Tolerances and bound of the IK, from case 34 of the slot.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,7 +32,7 @@ pub struct IkParams {
     pub tol_pos: f64,
     /// |sin θ5| at or below which θ4 keeps its old value (dimensionless).
     pub eps_wrist: f64,
-    /// Distance of W from axis 1 at or below which θ1 keeps its old value (mm).
+    /// Distance of W from axis 1 at or below which the start keeps θ1 old (mm).
     pub eps_axis1: f64,
     /// Distance of W from axis 2 at or below which the call fails with code 4 (mm).
     pub eps_axis2: f64,
@@ -45,205 +49,338 @@ pub struct IkParams {
 pub struct IkSolution {
     /// DH joint variables θ1..θ6 (rad), not yet unwrapped to the old values.
     pub theta: [f64; 6],
-    /// Outer iterations used (evaluations of g), 1..=`max_iter`.
+    /// Outer iterations used (evaluations of the residual), 1..=`max_iter`.
     pub iterations: i16,
     /// The final flange position error (mm).
     pub error: f64,
 }
 
-/// Branch signs, chosen once from the old values and then kept.
-#[derive(Clone, Copy, Debug)]
-struct Branches {
-    /// +1: W in front of axis 1 (ρ > 0); −1: behind.
-    shoulder: f64,
-    /// Sign of cos(θ3 + γ).
-    elbow: f64,
-    /// Sign of sin θ5.
-    wrist: f64,
-}
+/// Forward-difference step of the Jacobian: 2⁻²³ rad.
+pub const FD_STEP_RAD: f64 = 1.1920928955078125e-07;
+/// `sin(FD_STEP_RAD)`, written out so that no trigonometry runs per Jacobian.
+const FD_SIN: f64 = 1.1920928955078097e-07;
+/// `cos(FD_STEP_RAD)`.
+const FD_COS: f64 = 0.9999999999999929;
+/// Largest change of any of θ1..θ3 in one Newton step (rad).
+pub const MAX_STEP_RAD: f64 = 0.5;
+/// Damping of the least-squares solve, relative to the largest column norm of the Jacobian
+/// (dimensionless). Small enough not to slow Newton on a regular Jacobian (its effect is
+/// (1e-10·cond)² relative), large enough to make a rank-deficient one solvable.
+pub const DLS_LAMBDA_REL: f64 = 1e-10;
 
-/// What one evaluation of g produced.
+/// The level-2 result for one set of arm angles.
 #[derive(Clone, Copy, Debug)]
-struct Eval {
-    /// g(W).
-    w_next: Vec3,
-    /// The wrist point the arm angles reach: W, or W moved onto the reach limit.
-    w_arm: Vec3,
-    /// sin/cos θ1 and whether θ1 was kept (W on axis 1).
-    s1: f64,
-    c1: f64,
-    /// sin/cos θ2.
-    s2: f64,
-    c2: f64,
-    /// Elbow sine and cosine of θ3 + γ.
-    k: f64,
-    ck: f64,
-    /// The wrist part of `R3_6`, and sin/cos of θ4, θ5.
+struct Wrist {
+    /// `R3_6 = R0_3ᵀ·R`.
     m: Mat3,
+    /// Sign of sin θ5.
+    sign: f64,
     s4: f64,
     c4: f64,
     s5: f64,
     c5: f64,
-    wrist_singular: bool,
-    /// Set when W was beyond reach (code 2) or inside the inner limit (code 3) and clamped.
-    reach: Option<TransErr>,
+    /// |sin θ5| ≤ `eps_wrist`: θ4 kept at its old value.
+    singular: bool,
+    /// Flange origin minus W, in the robot-foot frame (mm).
+    u: Vec3,
+}
+
+/// One evaluation of the residual.
+#[derive(Clone, Copy, Debug)]
+struct Eval {
+    /// Wrist point of the arm angles (mm).
+    w: Vec3,
+    r03: Mat3,
+    wr: Wrist,
+    /// Flange position error `P0 − P` (mm).
+    f: Vec3,
 }
 
 /// Everything the evaluations share.
 struct Problem<'a> {
     arm: &'a Arm,
     par: &'a IkParams,
-    /// Flange target.
     target: &'a Frame,
     /// Old θ1..θ6 (rad).
     old: &'a [f64; 6],
-    /// sin/cos of old θ1 and θ4, used where those are kept.
-    s1_old: f64,
-    c1_old: f64,
+    /// sin/cos of the old θ4, θ5, θ6.
     s4_old: f64,
     c4_old: f64,
+    s5_old: f64,
+    s6_old: f64,
+    c6_old: f64,
 }
 
-impl Problem<'_> {
-    /// g(W) with the given branches.
-    fn eval(&self, w: &Vec3, br: &Branches) -> Result<Eval, TransErr> {
-        let arm = self.arm;
-        // Level 1: θ1 from W's x/y.
-        let rxy = libm::sqrt(w[0] * w[0] + w[1] * w[1]);
-        let (s1, c1, rho);
-        if rxy <= self.par.eps_axis1 {
-            s1 = self.s1_old;
-            c1 = self.c1_old;
-            rho = -w[0] * s1 + w[1] * c1;
-        } else {
-            s1 = -br.shoulder * w[0] / rxy;
-            c1 = br.shoulder * w[1] / rxy;
-            rho = br.shoulder * rxy;
-        }
-        // θ2, θ3 from W's height and distance from axis 2 (planar two-link).
-        let r = rho - arm.l3;
-        let h = w[2] - arm.l1;
-        let dq = r * r + h * h;
-        if libm::sqrt(dq) <= self.par.eps_axis2 {
-            return Err(TransErr::ShoulderSingular);
-        }
-        let mut k = (dq - arm.l2 * arm.l2 - arm.l56 * arm.l56) / (2.0 * arm.l2 * arm.l56);
-        let mut reach = None;
-        if k > 1.0 {
-            if k - 1.0 > self.par.eps_stretched {
-                reach = Some(TransErr::OutOfReach);
-            }
-            k = 1.0;
-        } else if k < -1.0 {
-            if -1.0 - k > self.par.eps_folded {
-                reach = Some(TransErr::InsideInnerLimit);
-            }
-            k = -1.0;
-        }
-        let ck = br.elbow * libm::sqrt(1.0 - k * k);
-        // q = (0, L2) + Rot(θ3)·(L5, L4) = (L56·cos(θ3+γ), L2 + L56·sin(θ3+γ)); Rot(θ2)·q = (r, h).
-        let qx = arm.l56 * ck;
-        let qy = arm.l2 + arm.l56 * k;
-        let qq = qx * qx + qy * qy;
-        // |q| = |(r, h)| unless the reach was clamped; then W_arm lies on the reach limit.
-        let (den, w_arm) = if reach.is_none() && k.abs() < 1.0 {
-            (qq, *w)
-        } else {
-            let scale = libm::sqrt(qq / dq);
-            let o1 = [-arm.l3 * s1, arm.l3 * c1, arm.l1];
-            (
-                libm::sqrt(qq * dq),
-                [
-                    o1[0] + (w[0] - o1[0]) * scale,
-                    o1[1] + (w[1] - o1[1]) * scale,
-                    o1[2] + (w[2] - o1[2]) * scale,
-                ],
-            )
-        };
-        let c2 = (qx * r + qy * h) / den;
-        let s2 = (qx * h - qy * r) / den;
-        // θ3 = (θ3 + γ) − γ.
-        let (sg, cg) = (arm.l4 / arm.l56, arm.l5 / arm.l56);
-        let c3 = ck * cg + k * sg;
-        let s3 = k * cg - ck * sg;
-        let a = ArmSinCos {
-            s1,
-            c1,
-            s2,
-            c2,
-            s23: s2 * c3 + c2 * s3,
-            c23: c2 * c3 - s2 * s3,
-        };
-        let r0_3 = r03(&a);
-        // Level 2: the wrist from R3_6 = R0_3ᵀ·R.
-        let m = mat_tmul(&r0_3, &self.target.r);
-        let sabs = libm::sqrt(m[0][2] * m[0][2] + m[1][2] * m[1][2]);
-        let s5 = br.wrist * sabs;
-        let c5 = m[2][2];
-        let (s4, c4, wrist_singular) = if sabs <= self.par.eps_wrist {
-            (self.s4_old, self.c4_old, true)
-        } else {
-            (m[0][2] / s5, -m[1][2] / s5, false)
-        };
-        // The wrist point the eccentric axis 5 implies.
-        let p3 = flange_from_wrist(arm, s4, c4, s5, c5);
-        let d = mat_vec(&r0_3, &p3);
-        let p = &self.target.p;
-        let w_next = [p[0] - d[0], p[1] - d[1], p[2] - d[2]];
-        Ok(Eval {
-            w_next,
-            w_arm,
-            s1,
-            c1,
-            s2,
-            c2,
-            k,
-            ck,
-            m,
-            s4,
-            c4,
-            s5,
-            c5,
-            wrist_singular,
-            reach,
-        })
-    }
-
-    /// θ1..θ6 (rad) from a converged evaluation.
-    fn angles(&self, e: &Eval, axis1_kept: bool) -> [f64; 6] {
-        let t1 = if axis1_kept {
-            self.old[0]
-        } else {
-            libm::atan2(e.s1, e.c1)
-        };
-        let t2 = libm::atan2(e.s2, e.c2);
-        let t3 = libm::atan2(e.k, e.ck) - self.arm.gamma;
-        let t5 = libm::atan2(e.s5, e.c5);
-        let (t4, t6);
-        if e.wrist_singular {
-            t4 = self.old[3];
-            // Rz(θ6) = R3_5ᵀ·M, first column: c6 = x5·M₁, s6 = y5·M₁.
-            let c6 = -e.s4 * e.c5 * e.m[0][0] + e.c4 * e.c5 * e.m[1][0] + e.s5 * e.m[2][0];
-            let s6 = -e.c4 * e.m[0][0] - e.s4 * e.m[1][0];
-            t6 = libm::atan2(s6, c6);
-        } else {
-            t4 = libm::atan2(e.s4, e.c4);
-            t6 = libm::atan2(-e.m[2][1] * e.s5, e.m[2][0] * e.s5);
-        }
-        [t1, t2, t3, t4, t5, t6]
-    }
+#[inline]
+fn sub(a: &Vec3, b: &Vec3) -> Vec3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
-/// `sqrt(x·x)` of a 3-vector (mm).
+#[inline]
+fn add(a: &Vec3, b: &Vec3) -> Vec3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
 #[inline]
 fn norm(v: &Vec3) -> f64 {
     libm::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
 }
 
-/// debug
-pub static DEBUG: core::sync::atomic::AtomicBool = core::sync::atomic::AtomicBool::new(false);
-/// Solves the IK for the flange frame `target` (robot-foot frame), starting from and
-/// choosing every branch nearest to the old DH joint variables `old` (rad).
+/// Rotation by the angle with sine `s` and cosine `c` about the unit axis `k` (Rodrigues).
+fn rot_axis(k: &Vec3, s: f64, c: f64) -> Mat3 {
+    let v = 1.0 - c;
+    [
+        [
+            c + k[0] * k[0] * v,
+            k[0] * k[1] * v - k[2] * s,
+            k[0] * k[2] * v + k[1] * s,
+        ],
+        [
+            k[1] * k[0] * v + k[2] * s,
+            c + k[1] * k[1] * v,
+            k[1] * k[2] * v - k[0] * s,
+        ],
+        [
+            k[2] * k[0] * v - k[1] * s,
+            k[2] * k[1] * v + k[0] * s,
+            c + k[2] * k[2] * v,
+        ],
+    ]
+}
+
+impl Problem<'_> {
+    /// The wrist flip nearest the old θ4..θ6 for `m = R3_6`: the sign of sin θ5 whose
+    /// (θ4, θ5, θ6) minimise Σ (1 − cos Δθ) against the old values. Of the two flips,
+    /// (θ4, θ5, θ6) and (θ4 + π, −θ5, θ6 + π), the first is nearer exactly when
+    /// cos Δθ4 + cos Δθ6 + sin θ5·sin θ5_old ≥ 0, which needs no trigonometry.
+    fn wrist_sign(&self, m: &Mat3, sabs: f64) -> f64 {
+        if sabs <= self.par.eps_wrist {
+            return if self.s5_old >= 0.0 { 1.0 } else { -1.0 };
+        }
+        let (s4, c4) = (m[0][2] / sabs, -m[1][2] / sabs);
+        let (s6, c6) = (-m[2][1] / sabs, m[2][0] / sabs);
+        let score = s4 * self.s4_old
+            + c4 * self.c4_old
+            + s6 * self.s6_old
+            + c6 * self.c6_old
+            + sabs * self.s5_old;
+        if score >= 0.0 {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+
+    /// Level 2: the wrist for the frame-3 orientation `r0_3`; the flip is `sign`, or the one
+    /// nearest the old values when `None`.
+    fn wrist(&self, r0_3: &Mat3, sign: Option<f64>) -> Wrist {
+        let m = mat_tmul(r0_3, &self.target.r);
+        let sabs = libm::sqrt(m[0][2] * m[0][2] + m[1][2] * m[1][2]);
+        let sign = match sign {
+            Some(x) => x,
+            None => self.wrist_sign(&m, sabs),
+        };
+        let s5 = sign * sabs;
+        let c5 = m[2][2];
+        let (s4, c4, singular) = if sabs <= self.par.eps_wrist {
+            (self.s4_old, self.c4_old, true)
+        } else {
+            (m[0][2] / s5, -m[1][2] / s5, false)
+        };
+        let u = mat_vec(r0_3, &flange_from_wrist(self.arm, s4, c4, s5, c5));
+        Wrist {
+            m,
+            sign,
+            s4,
+            c4,
+            s5,
+            c5,
+            singular,
+            u,
+        }
+    }
+
+    /// The residual for arm angles given by their sines and cosines.
+    fn eval(&self, a: &ArmSinCos) -> Eval {
+        let w = wrist_point(self.arm, a);
+        let r0_3 = r03(a);
+        let wr = self.wrist(&r0_3, None);
+        let f = sub(&add(&w, &wr.u), &self.target.p);
+        Eval {
+            w,
+            r03: r0_3,
+            wr,
+            f,
+        }
+    }
+
+    /// The residual after turning joint `axis` (0..3) by [`FD_STEP_RAD`] from `e`.
+    fn eval_turned(&self, e: &Eval, a: &ArmSinCos, axis: usize) -> Vec3 {
+        let arm = self.arm;
+        let (k, o) = match axis {
+            0 => ([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]),
+            1 => ([a.c1, a.s1, 0.0], [-arm.l3 * a.s1, arm.l3 * a.c1, arm.l1]),
+            _ => (
+                [a.c1, a.s1, 0.0],
+                [
+                    -arm.l3 * a.s1 + arm.l2 * a.s1 * a.s2,
+                    arm.l3 * a.c1 - arm.l2 * a.c1 * a.s2,
+                    arm.l1 + arm.l2 * a.c2,
+                ],
+            ),
+        };
+        let rot = rot_axis(&k, FD_SIN, FD_COS);
+        let w = add(&o, &mat_vec(&rot, &sub(&e.w, &o)));
+        let wr = self.wrist(&mat_mul(&rot, &e.r03), Some(e.wr.sign));
+        sub(&add(&w, &wr.u), &self.target.p)
+    }
+
+    /// The Newton step for θ1..θ3 at `e`: damped least squares on the difference Jacobian.
+    fn step(&self, e: &Eval, a: &ArmSinCos) -> [f64; 3] {
+        let mut j = [[0.0; 3]; 3];
+        for c in 0..3 {
+            let fc = self.eval_turned(e, a, c);
+            for (r, row) in j.iter_mut().enumerate() {
+                row[c] = (fc[r] - e.f[r]) / FD_STEP_RAD;
+            }
+        }
+        let mut d = solve_dls(&j, &[-e.f[0], -e.f[1], -e.f[2]]);
+        let big = libm::fabs(d[0]).max(libm::fabs(d[1])).max(libm::fabs(d[2]));
+        if big > MAX_STEP_RAD {
+            let s = MAX_STEP_RAD / big;
+            d = [d[0] * s, d[1] * s, d[2] * s];
+        }
+        d
+    }
+
+    /// θ1..θ6 (rad) of a converged evaluation with arm angles `q`.
+    fn angles(&self, q: &[f64; 3], wr: &Wrist) -> [f64; 6] {
+        let t5 = libm::atan2(wr.s5, wr.c5);
+        let m = &wr.m;
+        let (t4, t6);
+        if wr.singular {
+            t4 = self.old[3];
+            // Rz(θ6) = R3_5ᵀ·M, first column: c6 = x5·M₁, s6 = y5·M₁.
+            let c6 = -wr.s4 * wr.c5 * m[0][0] + wr.c4 * wr.c5 * m[1][0] + wr.s5 * m[2][0];
+            let s6 = -wr.c4 * m[0][0] - wr.s4 * m[1][0];
+            t6 = libm::atan2(s6, c6);
+        } else {
+            t4 = libm::atan2(wr.s4, wr.c4);
+            t6 = libm::atan2(-m[2][1] * wr.s5, m[2][0] * wr.s5);
+        }
+        [q[0], q[1], q[2], t4, t5, t6]
+    }
+
+    /// Where a failure lies: beyond reach (2), inside the inner limit (3), or neither (6),
+    /// judged on the wrist point that the last wrist needs.
+    fn classify_failure(&self, e: &Eval, a: &ArmSinCos) -> TransErr {
+        let arm = self.arm;
+        let need = sub(&self.target.p, &e.wr.u);
+        let rho = -need[0] * a.s1 + need[1] * a.c1;
+        let (r, h) = (rho - arm.l3, need[2] - arm.l1);
+        let k = (r * r + h * h - arm.l2 * arm.l2 - arm.l56 * arm.l56) / (2.0 * arm.l2 * arm.l56);
+        if k > 1.0 + self.par.eps_stretched {
+            TransErr::OutOfReach
+        } else if k < -1.0 - self.par.eps_folded {
+            TransErr::InsideInnerLimit
+        } else {
+            TransErr::NotConverged
+        }
+    }
+}
+
+/// Solves `J·x = b` as `(JᵀJ + λ²I)·x = Jᵀb` by Cholesky, λ = [`DLS_LAMBDA_REL`]·max column norm.
+fn solve_dls(j: &Mat3, b: &Vec3) -> Vec3 {
+    let mut a = mat_tmul(j, j);
+    let jb = [
+        j[0][0] * b[0] + j[1][0] * b[1] + j[2][0] * b[2],
+        j[0][1] * b[0] + j[1][1] * b[1] + j[2][1] * b[2],
+        j[0][2] * b[0] + j[1][2] * b[1] + j[2][2] * b[2],
+    ];
+    let lam2 = DLS_LAMBDA_REL * DLS_LAMBDA_REL * a[0][0].max(a[1][1]).max(a[2][2]);
+    for (i, row) in a.iter_mut().enumerate() {
+        row[i] += lam2;
+    }
+    // Cholesky A = L·Lᵀ.
+    let l00 = libm::sqrt(a[0][0]);
+    let l10 = a[1][0] / l00;
+    let l20 = a[2][0] / l00;
+    let l11 = libm::sqrt(a[1][1] - l10 * l10);
+    let l21 = (a[2][1] - l20 * l10) / l11;
+    let l22 = libm::sqrt(a[2][2] - l20 * l20 - l21 * l21);
+    let y0 = jb[0] / l00;
+    let y1 = (jb[1] - l10 * y0) / l11;
+    let y2 = (jb[2] - l20 * y0 - l21 * y1) / l22;
+    let x2 = y2 / l22;
+    let x1 = (y1 - l21 * x2) / l11;
+    let x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+    [x0, x1, x2]
+}
+
+/// The closed-form arm angles for the wrist point `w` (level 1), with the shoulder and elbow
+/// branches nearest the old θ1, θ3. `None` when W lies within `eps_axis2` of axis 2.
+fn arm_from_wrist(
+    arm: &Arm,
+    par: &IkParams,
+    w: &Vec3,
+    old: &[f64; 6],
+) -> Option<([f64; 3], ArmSinCos)> {
+    let rxy = libm::sqrt(w[0] * w[0] + w[1] * w[1]);
+    let (t1, s1, c1, rho);
+    if rxy <= par.eps_axis1 {
+        t1 = old[0];
+        s1 = libm::sin(t1);
+        c1 = libm::cos(t1);
+        rho = -w[0] * s1 + w[1] * c1;
+    } else {
+        let front = libm::atan2(-w[0], w[1]);
+        if ang_dist(front, old[0]) <= PI / 2.0 {
+            (t1, s1, c1, rho) = (front, -w[0] / rxy, w[1] / rxy, rxy);
+        } else {
+            (t1, s1, c1, rho) = (libm::atan2(w[0], -w[1]), w[0] / rxy, -w[1] / rxy, -rxy);
+        }
+    }
+    let r = rho - arm.l3;
+    let h = w[2] - arm.l1;
+    let dq = r * r + h * h;
+    let d = libm::sqrt(dq);
+    if d <= par.eps_axis2 {
+        return None;
+    }
+    // sin(θ3 + γ), clamped to the reach limits: a start beyond reach still gives angles.
+    let k =
+        ((dq - arm.l2 * arm.l2 - arm.l56 * arm.l56) / (2.0 * arm.l2 * arm.l56)).clamp(-1.0, 1.0);
+    let root = libm::sqrt(1.0 - k * k);
+    let ta = libm::atan2(k, root) - arm.gamma;
+    let tb = libm::atan2(k, -root) - arm.gamma;
+    let (t3, ck) = if ang_dist(ta, old[2]) <= ang_dist(tb, old[2]) {
+        (ta, root)
+    } else {
+        (tb, -root)
+    };
+    // Rot(θ2)·q = (r, h)·|q|/D with q = (L56·cos(θ3+γ), L2 + L56·sin(θ3+γ)).
+    let qx = arm.l56 * ck;
+    let qy = arm.l2 + arm.l56 * k;
+    let den = libm::sqrt(qx * qx + qy * qy) * d;
+    let c2 = (qx * r + qy * h) / den;
+    let s2 = (qx * h - qy * r) / den;
+    let t2 = libm::atan2(s2, c2);
+    let (sg, cg) = (arm.l4 / arm.l56, arm.l5 / arm.l56);
+    let c3 = ck * cg + k * sg;
+    let s3 = k * cg - ck * sg;
+    let a = ArmSinCos {
+        s1,
+        c1,
+        s2,
+        c2,
+        s23: s2 * c3 + c2 * s3,
+        c23: c2 * c3 - s2 * s3,
+    };
+    Some(([t1, t2, t3], a))
+}
+
+/// Solves the IK for the flange frame `target` (robot-foot frame), starting from, and
+/// choosing every branch nearest to, the old DH joint variables `old` (rad).
 ///
 /// Errors: code 2 (beyond reach), 3 (inside the inner limit), 4 (W on axis 2), 6 (no
 /// convergence within `max_iter`).
@@ -253,231 +390,65 @@ pub fn solve(
     target: &Frame,
     old: &[f64; 6],
 ) -> Result<IkSolution, TransErr> {
-    let pr = Problem {
-        arm,
-        par,
-        target,
-        old,
-        s1_old: libm::sin(old[0]),
-        c1_old: libm::cos(old[0]),
-        s4_old: libm::sin(old[3]),
-        c4_old: libm::cos(old[3]),
-    };
-    // Step 1 of the report: W from the current θ4..θ6.
-    let (s5o, c5o) = (libm::sin(old[4]), libm::cos(old[4]));
-    let (s6o, c6o) = (libm::sin(old[5]), libm::cos(old[5]));
-    let r36_old = crate::dk::r36(pr.s4_old, pr.c4_old, s5o, c5o, s6o, c6o);
-    let p3_old = flange_from_wrist(arm, pr.s4_old, pr.c4_old, s5o, c5o);
-    // Flange offset in the flange frame, then in the base frame.
-    let v6 = crate::frame::mat_vec(&crate::frame::transpose(&r36_old), &p3_old);
-    let v0 = mat_vec(&target.r, &v6);
-    let mut w = [
-        target.p[0] - v0[0],
-        target.p[1] - v0[1],
-        target.p[2] - v0[2],
-    ];
-
-    // Quick reject: every wrist point lies within R_WRIST of the flange; if even the nearest
-    // shoulder position is out of reach of that whole ball, no configuration reaches it.
+    // Quick reject: every wrist point lies within L7 + 2·L6 of the flange; if even the nearest
+    // shoulder position cannot reach that ball, nothing can.
     let pxy = libm::sqrt(target.p[0] * target.p[0] + target.p[1] * target.p[1]);
     let dz = target.p[2] - arm.l1;
     let dmin = libm::sqrt((pxy - arm.l3) * (pxy - arm.l3) + dz * dz);
     if dmin - arm.r_wrist() > (arm.l2 + arm.l56) * (1.0 + par.eps_stretched) {
         return Err(TransErr::OutOfReach);
     }
+    // Step 1: W from the old wrist, then the arm in closed form.
+    let (s4o, c4o) = (libm::sin(old[3]), libm::cos(old[3]));
+    let (s5o, c5o) = (libm::sin(old[4]), libm::cos(old[4]));
+    let (s6o, c6o) = (libm::sin(old[5]), libm::cos(old[5]));
+    let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
+    // Flange minus W in the flange frame, then in the robot-foot frame.
+    let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
+    let v0 = mat_vec(&target.r, &v6);
+    let w0 = sub(&target.p, &v0);
+    let (mut q, mut a) = match arm_from_wrist(arm, par, &w0, old) {
+        Some(x) => x,
+        None => (
+            [old[0], old[1], old[2]],
+            ArmSinCos::new(old[0], old[1], old[2]),
+        ),
+    };
+    let pr = Problem {
+        arm,
+        par,
+        target,
+        old,
+        s4_old: s4o,
+        c4_old: c4o,
+        s5_old: s5o,
+        s6_old: s6o,
+        c6_old: c6o,
+    };
 
-    let br = choose_branches(&pr, &w);
-    let mut h: Mat3 = MINUS_I;
-    let mut prev: Option<(Vec3, Vec3, f64)> = None;
-    let mut last_reach = None;
+    let mut e = pr.eval(&a);
     for it in 1..=par.max_iter {
-        let e = pr.eval(&w, &br)?;
-        let f = sub(&e.w_next, &w);
-        // The flange error of these angles: g(W) minus the wrist point the arm reaches.
-        let err = norm(&sub(&e.w_next, &e.w_arm));
-        last_reach = e.reach;
+        let err = norm(&e.f);
         if err <= par.tol_pos {
-            let rxy = libm::sqrt(w[0] * w[0] + w[1] * w[1]);
+            let o1 = [-arm.l3 * a.s1, arm.l3 * a.c1, arm.l1];
+            if norm(&sub(&e.w, &o1)) <= par.eps_axis2 {
+                return Err(TransErr::ShoulderSingular);
+            }
             return Ok(IkSolution {
-                theta: pr.angles(&e, rxy <= par.eps_axis1),
+                theta: pr.angles(&q, &e.wr),
                 iterations: it,
                 error: err,
             });
         }
-        if !err.is_finite() {
+        if !err.is_finite() || it == par.max_iter {
             break;
         }
-        match prev {
-            Some((w_prev, f_prev, err_prev)) if err < err_prev => {
-                broyden_update(&mut h, &w_prev, &f_prev, &w, &f)
-            }
-            // First step, or the secant model misled the step: a fresh Jacobian.
-            _ => h = pr.inverse_jacobian(&w, &f, &br).unwrap_or(MINUS_I),
-        }
-        prev = Some((w, f, err));
-        // Newton step: W <- W - H·F.
-        let d = mat_vec(&h, &f);
-        w = sub(&w, &d);
+        let d = pr.step(&e, &a);
+        q = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
+        a = ArmSinCos::new(q[0], q[1], q[2]);
+        e = pr.eval(&a);
     }
-    Err(last_reach.unwrap_or(TransErr::NotConverged))
-}
-
-/// `-I`: the inverse Jacobian of F when g is taken as constant (the plain fixed-point step).
-const MINUS_I: Mat3 = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]];
-
-/// Forward-difference step for the Jacobian of F (mm).
-pub const FD_STEP_MM: f64 = 1e-4;
-
-/// `a - b`.
-#[inline]
-fn sub(a: &Vec3, b: &Vec3) -> Vec3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-/// The inverse of `m`, or `None` when it is numerically singular.
-fn inverse3(m: &Mat3) -> Option<Mat3> {
-    let c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-    let c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-    let c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-    let det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-    let scale = m
-        .iter()
-        .flatten()
-        .fold(0.0, |a: f64, x| a.max(libm::fabs(*x)));
-    if !(libm::fabs(det) > 1e-12 * scale * scale * scale) {
-        return None;
-    }
-    let inv = 1.0 / det;
-    Some([
-        [
-            c00 * inv,
-            (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv,
-            (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv,
-        ],
-        [
-            c01 * inv,
-            (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv,
-            (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv,
-        ],
-        [
-            c02 * inv,
-            (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv,
-            (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv,
-        ],
-    ])
-}
-
-impl Problem<'_> {
-    /// The inverse of dF/dW at `w` by forward differences (three evaluations of g).
-    fn inverse_jacobian(&self, w: &Vec3, f: &Vec3, br: &Branches) -> Option<Mat3> {
-        let mut j = [[0.0; 3]; 3];
-        for c in 0..3 {
-            let mut wc = *w;
-            wc[c] += FD_STEP_MM;
-            let e = self.eval(&wc, br).ok()?;
-            let fc = sub(&e.w_next, &wc);
-            for r in 0..3 {
-                j[r][c] = (fc[r] - f[r]) / FD_STEP_MM;
-            }
-        }
-        inverse3(&j)
-    }
-}
-
-/// Broyden's "good" update of the inverse Jacobian estimate `h` (Sherman–Morrison form).
-fn broyden_update(h: &mut Mat3, w0: &Vec3, f0: &Vec3, w1: &Vec3, f1: &Vec3) {
-    let s = [w1[0] - w0[0], w1[1] - w0[1], w1[2] - w0[2]];
-    let y = [f1[0] - f0[0], f1[1] - f0[1], f1[2] - f0[2]];
-    let hy = mat_vec(h, &y);
-    // sᵀH
-    let sh = [
-        s[0] * h[0][0] + s[1] * h[1][0] + s[2] * h[2][0],
-        s[0] * h[0][1] + s[1] * h[1][1] + s[2] * h[2][1],
-        s[0] * h[0][2] + s[1] * h[1][2] + s[2] * h[2][2],
-    ];
-    let den = sh[0] * y[0] + sh[1] * y[1] + sh[2] * y[2];
-    let ss = s[0] * s[0] + s[1] * s[1] + s[2] * s[2];
-    if !(libm::fabs(den) > 1e-12 * ss) {
-        *h = [[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]];
-        return;
-    }
-    let u = [
-        (s[0] - hy[0]) / den,
-        (s[1] - hy[1]) / den,
-        (s[2] - hy[2]) / den,
-    ];
-    for (i, row) in h.iter_mut().enumerate() {
-        for (j, e) in row.iter_mut().enumerate() {
-            *e += u[i] * sh[j];
-        }
-    }
-}
-
-/// The branches nearest the old values, from the first wrist-point estimate.
-fn choose_branches(pr: &Problem<'_>, w: &Vec3) -> Branches {
-    let old = pr.old;
-    // Axis 1: front (θ1 = atan2(−Wx, Wy)) or back (that + π), whichever is nearer old θ1.
-    let t1_front = libm::atan2(-w[0], w[1]);
-    let shoulder = if ang_dist(t1_front, old[0]) <= PI / 2.0 {
-        1.0
-    } else {
-        -1.0
-    };
-    // Elbow: θ3 = atan2(K, ±sqrt(1−K²)) − γ, whichever is nearer old θ3.
-    let elbow = {
-        let probe = Branches {
-            shoulder,
-            elbow: 1.0,
-            wrist: 1.0,
-        };
-        match pr.eval(w, &probe) {
-            Ok(e) => {
-                let ta = libm::atan2(e.k, e.ck) - pr.arm.gamma;
-                let tb = libm::atan2(e.k, -e.ck) - pr.arm.gamma;
-                if ang_dist(ta, old[2]) <= ang_dist(tb, old[2]) {
-                    1.0
-                } else {
-                    -1.0
-                }
-            }
-            Err(_) => 1.0,
-        }
-    };
-    // Wrist flip: (θ4, θ5, θ6) or (θ4 + π, −θ5, θ6 + π), whichever is nearer in sum.
-    let wrist = {
-        let probe = Branches {
-            shoulder,
-            elbow,
-            wrist: 1.0,
-        };
-        match pr.eval(w, &probe) {
-            Ok(e) if !e.wrist_singular => {
-                let t4 = libm::atan2(e.s4, e.c4);
-                let t5 = libm::atan2(e.s5, e.c5);
-                let t6 = libm::atan2(-e.m[2][1], e.m[2][0]);
-                let plus = ang_dist(t4, old[3]) + ang_dist(t5, old[4]) + ang_dist(t6, old[5]);
-                let minus =
-                    ang_dist(t4 + PI, old[3]) + ang_dist(-t5, old[4]) + ang_dist(t6 + PI, old[5]);
-                if plus <= minus {
-                    1.0
-                } else {
-                    -1.0
-                }
-            }
-            _ => {
-                if normalise(old[4]) >= 0.0 {
-                    1.0
-                } else {
-                    -1.0
-                }
-            }
-        }
-    };
-    Branches {
-        shoulder,
-        elbow,
-        wrist,
-    }
+    Err(pr.classify_failure(&e, &a))
 }
 
 #[cfg(test)]
@@ -530,6 +501,20 @@ mod tests {
     }
 
     #[test]
+    fn near_stretched_arm_converges_from_a_start_beyond_reach() {
+        let a = arm();
+        let th = [-0.98, -1.08, 1.4878, -1.69, -0.366, 1.45];
+        let (f, _) = dk(&a, &th);
+        let old: [f64; 6] = core::array::from_fn(|i| th[i] + 0.03);
+        let sol = solve(&a, &par(), &f, &old).unwrap();
+        let (g, _) = dk(&a, &sol.theta);
+        assert!(norm(&sub(&g.p, &f.p)) < 1e-9);
+        for i in 0..6 {
+            assert!((sol.theta[i] - th[i]).abs() < 1e-8, "axis {}", i + 1);
+        }
+    }
+
+    #[test]
     fn far_target_is_code_2() {
         let a = arm();
         let f = Frame {
@@ -537,5 +522,18 @@ mod tests {
             p: [5000.0, 0.0, 0.0],
         };
         assert_eq!(solve(&a, &par(), &f, &[0.0; 6]), Err(TransErr::OutOfReach));
+    }
+
+    #[test]
+    fn dls_solves_regular_and_keeps_a_free_variable() {
+        let j = [[2.0, 1.0, 0.0], [0.0, 3.0, 1.0], [1.0, 0.0, 4.0]];
+        let x = solve_dls(&j, &[3.0, 4.0, 5.0]);
+        assert!(
+            (x[0] - 1.0).abs() < 1e-12 && (x[1] - 1.0).abs() < 1e-12 && (x[2] - 1.0).abs() < 1e-12
+        );
+        let j = [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 1.0]];
+        let x = solve_dls(&j, &[1.0, 2.0, 3.0]);
+        assert_eq!(x[0], 0.0);
+        assert!((x[1] - 1.0).abs() < 1e-9 && (x[2] - 2.0).abs() < 1e-9);
     }
 }
