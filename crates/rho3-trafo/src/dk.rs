@@ -84,13 +84,16 @@ pub struct ArmSinCos {
 impl ArmSinCos {
     /// From θ1, θ2, θ3 (rad).
     pub fn new(t1: f64, t2: f64, t3: f64) -> ArmSinCos {
+        let (s1, c1) = libm::sincos(t1);
+        let (s2, c2) = libm::sincos(t2);
+        let (s23, c23) = libm::sincos(t2 + t3);
         ArmSinCos {
-            s1: libm::sin(t1),
-            c1: libm::cos(t1),
-            s2: libm::sin(t2),
-            c2: libm::cos(t2),
-            s23: libm::sin(t2 + t3),
-            c23: libm::cos(t2 + t3),
+            s1,
+            c1,
+            s2,
+            c2,
+            s23,
+            c23,
         }
     }
 }
@@ -141,9 +144,9 @@ pub fn flange_from_wrist(arm: &Arm, s4: f64, c4: f64, s5: f64, c5: f64) -> Vec3 
 /// θ1..θ6 (rad). Also returns the arm sines and cosines, which VTRAN exports.
 pub fn dk(arm: &Arm, th: &[f64; 6]) -> (Frame, ArmSinCos) {
     let a = ArmSinCos::new(th[0], th[1], th[2]);
-    let (s4, c4) = (libm::sin(th[3]), libm::cos(th[3]));
-    let (s5, c5) = (libm::sin(th[4]), libm::cos(th[4]));
-    let (s6, c6) = (libm::sin(th[5]), libm::cos(th[5]));
+    let (s4, c4) = libm::sincos(th[3]);
+    let (s5, c5) = libm::sincos(th[4]);
+    let (s6, c6) = libm::sincos(th[5]);
     let r0_3 = r03(&a);
     let w = wrist_point(arm, &a);
     let p3 = flange_from_wrist(arm, s4, c4, s5, c5);

@@ -135,9 +135,9 @@ pub fn transpose(m: &Mat3) -> Mat3 {
 
 /// `Rz(o) · Ry(a) · Rx(t)`, the RK orientation convention (angles in rad).
 pub fn rot_oat(o: f64, a: f64, t: f64) -> Mat3 {
-    let (so, co) = (libm::sin(o), libm::cos(o));
-    let (sa, ca) = (libm::sin(a), libm::cos(a));
-    let (st, ct) = (libm::sin(t), libm::cos(t));
+    let (so, co) = libm::sincos(o);
+    let (sa, ca) = libm::sincos(a);
+    let (st, ct) = libm::sincos(t);
     [
         [co * ca, co * sa * st - so * ct, co * sa * ct + so * st],
         [so * ca, so * sa * st + co * ct, so * sa * ct - co * st],
@@ -212,16 +212,22 @@ pub fn oat_from_rot(r: &Mat3, old: [f64; 3], eps_ca: f64) -> Option<Oat> {
     if ca > eps_ca {
         let a_norm_old = normalise(old[1]);
         let a1 = libm::atan2(sa, ca);
-        let a2 = libm::atan2(sa, -ca);
-        if ang_dist(a1, a_norm_old) <= ang_dist(a2, a_norm_old) {
-            a = a1;
-            o = libm::atan2(r[1][0], r[0][0]);
-            t = libm::atan2(r[2][1], r[2][2]);
+        // atan2(sa, −ca) = ±π − a1, the other branch, without a second atan2.
+        let a2 = if a1 >= 0.0 { PI - a1 } else { -PI - a1 };
+        let sign = if ang_dist(a1, a_norm_old) <= ang_dist(a2, a_norm_old) {
+            1.0
         } else {
-            a = a2;
-            o = libm::atan2(-r[1][0], -r[0][0]);
-            t = libm::atan2(-r[2][1], -r[2][2]);
-        }
+            -1.0
+        };
+        a = if sign > 0.0 { a1 } else { a2 };
+        o = libm::atan2(sign * r[1][0], sign * r[0][0]);
+        // T for exactly this O and A: Rx(T) = (Rz(O)·Ry(A))ᵀ·R, so that the three angles
+        // reproduce R to rounding even near A = ±90°, where O alone is ill-determined.
+        let (so, co) = (sign * r[1][0] / ca, sign * r[0][0] / ca);
+        let ca_s = sign * ca;
+        let st = co * sa * r[0][1] + so * sa * r[1][1] + ca_s * r[2][1];
+        let ct = -so * r[0][1] + co * r[1][1];
+        t = libm::atan2(st, ct);
         singular = false;
     } else {
         o = old[0];

@@ -61,8 +61,11 @@ pub const FD_STEP_RAD: f64 = 1.1920928955078125e-07;
 const FD_SIN: f64 = 1.1920928955078097e-07;
 /// `cos(FD_STEP_RAD)`.
 const FD_COS: f64 = 0.9999999999999929;
+/// Largest flange position error of the old axes for which the IK starts from them rather
+/// than from the closed-form arm angles (mm). The start costs no outer iteration of its own.
+pub const START_OLD_MAX_MM: f64 = 100.0;
 /// Largest change of any of θ1..θ3 in one Newton step (rad).
-pub const MAX_STEP_RAD: f64 = 0.5;
+pub const MAX_STEP_RAD: f64 = 0.1;
 /// Damping of the least-squares solve, relative to the largest column norm of the Jacobian
 /// (dimensionless). Small enough not to slow Newton on a regular Jacobian (its effect is
 /// (1e-10·cond)² relative), large enough to make a rank-deficient one solvable.
@@ -254,21 +257,21 @@ impl Problem<'_> {
     }
 
     /// θ1..θ6 (rad) of a converged evaluation with arm angles `q`.
+    ///
+    /// θ6 is solved for the θ4 and θ5 actually returned, `Rz(θ6) = R3_5(θ4, θ5)ᵀ·M`, so the
+    /// orientation stays exact to rounding even where θ4 is ill-determined (θ5 near 0).
     fn angles(&self, q: &[f64; 3], wr: &Wrist) -> [f64; 6] {
+        let t4 = if wr.singular {
+            self.old[3]
+        } else {
+            libm::atan2(wr.s4, wr.c4)
+        };
         let t5 = libm::atan2(wr.s5, wr.c5);
         let m = &wr.m;
-        let (t4, t6);
-        if wr.singular {
-            t4 = self.old[3];
-            // Rz(θ6) = R3_5ᵀ·M, first column: c6 = x5·M₁, s6 = y5·M₁.
-            let c6 = -wr.s4 * wr.c5 * m[0][0] + wr.c4 * wr.c5 * m[1][0] + wr.s5 * m[2][0];
-            let s6 = -wr.c4 * m[0][0] - wr.s4 * m[1][0];
-            t6 = libm::atan2(s6, c6);
-        } else {
-            t4 = libm::atan2(wr.s4, wr.c4);
-            t6 = libm::atan2(-m[2][1] * wr.s5, m[2][0] * wr.s5);
-        }
-        [q[0], q[1], q[2], t4, t5, t6]
+        // First column of R3_5ᵀ·M: c6 = x5·M₁, s6 = y5·M₁.
+        let c6 = -wr.s4 * wr.c5 * m[0][0] + wr.c4 * wr.c5 * m[1][0] + wr.s5 * m[2][0];
+        let s6 = -wr.c4 * m[0][0] - wr.s4 * m[1][0];
+        [q[0], q[1], q[2], t4, t5, libm::atan2(s6, c6)]
     }
 
     /// Where a failure lies: beyond reach (2), inside the inner limit (3), or neither (6),
@@ -398,22 +401,9 @@ pub fn solve(
     if dmin - arm.r_wrist() > (arm.l2 + arm.l56) * (1.0 + par.eps_stretched) {
         return Err(TransErr::OutOfReach);
     }
-    // Step 1: W from the old wrist, then the arm in closed form.
-    let (s4o, c4o) = (libm::sin(old[3]), libm::cos(old[3]));
-    let (s5o, c5o) = (libm::sin(old[4]), libm::cos(old[4]));
-    let (s6o, c6o) = (libm::sin(old[5]), libm::cos(old[5]));
-    let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
-    // Flange minus W in the flange frame, then in the robot-foot frame.
-    let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
-    let v0 = mat_vec(&target.r, &v6);
-    let w0 = sub(&target.p, &v0);
-    let (mut q, mut a) = match arm_from_wrist(arm, par, &w0, old) {
-        Some(x) => x,
-        None => (
-            [old[0], old[1], old[2]],
-            ArmSinCos::new(old[0], old[1], old[2]),
-        ),
-    };
+    let (s4o, c4o) = libm::sincos(old[3]);
+    let (s5o, c5o) = libm::sincos(old[4]);
+    let (s6o, c6o) = libm::sincos(old[5]);
     let pr = Problem {
         arm,
         par,
@@ -425,8 +415,23 @@ pub fn solve(
         s6_old: s6o,
         c6_old: c6o,
     };
-
+    // Start from the old arm angles when they are near the target: Newton then finds the
+    // solution nearest to them even where two solutions lie close together (near the
+    // stretched arm). Otherwise start from the report's step 1: W from the old wrist, then
+    // the arm in closed form with the branches nearest the old values.
+    let mut q = [old[0], old[1], old[2]];
+    let mut a = ArmSinCos::new(old[0], old[1], old[2]);
     let mut e = pr.eval(&a);
+    if !(norm(&e.f) <= START_OLD_MAX_MM) {
+        let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
+        // Flange minus W in the flange frame, then in the robot-foot frame.
+        let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
+        let w0 = sub(&target.p, &mat_vec(&target.r, &v6));
+        if let Some((q0, a0)) = arm_from_wrist(arm, par, &w0, old) {
+            (q, a) = (q0, a0);
+            e = pr.eval(&a);
+        }
+    }
     for it in 1..=par.max_iter {
         let err = norm(&e.f);
         if err <= par.tol_pos {

@@ -1,0 +1,129 @@
+//! Convergence statistics of the IK over 20,000 random poses per noise level, with bounds.
+//! Run with `--nocapture` to see the histograms (the figures in docs/kinematics.md).
+
+use rho3_trafo::dk::{dk, Arm};
+use rho3_trafo::ik::{solve, IkParams};
+use rho3_trafo::*;
+
+/// A fixed 64-bit LCG (Knuth's MMIX constants): the same poses on every run.
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.next()
+    }
+}
+
+struct Stats {
+    fails: usize,
+    other: usize,
+    p50: usize,
+    p99: usize,
+    max: usize,
+}
+
+fn run(noise: f64, n: usize) -> Stats {
+    let arm = Arm::new(&TARM_L {
+        L1: 450.0,
+        L2: 1150.0,
+        L3: 350.0,
+        L4: 41.0,
+        L5: 1200.0,
+        L6: 120.0,
+        L7: 80.0,
+        L8: 0.0,
+    });
+    let l = Limits::default();
+    let par = IkParams {
+        tol_pos: l.tol_pos,
+        eps_wrist: l.eps_wrist,
+        eps_axis1: l.eps_axis1,
+        eps_axis2: l.eps_axis2,
+        eps_stretched: l.eps_stretched,
+        eps_folded: l.eps_folded,
+        max_iter: l.max_iter,
+    };
+    let mut rng = Lcg(42);
+    let mut hist = [0usize; 256];
+    let (mut fails, mut other) = (0, 0);
+    for _ in 0..n {
+        let th = [
+            rng.range(-3.1, 3.1),
+            rng.range(-1.2, 1.2),
+            rng.range(-1.5, 1.5),
+            rng.range(-3.1, 3.1),
+            rng.range(-2.5, 2.5),
+            rng.range(-3.1, 3.1),
+        ];
+        let old: [f64; 6] = core::array::from_fn(|i| th[i] + rng.range(-noise, noise));
+        let (f, _) = dk(&arm, &th);
+        match solve(&arm, &par, &f, &old) {
+            Ok(s) => {
+                hist[s.iterations as usize] += 1;
+                let (g, _) = dk(&arm, &s.theta);
+                let e = ((g.p[0] - f.p[0]).powi(2)
+                    + (g.p[1] - f.p[1]).powi(2)
+                    + (g.p[2] - f.p[2]).powi(2))
+                .sqrt();
+                assert!(e <= 1e-9, "pose error {e} mm for {th:?}");
+                let d_sol: f64 = (0..6).map(|i| (s.theta[i] - old[i]).abs()).sum();
+                let d_th: f64 = (0..6).map(|i| (th[i] - old[i]).abs()).sum();
+                let dj = (0..6)
+                    .map(|i| (s.theta[i] - th[i]).abs())
+                    .fold(0.0f64, f64::max);
+                // Another exact solution that is farther from the old values than the truth
+                // (θ5 within 0.03 rad of 0 leaves θ4/θ6 to the singular rule).
+                if dj > 1e-7 && th[4].abs() > 0.03 && d_sol > d_th {
+                    other += 1;
+                }
+            }
+            Err(_) => fails += 1,
+        }
+    }
+    let (mut acc, mut p50, mut p99, mut max) = (0, 0, 0, 0);
+    for (i, &h) in hist.iter().enumerate() {
+        acc += h;
+        if p50 == 0 && acc * 2 >= n - fails {
+            p50 = i;
+        }
+        if p99 == 0 && acc * 100 >= (n - fails) * 99 {
+            p99 = i;
+        }
+        if h > 0 {
+            max = i;
+        }
+    }
+    println!("noise ±{noise} rad: failures {fails}, other solution {other}, iterations p50 {p50} p99 {p99} max {max}, histogram {:?}", &hist[..=max]);
+    Stats {
+        fails,
+        other,
+        p50,
+        p99,
+        max,
+    }
+}
+
+#[test]
+fn iteration_counts_and_success_rates_stay_within_their_bounds() {
+    const N: usize = 20_000;
+    // Old values of a CP interpolation step and up: bounds are the measured figures plus margin.
+    let s = run(0.001, N);
+    assert!(
+        s.fails == 0 && s.other <= 2 && s.p50 <= 3 && s.p99 <= 4,
+        "±0.001"
+    );
+    let s = run(0.01, N);
+    assert!(
+        s.fails <= 3 && s.other <= 15 && s.p50 <= 4 && s.p99 <= 6,
+        "±0.01"
+    );
+    let s = run(0.03, N);
+    assert!(s.fails <= 5 && s.other <= 40 && s.p99 <= 8, "±0.03");
+    assert!(s.max <= Limits::default().max_iter as usize);
+}
