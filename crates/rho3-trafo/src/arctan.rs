@@ -30,6 +30,7 @@ pub fn ARC_TAN(Z: f64, N: f64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

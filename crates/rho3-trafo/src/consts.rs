@@ -1,6 +1,9 @@
 //! Constants: the seed's Bosch declarations, the full-precision unit factors the kinematics
 //! uses instead, the default tolerances and the named joint and field indices.
 
+// The seed's truncated values of π are the point: kept for firmware, never used inside.
+#![allow(clippy::approx_constant)]
+
 /// Seed `GRAD_RAD_FAKTOR = 0.017453292`, kept for firmware that reads it. The kinematics uses
 /// [`DEG_TO_RAD`]: the truncated value is off by 5e-10 relative, 1.6e-6 mm at 1 m and 180°.
 pub const GRAD_RAD_FAKTOR: f64 = 0.017453292;

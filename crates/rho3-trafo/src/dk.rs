@@ -162,6 +162,7 @@ pub fn dk(arm: &Arm, th: &[f64; 6]) -> (Frame, ArmSinCos) {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::frame::{mat_mul, Frame};

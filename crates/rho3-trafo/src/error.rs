@@ -101,6 +101,7 @@ impl core::fmt::Display for TransErr {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

@@ -251,6 +251,7 @@ pub fn oat_from_rot(r: &Mat3, old: [f64; 3], eps_ca: f64) -> Option<Oat> {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

@@ -422,7 +422,8 @@ pub fn solve(
     let mut q = [old[0], old[1], old[2]];
     let mut a = ArmSinCos::new(old[0], old[1], old[2]);
     let mut e = pr.eval(&a);
-    if !(norm(&e.f) <= START_OLD_MAX_MM) {
+    let near = norm(&e.f) <= START_OLD_MAX_MM; // false for NaN too
+    if !near {
         let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
         // Flange minus W in the flange frame, then in the robot-foot frame.
         let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
@@ -457,6 +458,7 @@ pub fn solve(
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::dk::dk;

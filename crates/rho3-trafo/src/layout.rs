@@ -811,6 +811,7 @@ pub fn variant_entries() -> [LayoutEntry; 31] {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

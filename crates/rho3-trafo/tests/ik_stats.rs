@@ -1,5 +1,6 @@
 //! Convergence statistics of the IK over 20,000 random poses per noise level, with bounds.
 //! Run with `--nocapture` to see the histograms (the figures in docs/kinematics.md).
+#![allow(clippy::needless_range_loop)]
 
 use rho3_trafo::dk::{dk, Arm};
 use rho3_trafo::ik::{solve, IkParams};

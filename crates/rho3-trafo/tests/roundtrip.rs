@@ -1,4 +1,5 @@
 //! Property and targeted tests of VTRANP35 / RTRANP35 through the module API.
+#![allow(clippy::needless_range_loop)]
 
 use proptest::prelude::*;
 use rho3_trafo::consts::{DEG_TO_RAD, RAD_TO_DEG};
