@@ -1,0 +1,195 @@
+//! `rho3 md check`, `rho3 md show` and `rho3 layout`.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use rho3_md::{MachineData, ToolOrientation};
+use rho3_trafo::layout::{layout_entries, variant_entries};
+use rho3_trafo::{FTRAFO_GLOBAL, THOMO_TRAMA, TTRAFO_GLOBAL};
+
+use crate::fmt::f64_str;
+use crate::CliError;
+
+/// `rho3 md check`: one line per file, `FILE: ok (...)` on stdout or the error on stderr.
+/// Returns `true` when every file is valid.
+pub fn check(files: &[PathBuf], all: bool) -> bool {
+    let mut ok = true;
+    for f in files {
+        let name = f.display().to_string();
+        let text = match std::fs::read_to_string(f) {
+            Ok(t) => t,
+            Err(source) => {
+                eprintln!("{}", rho3_md::MdError::Io { file: name, source });
+                ok = false;
+                continue;
+            }
+        };
+        match rho3_md::parse_str_all(&text, &name) {
+            Ok(md) => match md.init_slot(&mut TTRAFO_GLOBAL::zeroed()) {
+                Ok(()) => println!(
+                    "{name}: ok ({}, {} axes, PM_1 {:+})",
+                    md.robot.name, md.robot.axes, md.robot.pm_1
+                ),
+                Err(err) => {
+                    ok = false;
+                    eprintln!("{}", rho3_md::MdError::Core { file: name, err });
+                }
+            },
+            Err(errs) => {
+                ok = false;
+                let shown = if all { errs.len() } else { 1 };
+                for e in &errs[..shown] {
+                    eprintln!("{e}");
+                }
+            }
+        }
+    }
+    ok
+}
+
+fn row(s: &mut String, name: &str, v: &[f64]) {
+    let _ = write!(s, "  {name:<24}");
+    for &x in v {
+        let _ = write!(s, " {:>24}", f64_str(x));
+    }
+    s.push('\n');
+}
+
+fn frame(s: &mut String, name: &str, what: &str, h: &THOMO_TRAMA) {
+    let _ = writeln!(s, "  {name}: {what}; rows of ORI.MAT, then POS");
+    let m = h.ORI.mat();
+    for r in m {
+        row(s, "", r);
+    }
+    row(s, "", h.POS.vec());
+}
+
+/// `rho3 md show`: the `TTRAN` fields, and the matrices and case-34 constants of a slot
+/// initialised with them.
+pub fn show(file: Option<&PathBuf>) -> Result<String, CliError> {
+    let (md, name) = crate::cmd_trafo::load_md(file.map(PathBuf::as_path))?;
+    let mut slot = TTRAFO_GLOBAL::zeroed();
+    md.init_slot(&mut slot).map_err(|err| {
+        CliError::Md(rho3_md::MdError::Core {
+            file: name.clone(),
+            err,
+        })
+    })?;
+    Ok(render(&md, &name, &slot))
+}
+
+fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
+    let t = md.to_ttran();
+    let mut s = String::new();
+    let _ = writeln!(s, "machine data: {name}");
+    let _ = writeln!(s, "  name                     {}", md.robot.name);
+    let _ = writeln!(s, "\nTTRAN (lengths mm, angles deg)");
+    let _ = writeln!(s, "  RTYP                     {}", t.RTYP);
+    let _ = writeln!(s, "  GK_ERLAUBT               {}", t.GK_ERLAUBT);
+    let _ = writeln!(s, "  RESERV1_BYTE (PM_1)      {}", t.RESERV1_BYTE);
+    let _ = writeln!(s, "  RESERV2_BYTE (AXANZ)     {}", t.RESERV2_BYTE);
+    row(&mut s, "RK_OFFSET x y z", &t.RK_OFFSET[..3]);
+    row(&mut s, "RK_OFFSET O A T", &t.RK_OFFSET[3..]);
+    row(&mut s, "FLANSCH_KORR x y z", &t.FLANSCH_KORR[..3]);
+    row(&mut s, "FLANSCH_KORR O A T", &t.FLANSCH_KORR[3..]);
+    if let ToolOrientation::Zxz(z) = md.tool.orientation {
+        row(&mut s, "  from zxz_deg", &z);
+    }
+    let l = t.ACHS_LANG.vec();
+    row(&mut s, "ACHS_LANG L1..L4", &l[..4]);
+    row(&mut s, "ACHS_LANG L5..L8", &l[4..]);
+    let f = t.KOPPL_FAKTOR.vec();
+    row(&mut s, "KOPPL_FAKTOR F1..F4", &f[..4]);
+    row(&mut s, "KOPPL_FAKTOR F5..F8", &f[4..]);
+
+    let _ = writeln!(
+        s,
+        "\nslot after TRAFO_INIT35 and the limits (TTRAFO_GLOBAL, RTYP {}, AXANZ {})",
+        g.RTYP, g.AXANZ
+    );
+    frame(&mut s, "RKSYS", "robot foot in the RKS", &g.RKSYS);
+    frame(&mut s, "I_RKSYS", "inverse of RKSYS", &g.I_RKSYS);
+    frame(&mut s, "G_MATRIX", "TCP in the flange frame", &g.G_MATRIX);
+    frame(&mut s, "IG_MATRIX", "inverse of G_MATRIX", &g.IG_MATRIX);
+    row(&mut s, "X0 Y0 Z0", &[g.X0, g.Y0, g.Z0]);
+    row(&mut s, "O10 O20 O30 (rad)", &[g.O10, g.O20, g.O30]);
+    row(&mut s, "RKS_SA RKS_CA", &[g.RKS_SA, g.RKS_CA]);
+
+    let v = g.VAR.v34();
+    let _ = writeln!(s, "\ncase 34 (RTYP 35)");
+    let consts: &[(&str, f64)] = &[
+        ("L56 = sqrt(L4^2+L5^2)", v.L56),
+        ("L2Q = L2^2", v.L2Q),
+        ("L3Q = L56^2", v.L3Q),
+        ("L2_MAL_2 = 2*L2", v.L2_MAL_2),
+        ("EPS_LHW", v.EPS_LHW),
+        ("EPS_RELI", v.EPS_RELI),
+        ("EPS_EINGEKLAFFT", v.EPS_EINGEKLAFFT),
+        ("EPS_AUSGESTRECKT", v.EPS_AUSGESTRECKT),
+        ("TOL_POS (mm)", v.TOL_POS),
+        ("EPS_WRIST", v.EPS_WRIST),
+        ("EPS_AXIS1 (mm)", v.EPS_AXIS1),
+        ("EPS_AXIS2 (mm)", v.EPS_AXIS2),
+        ("EPS_CA", v.EPS_CA),
+        ("GAMMA = atan2(L4,L5) rad", v.GAMMA),
+        ("R_WRIST = L7+2*L6", v.R_WRIST),
+    ];
+    for (n, x) in consts {
+        row(&mut s, n, &[*x]);
+    }
+    let _ = writeln!(s, "  {:<24} {:>24}", "PM_1", v.PM_1);
+    let _ = writeln!(s, "  {:<24} {:>24}", "MAX_ITER", v.MAX_ITER);
+    if let Some(j) = &md.joints {
+        let _ = writeln!(s, "\njoints (deg, reporting only)");
+        row(&mut s, "min_deg 1..3", &j.min_deg[..3]);
+        row(&mut s, "min_deg 4..6", &j.min_deg[3..]);
+        row(&mut s, "max_deg 1..3", &j.max_deg[..3]);
+        row(&mut s, "max_deg 4..6", &j.max_deg[3..]);
+    }
+    s
+}
+
+/// `rho3 layout`: `NAME OFFSET SIZE` per line, as `pascal_ref/build/layout.txt`.
+pub fn layout() -> String {
+    let mut s = String::new();
+    for e in layout_entries().iter().chain(variant_entries().iter()) {
+        let _ = writeln!(s, "{} {} {}", e.name, e.offset, e.size);
+    }
+    let _ = writeln!(
+        s,
+        "FTRAFO_GLOBAL 0 {}",
+        std::mem::size_of::<FTRAFO_GLOBAL>()
+    );
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn layout_ends_with_the_slot_array() {
+        let l = layout();
+        assert!(l.starts_with("BYTEFELD 0 20\n"), "{l}");
+        assert!(l.ends_with("FTRAFO_GLOBAL 0 11200\n"));
+        assert!(l.contains("\nTTRAN 0 248\n"));
+    }
+
+    #[test]
+    fn show_has_the_matrices_and_constants() {
+        let s = show(None).unwrap();
+        for want in [
+            "RKSYS",
+            "I_RKSYS",
+            "G_MATRIX",
+            "IG_MATRIX",
+            "L56",
+            "MAX_ITER",
+            "RESERV2_BYTE (AXANZ)     6",
+        ] {
+            assert!(s.contains(want), "{want} missing in\n{s}");
+        }
+        // L2_MAL_2 = 2 * 1150.
+        assert!(s.contains("2.3000000000000000E+003"), "{s}");
+    }
+}

@@ -1,0 +1,393 @@
+//! `rho3 vtran`, `rho3 rtran` and `rho3 demo`: the transformation over point files.
+//!
+//! Input and output are the CSV formats of the Pascal golden driver (docs/cli.md):
+//!
+//! | command | input header | output header |
+//! |---|---|---|
+//! | vtran | `id,kin,mk1..mkN,rk1..rkN` | `id,trans_err,iter,rk1..rkN` |
+//! | rtran | `id,kin,rk1..rkN,mk1..mkN` | `id,trans_err,iter,mk1..mkN` |
+//!
+//! N (6..20) comes from the header. The second group of the input is the incoming output
+//! array (old O, A, T for VTRAN, old axes for RTRAN); on failure it is written back unchanged.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rho3_md::MachineData;
+use rho3_trafo::{trans_err_text, TransErr, REALFELD, T35};
+
+use crate::csvio::{numbered, point_header_axes, CsvReader, Output};
+use crate::fmt::write_f64;
+use crate::CliError;
+
+/// Which transformation a point file runs through.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// `VTRANP35`: machine axes to the TCP.
+    Vtran,
+    /// `RTRANP35`: the TCP to machine axes.
+    Rtran,
+}
+
+impl Direction {
+    fn name(self) -> &'static str {
+        match self {
+            Direction::Vtran => "vtran",
+            Direction::Rtran => "rtran",
+        }
+    }
+    /// Input column prefixes: (given, incoming output).
+    fn prefixes(self) -> (&'static str, &'static str) {
+        match self {
+            Direction::Vtran => ("mk", "rk"),
+            Direction::Rtran => ("rk", "mk"),
+        }
+    }
+}
+
+/// Options of `rho3 vtran` / `rho3 rtran`.
+#[derive(Clone, Debug)]
+pub struct TrafoOpts {
+    /// Machine-data file; `None`: the embedded piap120.
+    pub md: Option<PathBuf>,
+    /// The slot the machine data goes into.
+    pub kin: i8,
+    /// Input file; `None` or `-`: standard input.
+    pub input: Option<PathBuf>,
+    /// Output file; `None` or `-`: standard output.
+    pub output: Option<PathBuf>,
+    /// No summary on stderr.
+    pub quiet: bool,
+}
+
+/// Loads the machine data of `--md`, or the embedded default.
+pub fn load_md(path: Option<&Path>) -> Result<(MachineData, String), CliError> {
+    match path {
+        Some(p) => Ok((rho3_md::load_file(p)?, p.display().to_string())),
+        None => Ok((rho3_md::piap120(), rho3_md::PIAP120_NAME.to_string())),
+    }
+}
+
+/// What a run did, for the summary line.
+#[derive(Debug, Default)]
+pub struct RunStats {
+    /// Rows transformed.
+    pub rows: u64,
+    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 13 counted at 14).
+    pub codes: [u64; 15],
+    /// Rows outside the `[joints]` ranges, per axis 1..6, and in total.
+    pub outside_axis: [u64; 6],
+    /// Rows with at least one axis outside.
+    pub outside_rows: u64,
+    /// Rows checked against `[joints]`.
+    pub checked_rows: u64,
+}
+
+fn progress(size: Option<u64>, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    match size {
+        Some(n) => ProgressBar::new(n).with_style(
+            ProgressStyle::with_template("{bar:40} {bytes}/{total_bytes} {elapsed} eta {eta}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        ),
+        None => ProgressBar::new_spinner(),
+    }
+}
+
+/// Runs a point file through VTRAN or RTRAN.
+pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
+    let (md, md_name) = load_md(o.md.as_deref())?;
+    let mut t35 = T35::default();
+    md.install(&mut t35, o.kin).map_err(|err| {
+        CliError::Md(rho3_md::MdError::Core {
+            file: md_name.clone(),
+            err,
+        })
+    })?;
+
+    let (mut r, size) = CsvReader::open(o.input.as_deref())?;
+    let (given, old) = dir.prefixes();
+    let n = point_header_axes(&r.header, given, old).ok_or_else(|| {
+        r.header_error(format!(
+            "`id,kin,{given}1,...,{given}N,{old}1,...,{old}N` with N = 6..20"
+        ))
+    })?;
+    let out_name = o
+        .output
+        .as_ref()
+        .map_or("<stdout>".to_string(), |p| p.display().to_string());
+    let mut out = Output::create(o.output.as_deref()).map_err(|e| CliError::io(&out_name, e))?;
+
+    let mut line = String::with_capacity(64 + 24 * n);
+    line.push_str("id,trans_err,iter");
+    for c in numbered(old, n) {
+        line.push(',');
+        line.push_str(&c);
+    }
+    line.push('\n');
+    out.write_all(line.as_bytes())
+        .map_err(|e| CliError::io(&out_name, e))?;
+
+    let pb = progress(size, o.quiet);
+    let mut st = RunStats::default();
+    let (mut a, mut b): (REALFELD, REALFELD) = ([0.0; 20], [0.0; 20]);
+    while r.next_row()?.is_some() {
+        let id = r.id_at(0)?;
+        let kin = r.i64_at(1)?;
+        a.fill(0.0);
+        b.fill(0.0);
+        for i in 0..n {
+            a[i] = r.f64_at(2 + i)?;
+            b[i] = r.f64_at(2 + n + i)?;
+        }
+        let kin8 = i8::try_from(kin).map_err(|_| TransErr::KinOutOfRange);
+        let (code, iter) = match dir {
+            Direction::Vtran => match kin8.and_then(|k| t35.vtranp35(&a, &mut b, k)) {
+                Ok(()) => (0, 0),
+                Err(e) => (e.code(), 0),
+            },
+            Direction::Rtran => match kin8.and_then(|k| t35.rtranp35(&a, &mut b, k)) {
+                Ok(it) => (0, it),
+                Err(e) => (e.code(), 0),
+            },
+        };
+        st.rows += 1;
+        st.codes[(code.max(0) as usize).min(14)] += 1;
+        if let Some(j) = &md.joints {
+            // VTRAN: the axes given; RTRAN: the axes found (failed rows have none).
+            let axes = match dir {
+                Direction::Vtran => Some(&a),
+                Direction::Rtran => (code == 0).then_some(&b),
+            };
+            if let Some(mk) = axes {
+                st.checked_rows += 1;
+                let bad = j.outside(&mk[..6]);
+                for &ax in &bad {
+                    st.outside_axis[ax] += 1;
+                }
+                st.outside_rows += u64::from(!bad.is_empty());
+            }
+        }
+        line.clear();
+        line.push_str(id);
+        line.push(',');
+        line.push_str(&code.to_string());
+        line.push(',');
+        line.push_str(&iter.to_string());
+        for &x in &b[..n] {
+            line.push(',');
+            write_f64(&mut line, x);
+        }
+        line.push('\n');
+        out.write_all(line.as_bytes())
+            .map_err(|e| CliError::io(&out_name, e))?;
+        if st.rows % 1024 == 0 {
+            pb.set_position(r.bytes_read());
+        }
+    }
+    pb.finish_and_clear();
+    out.commit().map_err(|e| CliError::io(&out_name, e))?;
+
+    if !o.quiet {
+        eprintln!("{}", summary(dir, &st, &out_name));
+    }
+    if md.joints.is_some() {
+        eprintln!("{}", joints_report(&st, &md_name));
+    }
+    Ok(st)
+}
+
+fn summary(dir: Direction, st: &RunStats, out: &str) -> String {
+    let failed = st.rows - st.codes[0];
+    let mut s = format!(
+        "rho3 {}: {} rows, {} ok, {} failed",
+        dir.name(),
+        st.rows,
+        st.codes[0],
+        failed
+    );
+    if failed > 0 {
+        let parts: Vec<String> = (1..15)
+            .filter(|&c| st.codes[c] > 0)
+            .map(|c| format!("TRANS_ERR {c}: {}", st.codes[c]))
+            .collect();
+        s.push_str(&format!(" ({})", parts.join(", ")));
+    }
+    s.push_str(&format!(" -> {out}"));
+    s
+}
+
+fn joints_report(st: &RunStats, md_name: &str) -> String {
+    let mut s = format!(
+        "joints: {} of {} rows outside the [joints] ranges of {md_name}",
+        st.outside_rows, st.checked_rows
+    );
+    if st.outside_rows > 0 {
+        let parts: Vec<String> = (0..6)
+            .filter(|&i| st.outside_axis[i] > 0)
+            .map(|i| format!("axis {}: {}", i + 1, st.outside_axis[i]))
+            .collect();
+        s.push_str(&format!(" ({})", parts.join(", ")));
+    }
+    s
+}
+
+/// The joint vectors of `rho3 demo` (degrees).
+const DEMO_MK: [[f64; 6]; 5] = [
+    [0.0, 10.0, -10.0, 0.0, 45.0, 0.0],
+    [30.0, -20.0, 45.0, 60.0, -30.0, 90.0],
+    [-90.0, 15.0, -30.0, -120.0, 45.0, -170.0],
+    [150.0, 40.0, 80.0, 10.0, 75.0, 400.0],
+    [-45.0, -35.0, 110.0, 170.0, -100.0, 5.0],
+];
+
+/// `x` for a table cell: a value that rounds to zero is shown as `0`, never `-0`.
+fn cell(x: f64, half_unit: f64) -> f64 {
+    if x.abs() < half_unit {
+        0.0
+    } else {
+        x
+    }
+}
+
+/// `rho3 demo`: VTRAN then RTRAN on a few joint vectors with the embedded piap120, as a table.
+pub fn demo() -> Result<String, CliError> {
+    use std::fmt::Write as _;
+    let md = rho3_md::piap120();
+    let mut t35 = T35::default();
+    md.install(&mut t35, 1).map_err(|err| {
+        CliError::Md(rho3_md::MdError::Core {
+            file: rho3_md::PIAP120_NAME.into(),
+            err,
+        })
+    })?;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "rho3 demo: transformation T35 with the embedded machine data \"{}\" (fixtures/md/piap120.toml), KIN 1",
+        md.robot.name
+    );
+    let _ = writeln!(
+        s,
+        "\nVTRAN: machine axes MK (deg) -> TCP RK: X, Y, Z (mm), O, A, T (deg)"
+    );
+    let _ = writeln!(
+        s,
+        "  #     MK1     MK2     MK3     MK4     MK5     MK6 |          X          Y          Z          O          A          T  TRANS_ERR"
+    );
+    let mut rks = Vec::new();
+    for (i, m) in DEMO_MK.iter().enumerate() {
+        let mut mk: REALFELD = [0.0; 20];
+        mk[..6].copy_from_slice(m);
+        let mut rk: REALFELD = [0.0; 20];
+        let code = t35
+            .vtranp35(&mk, &mut rk, 1)
+            .err()
+            .map_or(0, TransErr::code);
+        let _ = write!(s, "{:>3}", i + 1);
+        for x in m {
+            let _ = write!(s, " {:>7.1}", cell(*x, 0.05));
+        }
+        let _ = write!(s, " |");
+        for x in &rk[..6] {
+            let _ = write!(s, " {:>10.3}", cell(*x, 5e-4));
+        }
+        let _ = writeln!(s, "  {code:>9}");
+        rks.push((mk, rk));
+    }
+
+    let _ = writeln!(
+        s,
+        "\nRTRAN: back from each RK, the IK starting 5 deg away on every axis (old MK = MK + 5)"
+    );
+    let _ = writeln!(
+        s,
+        "  #     MK1     MK2     MK3     MK4     MK5     MK6  TRANS_ERR  iter  max |MK - MK_in| (deg)"
+    );
+    let mut worst: f64 = 0.0;
+    for (i, (mk_in, rk)) in rks.iter().enumerate() {
+        let mut mk: REALFELD = [0.0; 20];
+        for k in 0..6 {
+            mk[k] = mk_in[k] + 5.0;
+        }
+        let (code, iter) = match t35.rtranp35(rk, &mut mk, 1) {
+            Ok(it) => (0, it),
+            Err(e) => (e.code(), 0),
+        };
+        let err = (0..6).map(|k| (mk[k] - mk_in[k]).abs()).fold(0.0, f64::max);
+        worst = worst.max(err);
+        let _ = write!(s, "{:>3}", i + 1);
+        for x in &mk[..6] {
+            let _ = write!(s, " {:>7.1}", cell(*x, 0.05));
+        }
+        let _ = writeln!(s, "  {code:>9}  {iter:>4}  {}", crate::fmt::dev_str(err));
+    }
+    let _ = writeln!(
+        s,
+        "\nround trip: max |MK - MK_in| = {} deg over {} points",
+        crate::fmt::dev_str(worst),
+        rks.len()
+    );
+
+    // A point beyond the arm's reach: RTRAN fails and leaves MK as it was.
+    let mut rk: REALFELD = [0.0; 20];
+    rk[..6].copy_from_slice(&[5000.0, 0.0, 1000.0, 0.0, 90.0, 0.0]);
+    let mut mk: REALFELD = [0.0; 20];
+    let code = t35
+        .rtranp35(&rk, &mut mk, 1)
+        .err()
+        .map_or(0, TransErr::code);
+    let _ = writeln!(
+        s,
+        "RTRAN of X = 5000 mm: TRANS_ERR {code} ({}); MK left as it was",
+        trans_err_text(code)
+    );
+    let _ = writeln!(
+        s,
+        "\nnext: rho3 md show (the machine data and derived matrices), rho3 vtran --help, docs/cli.md"
+    );
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn demo_round_trips_and_reports_the_unreachable_point() {
+        let s = demo().unwrap();
+        assert!(s.contains("round trip: max |MK - MK_in| = "), "{s}");
+        assert!(s.contains("X = 5000 mm: TRANS_ERR 2 ("), "{s}");
+        let worst = s
+            .lines()
+            .find_map(|l| l.strip_prefix("round trip: max |MK - MK_in| = "))
+            .and_then(|l| l.split(' ').next())
+            .unwrap();
+        let worst: f64 = worst.parse().unwrap();
+        assert!(worst < 1e-8, "{s}");
+    }
+
+    #[test]
+    fn summaries_name_codes_and_axes() {
+        let mut st = RunStats {
+            rows: 3,
+            ..RunStats::default()
+        };
+        st.codes[0] = 1;
+        st.codes[2] = 2;
+        assert_eq!(
+            summary(Direction::Rtran, &st, "o.csv"),
+            "rho3 rtran: 3 rows, 1 ok, 2 failed (TRANS_ERR 2: 2) -> o.csv"
+        );
+        st.checked_rows = 3;
+        st.outside_rows = 1;
+        st.outside_axis[4] = 1;
+        assert_eq!(
+            joints_report(&st, "m.toml"),
+            "joints: 1 of 3 rows outside the [joints] ranges of m.toml (axis 5: 1)"
+        );
+    }
+}

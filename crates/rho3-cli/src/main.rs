@@ -1,0 +1,276 @@
+//! `rho3`: the command line of the rho3 transformation T35 (PIAP 120/150 kg robot).
+//!
+//! Commands: `vtran`, `rtran` (point files through the transformation), `md check`,
+//! `md show` (machine data), `diff` (numeric diff of result files), `layout` (the record
+//! layout), `demo` (a first look). Exit status: 0 success (for `diff`: equal), 1 `diff`
+//! found differences, 2 an error. Reference: docs/cli.md.
+
+mod cmd_md;
+mod cmd_trafo;
+mod csvio;
+mod diff;
+mod fmt;
+
+use std::fmt as sfmt;
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+
+use crate::cmd_trafo::{Direction, TrafoOpts};
+use crate::csvio::CsvError;
+
+/// An error that ends a command with exit status 2.
+#[derive(Debug)]
+pub enum CliError {
+    /// Machine data could not be loaded.
+    Md(rho3_md::MdError),
+    /// A CSV file is malformed or unreadable.
+    Csv(CsvError),
+    /// An output could not be written.
+    Io {
+        /// The file.
+        file: String,
+        /// The reason.
+        source: std::io::Error,
+    },
+    /// Options that do not fit together or name nothing.
+    Usage(String),
+}
+
+impl CliError {
+    /// An output error on `file`.
+    pub fn io(file: &str, source: std::io::Error) -> CliError {
+        CliError::Io {
+            file: file.to_string(),
+            source,
+        }
+    }
+}
+
+impl sfmt::Display for CliError {
+    fn fmt(&self, f: &mut sfmt::Formatter<'_>) -> sfmt::Result {
+        match self {
+            CliError::Md(e) => write!(f, "{e}"),
+            CliError::Csv(e) => write!(f, "{e}"),
+            CliError::Io { file, source } => write!(f, "{file}: {source}"),
+            CliError::Usage(m) => write!(f, "{m}"),
+        }
+    }
+}
+
+impl From<rho3_md::MdError> for CliError {
+    fn from(e: rho3_md::MdError) -> Self {
+        CliError::Md(e)
+    }
+}
+
+impl From<CsvError> for CliError {
+    fn from(e: CsvError) -> Self {
+        CliError::Csv(e)
+    }
+}
+
+/// The rho3 transformation T35 of the PIAP 120/150 kg robot: machine data, VTRAN/RTRAN over
+/// CSV point files, a numeric diff for their results, and the record layout.
+///
+/// Exit status: 0 success (diff: equal), 1 diff found differences, 2 error.
+/// Start with `rho3 demo`; the reference is docs/cli.md.
+#[derive(Parser, Debug)]
+#[command(name = "rho3", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand, Debug)]
+enum Cmd {
+    /// VTRANP35 over a point file: machine axes MK (deg) to the TCP RK (mm, deg).
+    ///
+    /// Input header `id,kin,mk1,...,mkN,rk1,...,rkN` (N = 6..20); rk* are the incoming RK
+    /// (rk4..rk6 = old O, A, T). Output header `id,trans_err,iter,rk1,...,rkN`; a failed row
+    /// (trans_err > 0) keeps its incoming RK.
+    Vtran(TrafoArgs),
+    /// RTRANP35 over a point file: the TCP RK (mm, deg) to machine axes MK (deg).
+    ///
+    /// Input header `id,kin,rk1,...,rkN,mk1,...,mkN` (N = 6..20); mk* are the old axes the
+    /// IK starts from. Output header `id,trans_err,iter,mk1,...,mkN`; a failed row keeps its
+    /// incoming MK.
+    Rtran(TrafoArgs),
+    /// Machine data: check or show TOML files.
+    #[command(subcommand)]
+    Md(MdCmd),
+    /// Numeric diff of two CSV result files (e.g. Rust vs the Pascal golden output).
+    ///
+    /// A number passes when |a-b| <= abs or |a-b|/max(|a|,|b|) <= rel (either; --strict:
+    /// both). Without --abs/--rel: abs 1e-9. kin and trans_err are compared exactly, iter
+    /// exactly but for information only, rk4..rk6 modulo 360. Rows are matched by id.
+    /// Exit 0 equal, 1 different, 2 error.
+    Diff(DiffArgs),
+    /// The record layout this binary was built with: `NAME OFFSET SIZE` per line, the form
+    /// of `make -C pascal_ref layout` (pascal_ref/build/layout.txt).
+    Layout,
+    /// A first look: VTRAN then RTRAN on a few joint vectors with the embedded piap120.
+    Demo,
+}
+
+#[derive(Args, Debug)]
+struct TrafoArgs {
+    /// Machine-data TOML file [default: the embedded fixtures/md/piap120.toml].
+    #[arg(long, value_name = "FILE")]
+    md: Option<PathBuf>,
+    /// The KIN slot (1..10) the machine data is loaded into; rows with another kin get
+    /// TRANS_ERR 9 (slot not initialised) or 8 (kin out of 1..10).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(i8).range(1..=10))]
+    kin: i8,
+    /// Input CSV file, `-` or nothing for standard input.
+    #[arg(value_name = "INPUT")]
+    input: Option<PathBuf>,
+    /// Output CSV file [default: standard output]. Written to a temporary file in the same
+    /// directory and renamed at the end: an error or interruption leaves no partial file.
+    #[arg(short, long, value_name = "OUTPUT")]
+    output: Option<PathBuf>,
+    /// No summary line on stderr.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+#[derive(Subcommand, Debug)]
+enum MdCmd {
+    /// Validate machine-data files: one line per file; exit 0 when all are valid, 2 otherwise.
+    Check {
+        /// The files.
+        #[arg(required = true, value_name = "FILE")]
+        files: Vec<PathBuf>,
+        /// Every error of a bad file, not just the first.
+        #[arg(long)]
+        all: bool,
+    },
+    /// Show the TTRAN fields and the matrices and case-34 constants of a slot initialised
+    /// with them.
+    Show {
+        /// The file [default: the embedded piap120].
+        #[arg(value_name = "FILE")]
+        file: Option<PathBuf>,
+    },
+}
+
+#[derive(Args, Debug)]
+struct DiffArgs {
+    /// File A (e.g. the Rust output).
+    #[arg(value_name = "A.csv")]
+    a: PathBuf,
+    /// File B (e.g. the Pascal golden output).
+    #[arg(value_name = "B.csv")]
+    b: PathBuf,
+    /// Absolute tolerance for number and angle columns.
+    #[arg(long, value_name = "TOL")]
+    abs: Option<f64>,
+    /// Relative tolerance, |a-b| / max(|a|,|b|).
+    #[arg(long, value_name = "TOL")]
+    rel: Option<f64>,
+    /// A field passes only if both the abs and the rel test pass.
+    #[arg(long)]
+    strict: bool,
+    /// A column's own tolerance, NAME=abs:TOL or NAME=rel:TOL (repeatable).
+    #[arg(long = "col", value_name = "NAME=KIND:TOL")]
+    cols: Vec<String>,
+    /// More angle columns, compared modulo 360 (rk4,rk5,rk6 are by default).
+    #[arg(long = "angle", value_name = "NAME,...", value_delimiter = ',')]
+    angles: Vec<String>,
+    /// More code columns, compared exactly (kin,trans_err are by default).
+    #[arg(long = "code", value_name = "NAME,...", value_delimiter = ',')]
+    codes: Vec<String>,
+    /// Columns left out of the comparison.
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    ignore: Vec<String>,
+    /// Differing rows shown side by side.
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    show: usize,
+    /// Count iter differences in the verdict.
+    #[arg(long)]
+    strict_iter: bool,
+}
+
+fn trafo_opts(a: TrafoArgs) -> TrafoOpts {
+    TrafoOpts {
+        md: a.md,
+        kin: a.kin,
+        input: a.input,
+        output: a.output,
+        quiet: a.quiet,
+    }
+}
+
+fn print(s: &str) -> Result<(), CliError> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(s.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| CliError::io("<stdout>", e))
+}
+
+fn run(cli: Cli) -> Result<ExitCode, CliError> {
+    match cli.cmd {
+        Cmd::Vtran(a) => {
+            cmd_trafo::run(Direction::Vtran, &trafo_opts(a)).map(|_| ExitCode::SUCCESS)
+        }
+        Cmd::Rtran(a) => {
+            cmd_trafo::run(Direction::Rtran, &trafo_opts(a)).map(|_| ExitCode::SUCCESS)
+        }
+        Cmd::Md(MdCmd::Check { files, all }) => Ok(if cmd_md::check(&files, all) {
+            ExitCode::SUCCESS
+        } else {
+            ExitCode::from(2)
+        }),
+        Cmd::Md(MdCmd::Show { file }) => {
+            print(&cmd_md::show(file.as_ref())?).map(|()| ExitCode::SUCCESS)
+        }
+        Cmd::Diff(a) => {
+            let o = diff::DiffOpts {
+                a: a.a,
+                b: a.b,
+                abs: a.abs,
+                rel: a.rel,
+                strict: a.strict,
+                cols: a.cols,
+                angles: a.angles,
+                codes: a.codes,
+                ignore: a.ignore,
+                show: a.show,
+                strict_iter: a.strict_iter,
+            };
+            let (report, equal) = diff::run(&o)?;
+            print(&report)?;
+            Ok(if equal {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(1)
+            })
+        }
+        Cmd::Layout => print(&cmd_md::layout()).map(|()| ExitCode::SUCCESS),
+        Cmd::Demo => print(&cmd_trafo::demo()?).map(|()| ExitCode::SUCCESS),
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("rho3: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn cli_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

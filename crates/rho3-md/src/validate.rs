@@ -1,0 +1,259 @@
+//! The rules on machine-data values (spec §3): finite numbers, non-negative lengths with
+//! L2 > 0, `pm_1` ±1, axes 6..20, `rtyp` 35, L8 = 0, and the `[limits]` and `[joints]` ranges.
+//!
+//! They are the rules `TRAFO_INIT35` and `set_limits` apply (code 10), stated per key, so that
+//! data that passes here is never rejected by the core.
+
+use rho3_trafo::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, RTYP_T35};
+
+use crate::error::{Loc, MdError};
+use crate::schema::{MachineData, ToolOrientation};
+use crate::tree::fmt_num;
+
+struct Check<'a> {
+    loc_of: &'a dyn Fn(&str) -> Loc,
+    errors: Vec<MdError>,
+}
+
+impl Check<'_> {
+    fn fail(&mut self, key: &str, rule: &str, got: Option<String>) {
+        self.errors.push(MdError::Invalid {
+            loc: (self.loc_of)(key),
+            key: key.to_string(),
+            rule: rule.to_string(),
+            got,
+        });
+    }
+
+    fn num(&mut self, key: &str, x: f64, ok: bool, rule: &str) {
+        if !ok {
+            self.fail(key, rule, Some(fmt_num(x)));
+        }
+    }
+
+    fn finite_all(&mut self, key: &str, v: &[f64], rule: &str) {
+        for (i, &x) in v.iter().enumerate() {
+            self.num(&format!("{key}[{i}]"), x, x.is_finite(), rule);
+        }
+    }
+}
+
+/// Every rule broken by `md`, in schema order; `loc_of` gives the location of a key path.
+pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<MdError> {
+    let mut c = Check {
+        loc_of,
+        errors: Vec::new(),
+    };
+    let r = &md.robot;
+    if r.rtyp != RTYP_T35 as i64 {
+        c.fail(
+            "robot.rtyp",
+            "must be 35 (this is transformation T35)",
+            Some(r.rtyp.to_string()),
+        );
+    }
+    if !(AXANZ_MIN as i64..=AXANZ_MAX as i64).contains(&r.axes) {
+        c.fail(
+            "robot.axes",
+            "must be an integer in 6..20 (AXANZ)",
+            Some(r.axes.to_string()),
+        );
+    }
+    if r.pm_1 != 1 && r.pm_1 != -1 {
+        c.fail(
+            "robot.pm_1",
+            "must be +1 or -1 (PM_1)",
+            Some(r.pm_1.to_string()),
+        );
+    }
+
+    let l = md.arm.to_array();
+    for (i, &x) in l[..7].iter().enumerate() {
+        let key = format!("arm.l{}", i + 1);
+        c.num(
+            &key,
+            x,
+            x.is_finite() && x >= 0.0,
+            "must be a finite length >= 0 mm",
+        );
+        if i == 1 && x == 0.0 {
+            c.fail(
+                &key,
+                "must be > 0 mm (the lower arm needs a length)",
+                Some(fmt_num(x)),
+            );
+        }
+    }
+    if l[3] == 0.0 && l[4] == 0.0 {
+        c.fail(
+            "arm.l5",
+            "must be > 0 when arm.l4 = 0 (the forearm needs a length)",
+            Some(fmt_num(l[4])),
+        );
+    }
+    c.num("arm.l8", l[7], l[7] == 0.0, "must be 0 (L8 is unused)");
+
+    for (i, &x) in md.coupling.to_array().iter().enumerate() {
+        c.num(
+            &format!("coupling.f{}", i + 1),
+            x,
+            x.is_finite(),
+            "must be a finite number",
+        );
+    }
+
+    c.finite_all(
+        "base.xyz_mm",
+        &md.base.xyz_mm,
+        "must be a finite offset in mm",
+    );
+    c.finite_all(
+        "base.oat_deg",
+        &md.base.oat_deg,
+        "must be a finite angle in degrees",
+    );
+    c.finite_all(
+        "tool.xyz_mm",
+        &md.tool.xyz_mm,
+        "must be a finite offset in mm",
+    );
+    match &md.tool.orientation {
+        ToolOrientation::Oat(a) => {
+            c.finite_all("tool.oat_deg", a, "must be a finite angle in degrees")
+        }
+        ToolOrientation::Zxz(a) => {
+            c.finite_all("tool.zxz_deg", a, "must be a finite angle in degrees")
+        }
+    }
+
+    let lim = &md.limits;
+    let tols = [
+        ("limits.tol_pos_mm", lim.tol_pos_mm),
+        ("limits.eps_wrist", lim.eps_wrist),
+        ("limits.eps_axis1_mm", lim.eps_axis1_mm),
+        ("limits.eps_axis2_mm", lim.eps_axis2_mm),
+        ("limits.eps_stretched", lim.eps_stretched),
+        ("limits.eps_folded", lim.eps_folded),
+        ("limits.eps_ca", lim.eps_ca),
+    ];
+    for (key, v) in tols {
+        if let Some(x) = v {
+            c.num(
+                key,
+                x,
+                x.is_finite() && x > 0.0,
+                "must be a finite number > 0",
+            );
+        }
+    }
+    if let Some(n) = lim.max_iter {
+        if !(1..=MAX_ITER_LIMIT as i64).contains(&n) {
+            c.fail(
+                "limits.max_iter",
+                "must be an integer in 1..200 (MAX_ITER)",
+                Some(n.to_string()),
+            );
+        }
+    }
+
+    if let Some(j) = &md.joints {
+        c.finite_all(
+            "joints.min_deg",
+            &j.min_deg,
+            "must be a finite angle in degrees",
+        );
+        c.finite_all(
+            "joints.max_deg",
+            &j.max_deg,
+            "must be a finite angle in degrees",
+        );
+        for i in 0..6 {
+            let (lo, hi) = (j.min_deg[i], j.max_deg[i]);
+            if lo.is_finite() && hi.is_finite() && lo > hi {
+                c.fail(
+                    &format!("joints.max_deg[{i}]"),
+                    &format!("must be >= joints.min_deg[{i}] = {}", fmt_num(lo)),
+                    Some(fmt_num(hi)),
+                );
+            }
+        }
+    }
+    c.errors
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::Joints;
+
+    fn msgs(md: &MachineData) -> Vec<String> {
+        validate(md, &|_| Loc::file_only("m"))
+            .iter()
+            .map(ToString::to_string)
+            .collect()
+    }
+
+    #[test]
+    fn the_default_is_valid_and_each_rule_fires_alone() {
+        let good = crate::piap120();
+        assert!(msgs(&good).is_empty());
+
+        let mut md = good.clone();
+        md.robot.rtyp = 34;
+        md.robot.axes = 25;
+        md.robot.pm_1 = 2;
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: robot.rtyp: must be 35 (this is transformation T35), got 34",
+                "m: robot.axes: must be an integer in 6..20 (AXANZ), got 25",
+                "m: robot.pm_1: must be +1 or -1 (PM_1), got 2",
+            ]
+        );
+
+        let mut md = good.clone();
+        md.arm.l1 = -1.0;
+        md.arm.l2 = 0.0;
+        md.arm.l6 = f64::INFINITY;
+        md.arm.l8 = 3.0;
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: arm.l1: must be a finite length >= 0 mm, got -1",
+                "m: arm.l2: must be > 0 mm (the lower arm needs a length), got 0",
+                "m: arm.l6: must be a finite length >= 0 mm, got inf",
+                "m: arm.l8: must be 0 (L8 is unused), got 3",
+            ]
+        );
+
+        let mut md = good.clone();
+        md.arm.l4 = 0.0;
+        md.arm.l5 = 0.0;
+        md.coupling.f3 = f64::NAN;
+        md.base.oat_deg[2] = f64::NEG_INFINITY;
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: arm.l5: must be > 0 when arm.l4 = 0 (the forearm needs a length), got 0",
+                "m: coupling.f3: must be a finite number, got nan",
+                "m: base.oat_deg[2]: must be a finite angle in degrees, got -inf",
+            ]
+        );
+
+        let mut md = good.clone();
+        md.limits.eps_ca = Some(0.0);
+        md.limits.max_iter = Some(0);
+        md.joints = Some(Joints {
+            min_deg: [-10.0; 6],
+            max_deg: [10.0, 10.0, -20.0, 10.0, 10.0, 10.0],
+        });
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: limits.eps_ca: must be a finite number > 0, got 0",
+                "m: limits.max_iter: must be an integer in 1..200 (MAX_ITER), got 0",
+                "m: joints.max_deg[2]: must be >= joints.min_deg[2] = -10, got -20",
+            ]
+        );
+    }
+}
