@@ -1,8 +1,14 @@
 # Pascal reference of transformation T35 (Free Pascal 3.2, default mode).
 #
-#   make -C pascal_ref            build the unit and the programs into build/
-#   make -C pascal_ref layout     run t35_layout, write build/layout.txt
+#   make -C pascal_ref            build the units and the programs into build/
+#   make -C pascal_ref layout     run t35_layout: build/layout.txt, copied to
+#                                 ../fixtures/layout/fpc_layout.txt (checked in)
 #   make -C pascal_ref arctan     run t35_arctan_check, write build/arctan.txt
+#   make -C pascal_ref check      build, run the layout and ARC_TAN checks
+#   make -C pascal_ref points     regenerate ../fixtures/points/ (t35_points)
+#   make -C pascal_ref golden     points, layout, then ../fixtures/golden/: every
+#                                 md of ../fixtures/md/*.toml in both directions
+#                                 through t35_golden (deterministic: CI diffs it)
 #   make -C pascal_ref clean      remove build/
 #
 # FPC ?= fpc selects the compiler: make -C pascal_ref FPC=/opt/fpc/bin/fpc
@@ -26,11 +32,20 @@ FPCFLAGS ?= -Cr -Co -Ci -Ct -Sa -O2 -gl -Sew -vew
 BUILD    := build
 FPCOUT   := -FU$(BUILD) -FE$(BUILD) -Fu$(BUILD)
 
-PROGRAMS := $(BUILD)/t35_layout $(BUILD)/t35_arctan_check
+PROGRAMS := $(BUILD)/t35_layout $(BUILD)/t35_arctan_check $(BUILD)/t35_golden \
+            $(BUILD)/t35_points
 
-.PHONY: all layout arctan clean
+# The golden files: every machine-data file directly in ../fixtures/md (not
+# ../fixtures/md/invalid or examples), in name order.
+MD_FILES := $(sort $(wildcard ../fixtures/md/*.toml))
+MD_NAMES := $(notdir $(basename $(MD_FILES)))
+POINTS   := ../fixtures/points
+GOLDEN   := ../fixtures/golden
+LAYOUT   := ../fixtures/layout
 
-all: $(BUILD)/t35.ppu $(PROGRAMS)
+.PHONY: all layout arctan check points golden clean
+
+all: $(BUILD)/t35.ppu $(BUILD)/t35_io.ppu $(PROGRAMS)
 
 $(BUILD):
 	mkdir -p $(BUILD)
@@ -38,10 +53,17 @@ $(BUILD):
 $(BUILD)/t35.ppu: t35.pas | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) t35.pas
 
+$(BUILD)/t35_io.ppu: t35_io.pas $(BUILD)/t35.ppu | $(BUILD)
+	$(FPC) $(FPCFLAGS) $(FPCOUT) t35_io.pas
+
+$(BUILD)/t35_golden $(BUILD)/t35_points: $(BUILD)/t35_io.ppu
+
 $(BUILD)/%: %.pas $(BUILD)/t35.ppu | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) $<
 
 layout: $(BUILD)/layout.txt
+	mkdir -p $(LAYOUT)
+	cp $(BUILD)/layout.txt $(LAYOUT)/fpc_layout.txt
 
 $(BUILD)/layout.txt: $(BUILD)/t35_layout
 	$(BUILD)/t35_layout > $@.tmp && mv $@.tmp $@
@@ -51,5 +73,69 @@ arctan: $(BUILD)/arctan.txt
 $(BUILD)/arctan.txt: $(BUILD)/t35_arctan_check
 	$(BUILD)/t35_arctan_check > $@.tmp && mv $@.tmp $@
 
+# The checks of the reference itself: the layout dump must be the checked-in
+# one (the Rust tests compare layout.rs with it), and the ARC_TAN dump must have
+# its 107 cases, each three numbers.
+check: all
+	$(BUILD)/t35_layout > $(BUILD)/layout.txt
+	diff -u $(LAYOUT)/fpc_layout.txt $(BUILD)/layout.txt
+	$(BUILD)/t35_arctan_check > $(BUILD)/arctan.txt
+	test "$$(wc -l < $(BUILD)/arctan.txt)" -eq 107
+	test -z "$$(awk 'NF != 3' $(BUILD)/arctan.txt)"
+	@echo "check: layout and ARC_TAN dumps OK"
+
+points: $(BUILD)/t35_points
+	mkdir -p $(POINTS)
+	rm -f $(POINTS)/*_vtran.csv $(POINTS)/*_rtran.csv
+	$(BUILD)/t35_points $(POINTS) $(MD_FILES)
+
+golden: points layout $(BUILD)/t35_golden
+	mkdir -p $(GOLDEN)
+	rm -f $(GOLDEN)/*_vtran.csv $(GOLDEN)/*_rtran.csv
+	for m in $(MD_NAMES); do \
+	  for d in vtran rtran; do \
+	    $(BUILD)/t35_golden ../fixtures/md/$$m.toml $$d $(POINTS)/$${m}_$$d.csv \
+	      $(GOLDEN)/$${m}_$$d.csv || exit 1; \
+	  done; \
+	done
+
 clean:
 	rm -rf $(BUILD)
+
+# ==============================================================================================
+# ffi-harness: the Rust library librho3_trafo.so against this reference, in one process
+# (t35_ffi_harness.pas). Belongs to the FFI work (crates/rho3-ffi, docs/ffi.md); it uses the
+# units above but no other target depends on it.
+#
+#   cargo build --release -p rho3-ffi      # first: ../target/release/librho3_trafo.so
+#   make -C pascal_ref ffi-harness         # builds build/ffi/t35_ffi_harness and runs it
+#   make -C pascal_ref ffi-harness FFI_ARGS="--points /tmp/points"
+#
+# Unit T35 defines the C symbols of the Rust library itself (PUBLIC NAME 'TRAFO_GLOBAL',
+# 'VTRANP35', ...), which would bind the harness's EXTERNAL 'rho3_trafo' declarations to the
+# Pascal code. So everything is compiled afresh into build/ffi without linking (-Cn), those
+# symbols are renamed to PAS_<NAME> in the objects of the Pascal units (objcopy; the harness's
+# own object keeps them: there they mean the Rust library), and build/ffi/ppas.sh links
+# against the .so (rpath: RUST_LIBDIR).
+# ==============================================================================================
+FFI_BUILD   := $(BUILD)/ffi
+RUST_LIBDIR ?= $(abspath ../target/release)
+FFI_SYMS    := TRAFO_GLOBAL TRANS_ERR TRF_CNT VTRANP35 RTRANP35 TRAFO_INIT35 ARC_TAN \
+               SET_LIMITS35 rho3_md_load_toml rho3_trans_err_text
+FFI_ARGS    ?=
+
+.PHONY: ffi-harness
+
+ffi-harness:
+	@test -f $(RUST_LIBDIR)/librho3_trafo.so || \
+	  { echo "ffi-harness: no $(RUST_LIBDIR)/librho3_trafo.so: cargo build --release -p rho3-ffi"; exit 1; }
+	rm -rf $(FFI_BUILD)
+	mkdir -p $(FFI_BUILD)
+	$(FPC) $(FPCFLAGS) -Cn -FU$(FFI_BUILD) -FE$(FFI_BUILD) -Fl$(RUST_LIBDIR) \
+	  -k-rpath=$(RUST_LIBDIR) t35_ffi_harness.pas
+	for o in $(FFI_BUILD)/*.o; do \
+	  [ "$$o" = "$(FFI_BUILD)/t35_ffi_harness.o" ] || \
+	  objcopy $(foreach s,$(FFI_SYMS),--redefine-sym $(s)=PAS_$(s)) "$$o" || exit 1; \
+	done
+	sh $(FFI_BUILD)/ppas.sh
+	$(FFI_BUILD)/t35_ffi_harness .. $(FFI_ARGS)

@@ -1,0 +1,871 @@
+(*============================================================================*)
+(* t35_points: the deterministic generator of the golden point sets.          *)
+(*                                                                            *)
+(*   t35_points OUTDIR MD1.toml [MD2.toml ...]                                *)
+(*                                                                            *)
+(* For every machine-data file MD.toml it writes OUTDIR/MD_vtran.csv and      *)
+(* OUTDIR/MD_rtran.csv (formats: README.md, "Golden files"). The rows come    *)
+(* from a SplitMix64 generator seeded with SEED0 XOR FNV-1a-64(MD), MD being  *)
+(* the file name without ".toml", so every file depends only on its own       *)
+(* machine data. The ids carry the category (README.md, "Point sets"):        *)
+(*                                                                            *)
+(*   rnd   random workspace            near  old values near the result       *)
+(*   w5z   G5 = 0 exactly              w5n   G5 = +-1E-3, 1E-4 (1E-5 VTRAN)   *)
+(*   ax1z  W on axis 1 exactly         ax1n  W 1E-3..1 mm from axis 1         *)
+(*   strz  stretched arm exactly       strn  near the stretched arm           *)
+(*   fldz  folded arm exactly          fldn  near the folded arm              *)
+(*   ax2z  W on axis 2 (L56 = L2)      ax2n  W near axis 2                    *)
+(*   a90z  A = +-90 deg exactly        a90n  A = +-90 deg -+ 1E-3, 1E-4 rad   *)
+(*   unw   unwrapping across +-180 deg and multi-turn old values              *)
+(*   far   beyond reach (quick reject, and just beyond the stretched arm)     *)
+(*   inner inside the inner limit (|L2 - L56| > 0 only)                       *)
+(*   nan   NaN, +Inf, -Inf in every input column                             *)
+(*   kin   invalid KIN: out of 1..10, out of -128..127, uninitialised slots   *)
+(*   ext   external axes (AXANZ > 6)                                          *)
+(*                                                                            *)
+(* Poses of RTRAN rows are made by VTRANP35 of unit T35 from generated        *)
+(* joints; the old MK are the joints plus a perturbation (mostly up to 0.01  *)
+(* rad per axis, some up to 0.03 rad, a few exactly 0).                       *)
+(*============================================================================*)
+PROGRAM T35_POINTS;
+
+USES SYSUTILS, MATH, T35, T35_IO;
+
+CONST
+  SEED0 :QWORD = QWORD ($7435000000000003);   (* documented in README.md     *)
+  NRND_V = 2700;    (* VTRAN random workspace rows                           *)
+  NRND_R = 3000;    (* RTRAN random workspace rows                           *)
+  (* the stability test of RTRAN rows (FUNCTION STABLE, README.md)           *)
+  NUDGE_BIG_DEG = 1.0E-6;
+  NUDGE_DEG = 1.0E-11;
+  STABLE_DEG = 1.0E-10;
+  TOL_FINE_MM = 1.0E-11;
+  TWO_M53 :REAL = 1.1102230246251565E-16;   (* 2^-53                          *)
+
+VAR
+  STATE :QWORD;
+  OUTDIR, MDPATH, MDNAME :ANSISTRING;
+  INFO :TMD_INFO;
+  N :INTEGER;                       (* columns per group = AXANZ             *)
+  FV, FR :TEXT;
+  NV, NR :LONGINT;                  (* rows written                          *)
+  SEQ :LONGINT;                     (* running id number                     *)
+  BUFV, BUFR :ARRAY [0..65535] OF CHAR;
+  LIM0 :TLIMITS35;                  (* the limits of the machine data        *)
+  K, I :INTEGER;
+
+(*--------------------------------------------------------------------------*)
+(* SplitMix64 (Steele, Lea, Flood 2014), 2^-53 resolution doubles           *)
+(*--------------------------------------------------------------------------*)
+{$PUSH}{$Q-}{$R-}
+FUNCTION NEXT64 :QWORD;
+VAR Z :QWORD;
+BEGIN
+  STATE := STATE + QWORD ($9E3779B97F4A7C15);
+  Z := STATE;
+  Z := (Z XOR (Z SHR 30)) * QWORD ($BF58476D1CE4E5B9);
+  Z := (Z XOR (Z SHR 27)) * QWORD ($94D049BB133111EB);
+  NEXT64 := Z XOR (Z SHR 31);
+END;
+
+FUNCTION FNV1A (CONST S :ANSISTRING) :QWORD;
+VAR H :QWORD;
+    I :INTEGER;
+BEGIN
+  H := QWORD ($CBF29CE484222325);
+  FOR I := 1 TO LENGTH (S) DO
+    H := (H XOR ORD (S[I])) * QWORD ($100000001B3);
+  FNV1A := H;
+END;
+{$POP}
+
+FUNCTION U01 :REAL;                 (* [0, 1) *)
+BEGIN
+  U01 := (NEXT64 SHR 11) * TWO_M53;
+END;
+
+FUNCTION UNI (A, B :REAL) :REAL;
+BEGIN
+  UNI := A + (B - A) * U01;
+END;
+
+FUNCTION IRAND (N :INTEGER) :INTEGER;  (* 0..N-1 *)
+BEGIN
+  IRAND := NEXT64 MOD QWORD (N);
+END;
+
+FUNCTION SIGNR :REAL;
+BEGIN
+  IF NEXT64 AND 1 = 0 THEN SIGNR := 1.0 ELSE SIGNR := -1.0;
+END;
+
+FUNCTION LOGUNI (A, B :REAL) :REAL;     (* log-uniform in [A, B], A, B > 0 *)
+BEGIN
+  LOGUNI := EXP (UNI (LN (A), LN (B)));
+END;
+
+(*--------------------------------------------------------------------------*)
+(* Rows                                                                     *)
+(*--------------------------------------------------------------------------*)
+
+FUNCTION NEXT_ID (CONST CAT :ANSISTRING) :ANSISTRING;
+BEGIN
+  INC (SEQ);
+  NEXT_ID := CAT + '-' + INTTOSTR (SEQ);
+END;
+
+(* A field: FMT_R, or the spelling S when S <> ''                           *)
+FUNCTION FLD (X :REAL) :ANSISTRING;
+BEGIN
+  FLD := FMT_R (X);
+END;
+
+VAR SPELL :ARRAY [1..2, 1..MAX_ACHS] OF ANSISTRING;  (* raw spellings        *)
+
+PROCEDURE CLEAR_SPELL;
+VAR I, J :INTEGER;
+BEGIN
+  FOR I := 1 TO 2 DO FOR J := 1 TO MAX_ACHS DO SPELL[I, J] := '';
+END;
+
+FUNCTION ROW_TEXT (CONST ID :ANSISTRING; KIN :INT64; CONST A, B :REALFELD) :ANSISTRING;
+VAR S :ANSISTRING;
+    I :INTEGER;
+BEGIN
+  S := ID + ',' + INTTOSTR (KIN);
+  FOR I := 1 TO N DO
+    IF SPELL[1, I] <> '' THEN S := S + ',' + SPELL[1, I] ELSE S := S + ',' + FLD (A[I]);
+  FOR I := 1 TO N DO
+    IF SPELL[2, I] <> '' THEN S := S + ',' + SPELL[2, I] ELSE S := S + ',' + FLD (B[I]);
+  ROW_TEXT := S;
+END;
+
+PROCEDURE WRITE_V (CONST CAT :ANSISTRING; KIN :INT64; CONST MK, RK_ALT :REALFELD);
+BEGIN
+  WRITELN (FV, ROW_TEXT (NEXT_ID (CAT), KIN, MK, RK_ALT));
+  INC (NV);
+  CLEAR_SPELL;
+END;
+
+(* Dropped RTRAN rows per category                                          *)
+VAR DROP_CAT :ARRAY [1..32] OF ANSISTRING;
+    DROP_N :ARRAY [1..32] OF LONGINT;
+    NDROP :INTEGER;
+
+PROCEDURE COUNT_DROP (CONST CAT :ANSISTRING);
+VAR I :INTEGER;
+BEGIN
+  FOR I := 1 TO NDROP DO
+    IF DROP_CAT[I] = CAT THEN
+      BEGIN
+        INC (DROP_N[I]);
+        EXIT;
+      END;
+  INC (NDROP);
+  DROP_CAT[NDROP] := CAT;
+  DROP_N[NDROP] := 1;
+END;
+
+(* An RTRAN case is kept only if its answer is defined to well below the     *)
+(* golden tolerance (README.md, "Point sets"). Near a singularity the IK's  *)
+(* answer can hang on the last bits of the arithmetic, and then the x87 and *)
+(* libm roundings of the two implementations pick different answers:       *)
+(*  1. nudging every old MK by +-NUDGE_BIG_DEG must give the same TRANS_ERR  *)
+(*     (a failing Newton must not be chaotic);                              *)
+(*  2. nudging them by +-NUDGE_DEG must give the same TRANS_ERR, iteration   *)
+(*     count and MK within STABLE_DEG;                                      *)
+(*  3. a successful case solved again to TOL_FINE_MM must give MK within    *)
+(*     STABLE_DEG (the answer must not depend on where in the TOL_POS ball  *)
+(*     Newton stopped: near G5 = 0 that moves G4 by |dq|/|sin G5|).         *)
+FUNCTION SOLVE_ONCE (CONST RK, ALT :REALFELD; VAR M :REALFELD; VAR ITER :INTEGER) :INTEGER;
+VAR R :REALFELD;
+BEGIN
+  R := RK;
+  M := ALT;
+  RTRANP35 (R, M, 1);
+  SOLVE_ONCE := TRANS_ERR;
+  ITER := TRAFO_GLOBAL[1].IK_ITER;
+END;
+
+VAR WHY :ARRAY [1..4] OF LONGINT;  (* drops by reason: code under the big  *)
+                                   (* nudge, code/iterations under the     *)
+                                   (* small one, MK under it, fine solve   *)
+
+FUNCTION STABLE (CONST RK, ALT :REALFELD) :BOOLEAN;
+VAR M0, M1, A1 :REALFELD;
+    C0, I0, I1, K, I :INTEGER;
+    L :TLIMITS35;
+BEGIN
+  STABLE := FALSE;
+  C0 := SOLVE_ONCE (RK, ALT, M0, I0);
+  FOR K := 0 TO 3 DO
+  BEGIN
+    A1 := ALT;
+    FOR I := 1 TO 6 DO
+      IF K < 2 THEN A1[I] := ALT[I] + (2*K - 1) * NUDGE_BIG_DEG
+      ELSE A1[I] := ALT[I] + (2*K - 5) * NUDGE_DEG;
+    IF SOLVE_ONCE (RK, A1, M1, I1) <> C0 THEN
+      BEGIN
+        IF K < 2 THEN INC (WHY[1]) ELSE INC (WHY[2]);
+        EXIT;
+      END;
+    IF (K >= 2) AND (C0 = 0) THEN
+      BEGIN
+        IF I1 <> I0 THEN BEGIN INC (WHY[2]); EXIT; END;
+        FOR I := 1 TO 6 DO
+          IF NOT (ABS (M1[I] - M0[I]) <= STABLE_DEG) THEN BEGIN INC (WHY[3]); EXIT; END;
+      END;
+  END;
+  IF C0 = 0 THEN
+    BEGIN
+      L := LIM0;
+      L.TOL_POS := TOL_FINE_MM;
+      L.MAX_ITER := MAX_ITER_LIMIT;
+      IF SET_LIMITS35 (L, 1) <> 0 THEN FAIL ('t35_points: SET_LIMITS35 failed');
+      K := SOLVE_ONCE (RK, ALT, M1, I1);
+      IF SET_LIMITS35 (LIM0, 1) <> 0 THEN FAIL ('t35_points: SET_LIMITS35 failed');
+      IF K <> 0 THEN BEGIN INC (WHY[4]); EXIT; END;
+      FOR I := 1 TO 6 DO
+        IF NOT (ABS (M1[I] - M0[I]) <= STABLE_DEG) THEN BEGIN INC (WHY[4]); EXIT; END;
+    END;
+  STABLE := TRUE;
+END;
+
+PROCEDURE WRITE_R (CONST CAT :ANSISTRING; KIN :INT64; CONST RK, MK_ALT :REALFELD);
+VAR I :INTEGER;
+    PLAIN :BOOLEAN;
+BEGIN
+  PLAIN := KIN = 1;
+  FOR I := 1 TO MAX_ACHS DO
+    IF (SPELL[1, I] <> '') OR (SPELL[2, I] <> '') THEN PLAIN := FALSE;
+  IF PLAIN AND NOT STABLE (RK, MK_ALT) THEN
+    BEGIN
+      COUNT_DROP (CAT);
+      CLEAR_SPELL;
+      EXIT;
+    END;
+  WRITELN (FR, ROW_TEXT (NEXT_ID (CAT), KIN, RK, MK_ALT));
+  INC (NR);
+  CLEAR_SPELL;
+END;
+
+(*--------------------------------------------------------------------------*)
+(* Joints                                                                   *)
+(*--------------------------------------------------------------------------*)
+
+PROCEDURE ZERO (VAR A :REALFELD);
+VAR I :INTEGER;
+BEGIN
+  FOR I := 1 TO MAX_ACHS DO A[I] := 0.0;
+END;
+
+PROCEDURE RAND_EXT (VAR A :REALFELD);   (* external axes 7..N *)
+VAR I :INTEGER;
+BEGIN
+  FOR I := 7 TO N DO A[I] := UNI (-2000.0, 2000.0);
+END;
+
+(* MK (degrees) of the DH joint variables G (rad): the decoupling            *)
+PROCEDURE MK_OF_G (CONST G :ARRAY OF REAL; VAR MK :REALFELD);
+VAR PM, M2, M4, M5 :REAL;
+BEGIN
+  WITH TRAFO_GLOBAL[1] DO
+  BEGIN
+    PM := PM_1;
+    M2 := PM*G[1];
+    M4 := PM*G[3];
+    M5 := PM*G[4] - KOPPL.F1*M4;
+    MK[1] := PM*G[0] * RAD_TO_DEG;
+    MK[2] := M2 * RAD_TO_DEG;
+    MK[3] := (PM*G[2] - KOPPL.F4*M2) * RAD_TO_DEG;
+    MK[4] := M4 * RAD_TO_DEG;
+    MK[5] := M5 * RAD_TO_DEG;
+    MK[6] := (PM*G[5] - KOPPL.F2*M4 - KOPPL.F3*M5) * RAD_TO_DEG;
+  END;
+END;
+
+(* Random DH joints: G5 kept away from 0 (|G5| >= G5MIN rad)                 *)
+PROCEDURE RAND_G (VAR G :ARRAY OF REAL; G5MIN :REAL);
+BEGIN
+  G[0] := UNI (-PI_D, PI_D);
+  G[1] := UNI (-1.4, 1.4);
+  G[2] := UNI (-2.4, 2.4);
+  G[3] := UNI (-PI_D, PI_D);
+  REPEAT G[4] := UNI (-2.6, 2.6) UNTIL ABS (G[4]) >= G5MIN;
+  G[5] := UNI (-PI_D, PI_D);
+END;
+
+(* Random MK in the machine's ranges (degrees), G5 at least 0.05 rad from 0 *)
+PROCEDURE RAND_MK (VAR MK :REALFELD);
+VAR G :ARRAY [0..5] OF REAL;
+BEGIN
+  ZERO (MK);
+  RAND_G (G, 0.05);
+  MK_OF_G (G, MK);
+  RAND_EXT (MK);
+END;
+
+(* The pose of MK with old O, A, T = 0; FALSE if VTRANP35 fails             *)
+FUNCTION POSE (CONST MK :REALFELD; VAR RK :REALFELD) :BOOLEAN;
+VAR M :REALFELD;
+BEGIN
+  M := MK;
+  ZERO (RK);
+  VTRANP35 (M, RK, 1);
+  POSE := TRANS_ERR = 0;
+END;
+
+(* Old MK for RTRAN: MK plus up to AMP rad per axis 1..6; external axes      *)
+(* random (they are overwritten)                                            *)
+PROCEDURE PERTURB (CONST MK :REALFELD; AMP :REAL; VAR ALT :REALFELD);
+VAR I :INTEGER;
+BEGIN
+  ZERO (ALT);
+  FOR I := 1 TO 6 DO ALT[I] := MK[I] + UNI (-AMP, AMP) * RAD_TO_DEG;
+  RAND_EXT (ALT);
+END;
+
+FUNCTION RAND_AMP :REAL;          (* mostly 0.01 rad, some 0.03 rad *)
+BEGIN
+  IF IRAND (4) = 0 THEN RAND_AMP := 0.03 ELSE RAND_AMP := 0.01;
+END;
+
+(* Old O, A, T for VTRAN: the result plus up to 3 degrees, whole turns      *)
+(* added with TURNS                                                          *)
+PROCEDURE OLD_OAT_NEAR (CONST RES :REALFELD; TURNS :BOOLEAN; VAR ALT :REALFELD);
+VAR I :INTEGER;
+BEGIN
+  ZERO (ALT);
+  FOR I := 4 TO 6 DO
+  BEGIN
+    ALT[I] := RES[I] + UNI (-3.0, 3.0);
+    IF TURNS THEN ALT[I] := ALT[I] + 360.0 * (IRAND (7) - 3);
+  END;
+  FOR I := 1 TO 3 DO ALT[I] := UNI (-100.0, 100.0);   (* ignored by VTRAN *)
+  RAND_EXT (ALT);
+END;
+
+PROCEDURE OLD_OAT_RAND (VAR ALT :REALFELD);
+VAR I :INTEGER;
+BEGIN
+  ZERO (ALT);
+  FOR I := 4 TO 6 DO ALT[I] := UNI (-200.0, 200.0);
+  RAND_EXT (ALT);
+END;
+
+(* Both rows for the joints MK of category CAT: the VTRAN row (old O, A, T  *)
+(* near the result) and the RTRAN row of its pose (old MK perturbed by AMP) *)
+PROCEDURE BOTH_OR_V (CONST CAT :ANSISTRING; CONST MK :REALFELD; AMP :REAL;
+                     WITH_R :BOOLEAN);
+VAR RK, ALT :REALFELD;
+BEGIN
+  IF NOT POSE (MK, RK) THEN EXIT;
+  OLD_OAT_NEAR (RK, IRAND (3) = 0, ALT);
+  WRITE_V (CAT, 1, MK, ALT);
+  IF NOT WITH_R THEN EXIT;
+  RAND_EXT (RK);
+  PERTURB (MK, AMP, ALT);
+  WRITE_R (CAT, 1, RK, ALT);
+END;
+
+PROCEDURE BOTH (CONST CAT :ANSISTRING; CONST MK :REALFELD; AMP :REAL);
+BEGIN
+  BOTH_OR_V (CAT, MK, AMP, TRUE);
+END;
+
+(*--------------------------------------------------------------------------*)
+(* Geometry of the arm (dk.rs), in the DH joint variables                   *)
+(*--------------------------------------------------------------------------*)
+
+(* G3 for the wrist point at RHO (MM) from axis 1, given G2; FALSE if none  *)
+FUNCTION G3_FOR_RHO (G2, RHO :REAL; VAR G3 :REAL) :BOOLEAN;
+VAR C :REAL;
+BEGIN
+  WITH TRAFO_GLOBAL[1], ARM DO
+  BEGIN
+    (* RHO = L3 - L2*S2 + L56*COS(G2+G3+GAMMA) *)
+    C := (RHO - L3 + L2*SIN (G2)) / L56;
+    IF ABS (C) > 0.999 THEN
+      BEGIN
+        G3_FOR_RHO := FALSE;
+        EXIT;
+      END;
+    G3 := SIGNR * ARCCOS (C) - GAMMA - G2;
+    G3 := UNWRAP_NEAR (G3, 0.0);
+    G3_FOR_RHO := TRUE;
+  END;
+END;
+
+(* The shoulder point O1 and the wrist point W of G (robot-foot frame)      *)
+PROCEDURE O1_W (CONST G :ARRAY OF REAL; VAR O1, W :TPOS_VEKTOR);
+VAR S1, C1, S2, C2, S23, C23, RHO :REAL;
+BEGIN
+  WITH TRAFO_GLOBAL[1], ARM DO
+  BEGIN
+    S1 := SIN (G[0]); C1 := COS (G[0]);
+    S2 := SIN (G[1]); C2 := COS (G[1]);
+    S23 := SIN (G[1] + G[2]); C23 := COS (G[1] + G[2]);
+    RHO := L3 - L2*S2 - L4*S23 + L5*C23;
+    W.VEC[1] := -S1*RHO; W.VEC[2] := C1*RHO;
+    W.VEC[3] := L1 + L2*C2 + L4*C23 + L5*S23;
+    O1.VEC[1] := -L3*S1; O1.VEC[2] := L3*C1; O1.VEC[3] := L1;
+  END;
+END;
+
+(* The signed distance of W from axis 1 along x1 = (-S1, C1, 0)           *)
+FUNCTION RHO_W (CONST G :ARRAY OF REAL) :REAL;
+VAR O1, W :TPOS_VEKTOR;
+BEGIN
+  O1_W (G, O1, W);
+  RHO_W := -SIN (G[0]) * W.VEC[1] + COS (G[0]) * W.VEC[2];
+END;
+
+(* RK with the position moved by X mm along the direction O1 -> W of G      *)
+(* (turned into the RKS by the base frame)                                  *)
+PROCEDURE PUSH_RADIAL (CONST G :ARRAY OF REAL; X :REAL; VAR RK :REALFELD);
+VAR O1, W :TPOS_VEKTOR;
+    U :ARRAY [1..3] OF REAL;
+    D :REAL;
+    I, J :INTEGER;
+BEGIN
+  O1_W (G, O1, W);
+  D := 0.0;
+  FOR I := 1 TO 3 DO D := D + SQR (W.VEC[I] - O1.VEC[I]);
+  D := SQRT (D);
+  FOR I := 1 TO 3 DO U[I] := (W.VEC[I] - O1.VEC[I]) / D;
+  WITH TRAFO_GLOBAL[1] DO
+    FOR I := 1 TO 3 DO
+      FOR J := 1 TO 3 DO
+        RK[I] := RK[I] + X * RKSYS.ORI.MAT[I, J] * U[J];
+END;
+
+PROCEDURE SET_EPS_CA (EPS :REAL);
+VAR L :TLIMITS35;
+BEGIN
+  L := LIM0;
+  L.EPS_CA := EPS;
+  IF SET_LIMITS35 (L, 1) <> 0 THEN FAIL ('t35_points: SET_LIMITS35 failed');
+END;
+
+(*--------------------------------------------------------------------------*)
+(* The categories                                                           *)
+(*--------------------------------------------------------------------------*)
+
+PROCEDURE GEN_RANDOM;
+VAR I :INTEGER;
+    MK, RK, ALT :REALFELD;
+BEGIN
+  (* VTRAN: random joints, old O, A, T random or near the result *)
+  FOR I := 1 TO NRND_V DO
+  BEGIN
+    RAND_MK (MK);
+    IF IRAND (2) = 0 THEN
+      BEGIN
+        OLD_OAT_RAND (ALT);
+        WRITE_V ('rnd', 1, MK, ALT);
+      END
+    ELSE IF POSE (MK, RK) THEN
+      BEGIN
+        OLD_OAT_NEAR (RK, IRAND (4) = 0, ALT);
+        WRITE_V ('near', 1, MK, ALT);
+      END;
+  END;
+  (* RTRAN: poses of random joints; old = joints + 0.01 / 0.03 rad, or exact *)
+  FOR I := 1 TO NRND_R DO
+  BEGIN
+    RAND_MK (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    IF IRAND (20) = 0
+    THEN
+      BEGIN
+        ALT := MK;
+        RAND_EXT (ALT);
+      END
+    ELSE PERTURB (MK, RAND_AMP, ALT);
+    WRITE_R ('rnd', 1, RK, ALT);
+  END;
+END;
+
+PROCEDURE GEN_WRIST;
+VAR I :INTEGER;
+    G :ARRAY [0..5] OF REAL;
+    MK :REALFELD;
+    D :REAL;
+BEGIN
+  FOR I := 1 TO 250 DO
+  BEGIN
+    RAND_G (G, 0.0);
+    G[4] := 0.0;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    IF I MOD 3 = 0 THEN
+      BEGIN                     (* MK4 = MK5 = 0: G5 = 0 exactly with coupling *)
+        MK[4] := 0.0;
+        MK[5] := 0.0;
+      END;
+    RAND_EXT (MK);
+    BOTH ('w5z', MK, RAND_AMP);
+  END;
+  (* G5 = +-1E-3, +-1E-4 rad: VTRAN and RTRAN; +-1E-5 rad: VTRAN only. In  *)
+  (* RTRAN, G4 and G6 there hang on the rounding of R3_6 amplified by       *)
+  (* 1/|SIN G5| = 1E5: x87 against libm gives up to 3E-9 deg (README.md).   *)
+  FOR I := 1 TO 375 DO
+  BEGIN
+    RAND_G (G, 0.0);
+    CASE I MOD 3 OF
+      0 : D := 1.0E-3;
+      1 : D := 1.0E-4;
+      ELSE D := 1.0E-5;
+    END;
+    G[4] := SIGNR * D;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    BOTH_OR_V ('w5n', MK, RAND_AMP, D > 2.0E-5);
+  END;
+END;
+
+PROCEDURE GEN_AXIS1;
+VAR I :INTEGER;
+    G :ARRAY [0..5] OF REAL;
+    MK :REALFELD;
+    RHO :REAL;
+BEGIN
+  I := 0;
+  WHILE I < 400 DO
+  BEGIN
+    RAND_G (G, 0.2);
+    IF I < 200 THEN RHO := 0.0 ELSE RHO := SIGNR * LOGUNI (1.0E-3, 1.0);
+    IF NOT G3_FOR_RHO (G[1], RHO, G[2]) THEN CONTINUE;
+    INC (I);
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    IF RHO = 0.0 THEN BOTH ('ax1z', MK, RAND_AMP) ELSE BOTH ('ax1n', MK, RAND_AMP);
+  END;
+END;
+
+(* Stretched (S = +1) or folded (S = -1) arm: G3 + GAMMA = S*PI/2 + D       *)
+PROCEDURE GEN_ARM (S :REAL; CONST CZ, CN :ANSISTRING; NZ, NN :INTEGER; DMIN, DMAX :REAL);
+VAR I :INTEGER;
+    G :ARRAY [0..5] OF REAL;
+    MK :REALFELD;
+    D :REAL;
+BEGIN
+  FOR I := 1 TO NZ + NN DO
+  BEGIN
+    RAND_G (G, 0.2);
+    IF I <= NZ THEN D := 0.0 ELSE D := SIGNR * LOGUNI (DMIN, DMAX);
+    G[2] := S * PI_HALBE_D - TRAFO_GLOBAL[1].GAMMA + D;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    IF I <= NZ THEN BOTH (CZ, MK, RAND_AMP) ELSE BOTH (CN, MK, RAND_AMP);
+  END;
+END;
+
+(* A = +-90 degrees: the IK solves a pose whose A is set to +-90 (exactly)   *)
+(* or to +-90 -+ 1E-3 / 1E-4 rad; the VTRAN row takes the joints found, the  *)
+(* RTRAN row the pose                                                       *)
+PROCEDURE GEN_A90;
+VAR I, TRIES :INTEGER;
+    MK, RK, SOL, ALT, RES, RES2 :REALFELD;
+    EXACT :BOOLEAN;
+    D, A :REAL;
+    CAT :ANSISTRING;
+BEGIN
+  I := 0;
+  TRIES := 0;
+  WHILE (I < 400) AND (TRIES < 20000) DO
+  BEGIN
+    INC (TRIES);
+    RAND_MK (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    IF ABS (ABS (RK[5]) - 90.0) > 25.0 THEN CONTINUE;
+    EXACT := I < 200;
+    IF EXACT THEN D := 0.0
+    ELSE IF IRAND (2) = 0 THEN D := 1.0E-3 ELSE D := 1.0E-4;
+    IF RK[5] > 0.0 THEN A := 90.0 - D * RAD_TO_DEG ELSE A := -90.0 + D * RAD_TO_DEG;
+    RK[5] := A;
+    SOL := MK;
+    RTRANP35 (RK, SOL, 1);
+    IF TRANS_ERR <> 0 THEN CONTINUE;
+    RAND_EXT (SOL);
+    (* the VTRAN row: old O, A, T near the pose *)
+    OLD_OAT_NEAR (RK, IRAND (3) = 0, ALT);
+    IF EXACT THEN
+      BEGIN
+        (* keep only joints whose |cos A| is below EPS_CA/10: the branch    *)
+        (* decision must not hang on the last ulp                           *)
+        (* (singular: O follows the old O, so moving the old O by 10 deg    *)
+        (* moves the result)                                                *)
+        SET_EPS_CA (LIM0.EPS_CA * 0.1);
+        RES := ALT;
+        VTRANP35 (SOL, RES, 1);
+        RES2 := ALT;
+        RES2[4] := ALT[4] + 10.0;
+        VTRANP35 (SOL, RES2, 1);
+        SET_EPS_CA (LIM0.EPS_CA);
+        IF (TRANS_ERR <> 0) OR (ABS (RES2[4] - RES[4] - 10.0) > 1.0E-6) THEN CONTINUE;
+        CAT := 'a90z';
+      END
+    ELSE CAT := 'a90n';
+    INC (I);
+    WRITE_V (CAT, 1, SOL, ALT);
+    RAND_EXT (RK);
+    PERTURB (SOL, RAND_AMP, ALT);
+    WRITE_R (CAT, 1, RK, ALT);
+  END;
+END;
+
+(* Unwrapping: joints and old values across +-180 degrees and multi-turn    *)
+PROCEDURE GEN_UNWRAP;
+VAR I, J :INTEGER;
+    MK, RK, ALT :REALFELD;
+    T :REAL;
+BEGIN
+  FOR I := 1 TO 450 DO
+  BEGIN
+    RAND_MK (MK);
+    CASE I MOD 3 OF
+      0 : BEGIN                 (* axes 1, 4, 6 near +-180 *)
+            FOR J := 1 TO 6 DO
+              IF J IN [1, 4, 6] THEN MK[J] := SIGNR * (180.0 + UNI (-0.4, 0.4));
+          END;
+      1 : BEGIN                 (* multi-turn: axis 6 ~ 700, axis 1 ~ -530, 4 ~ 400 *)
+            MK[6] := 700.0 + UNI (-20.0, 20.0);
+            MK[1] := -530.0 + UNI (-20.0, 20.0);
+            MK[4] := SIGNR * (400.0 + UNI (-20.0, 20.0));
+          END;
+      2 : BEGIN                 (* several turns on every rotary axis but 2, 3, 5 *)
+            MK[1] := MK[1] + 360.0 * (IRAND (5) - 2);
+            MK[4] := MK[4] + 360.0 * (IRAND (5) - 2);
+            MK[6] := MK[6] + 360.0 * (IRAND (7) - 3);
+          END;
+    END;
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    (* VTRAN: old O, A, T across +-180 from the result, or whole turns away *)
+    OLD_OAT_NEAR (RK, TRUE, ALT);
+    IF I MOD 2 = 0 THEN
+      FOR J := 4 TO 6 DO
+        IF RK[J] > 0.0 THEN ALT[J] := RK[J] - 360.0 + UNI (-2.0, 2.0)
+        ELSE ALT[J] := RK[J] + 360.0 + UNI (-2.0, 2.0);
+    WRITE_V ('unw', 1, MK, ALT);
+    (* RTRAN: old = joints + perturbation, and for axes near +-180 the old   *)
+    (* value on the other side: the result follows the old value            *)
+    RAND_EXT (RK);
+    PERTURB (MK, RAND_AMP, ALT);
+    IF I MOD 3 = 0 THEN
+      FOR J := 1 TO 6 DO
+        IF (J IN [1, 4, 6]) AND (IRAND (2) = 0) THEN
+          BEGIN
+            T := ALT[J];
+            IF T > 0.0 THEN ALT[J] := T - 360.0 ELSE ALT[J] := T + 360.0;
+          END;
+    WRITE_R ('unw', 1, RK, ALT);
+  END;
+END;
+
+(* Beyond reach and inside the inner limit                                  *)
+PROCEDURE GEN_REACH;
+VAR I :INTEGER;
+    G :ARRAY [0..5] OF REAL;
+    MK, RK, ALT :REALFELD;
+    R, INNER :REAL;
+BEGIN
+  WITH TRAFO_GLOBAL[1], ARM DO
+    R := L2 + L56 + L3 + R_WRIST + 500.0;
+  (* far beyond the quick-reject bound *)
+  FOR I := 1 TO 80 DO
+  BEGIN
+    RAND_MK (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RK[1] := SIGNR * UNI (1.5, 8.0) * R;
+    RK[2] := UNI (-2.0, 2.0) * R;
+    RK[3] := UNI (-2.0, 2.0) * R;
+    RAND_EXT (RK);
+    PERTURB (MK, 0.01, ALT);
+    WRITE_R ('far', 1, RK, ALT);
+  END;
+  (* just beyond the stretched arm: W 10..100 mm beyond reach, on the outer *)
+  (* side of axis 1 (else the shoulder turned by 180 deg may still reach    *)
+  (* it). Closer, the code (2 or 6) of a failing Newton hangs on where its  *)
+  (* last iterate lies, which rounding decides (README.md).                 *)
+  I := 0;
+  WHILE I < 150 DO
+  BEGIN
+    RAND_G (G, 0.2);
+    G[2] := PI_HALBE_D - TRAFO_GLOBAL[1].GAMMA;
+    IF RHO_W (G) <= 0.0 THEN CONTINUE;
+    INC (I);
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    PUSH_RADIAL (G, LOGUNI (10.0, 100.0), RK);
+    RAND_EXT (RK);
+    PERTURB (MK, RAND_AMP, ALT);
+    WRITE_R ('far', 1, RK, ALT);
+  END;
+  (* inside the inner limit: the folded arm pushed towards axis 2 *)
+  WITH TRAFO_GLOBAL[1], ARM DO
+    INNER := ABS (L2 - L56);
+  IF INNER > 2.0 THEN
+    FOR I := 1 TO 200 DO
+    BEGIN
+      RAND_G (G, 0.2);
+      G[2] := -PI_HALBE_D - TRAFO_GLOBAL[1].GAMMA;
+      ZERO (MK);
+      MK_OF_G (G, MK);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      PUSH_RADIAL (G, -UNI (0.02, 0.9) * INNER, RK);
+      RAND_EXT (RK);
+      PERTURB (MK, RAND_AMP, ALT);
+      WRITE_R ('inner', 1, RK, ALT);
+    END;
+END;
+
+(* NaN, +Inf, -Inf in every input column, in the spellings the format allows *)
+PROCEDURE GEN_NAN;
+CONST SP :ARRAY [0..7] OF STRING[4] = ('NaN', 'Nan', 'nan', 'Inf', '+Inf', 'inf', '-Inf', '-INF');
+VAR I, GRP, V :INTEGER;
+    MK, RK, ALT :REALFELD;
+BEGIN
+  FOR GRP := 1 TO 2 DO
+    FOR I := 1 TO N DO
+      FOR V := 0 TO 7 DO
+      BEGIN
+        IF V MOD 2 = 1 THEN CONTINUE;
+        (* VTRAN *)
+        RAND_MK (MK);
+        OLD_OAT_RAND (ALT);
+        SPELL[GRP, I] := SP[(V + I + GRP) MOD 8];
+        WRITE_V ('nan', 1, MK, ALT);
+        (* RTRAN *)
+        RAND_MK (MK);
+        IF NOT POSE (MK, RK) THEN CONTINUE;
+        RAND_EXT (RK);
+        PERTURB (MK, 0.01, ALT);
+        SPELL[GRP, I] := SP[(V + I + GRP + 3) MOD 8];
+        WRITE_R ('nan', 1, RK, ALT);
+      END;
+END;
+
+PROCEDURE GEN_KIN;
+CONST KINS :ARRAY [1..14] OF INT64 = (0, -1, 11, 127, -128, 2, 10, 128, -129, 1000,
+                                      32767, -32768, HIGH (INT64), LOW (INT64));
+VAR I, J :INTEGER;
+    MK, RK, ALT :REALFELD;
+BEGIN
+  FOR I := 1 TO 14 DO
+    FOR J := 1 TO 2 DO
+    BEGIN
+      RAND_MK (MK);
+      OLD_OAT_RAND (ALT);
+      WRITE_V ('kin', KINS[I], MK, ALT);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      RAND_EXT (RK);
+      PERTURB (MK, 0.01, ALT);
+      WRITE_R ('kin', KINS[I], RK, ALT);
+    END;
+END;
+
+(* External axes: zeros, signed zeros, big and tiny values                  *)
+PROCEDURE GEN_EXT;
+CONST VALS :ARRAY [0..7] OF REAL = (0.0, -0.0, 1.0E6, -1.0E6, 1.0E-300, -123.456, 7.5E-9, 36000.0);
+VAR I, J :INTEGER;
+    MK, RK, ALT :REALFELD;
+BEGIN
+  IF N <= 6 THEN EXIT;
+  FOR I := 1 TO 60 DO
+  BEGIN
+    RAND_MK (MK);
+    FOR J := 7 TO N DO MK[J] := VALS[(I + J) MOD 8];
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    OLD_OAT_NEAR (RK, FALSE, ALT);
+    FOR J := 7 TO N DO ALT[J] := VALS[(I + 2*J) MOD 8];
+    WRITE_V ('ext', 1, MK, ALT);
+    FOR J := 7 TO N DO RK[J] := VALS[(I + 3*J) MOD 8];
+    PERTURB (MK, 0.01, ALT);
+    FOR J := 7 TO N DO ALT[J] := VALS[(I + J + 1) MOD 8];
+    WRITE_R ('ext', 1, RK, ALT);
+  END;
+END;
+
+PROCEDURE HEADER (VAR F :TEXT; CONST A, B :ANSISTRING);
+VAR S :ANSISTRING;
+    I :INTEGER;
+BEGIN
+  S := 'id,kin';
+  FOR I := 1 TO N DO S := S + ',' + A + INTTOSTR (I);
+  FOR I := 1 TO N DO S := S + ',' + B + INTTOSTR (I);
+  WRITELN (F, S);
+END;
+
+BEGIN
+  SETEXCEPTIONMASK ([EXINVALIDOP, EXDENORMALIZED, EXZERODIVIDE, EXOVERFLOW,
+                     EXUNDERFLOW, EXPRECISION]);
+  IF PARAMCOUNT < 2 THEN FAIL ('usage: t35_points OUTDIR MD1.toml [MD2.toml ...]');
+  OUTDIR := PARAMSTR (1);
+  CLEAR_SPELL;
+  FOR K := 2 TO PARAMCOUNT DO
+  BEGIN
+    MDPATH := PARAMSTR (K);
+    MDNAME := CHANGEFILEEXT (EXTRACTFILENAME (MDPATH), '');
+    LOAD_MD (MDPATH, 1, INFO);
+    N := INFO.AXES;
+    WITH TRAFO_GLOBAL[1] DO
+    BEGIN
+      LIM0.TOL_POS := TOL_POS;
+      LIM0.EPS_WRIST := EPS_WRIST;
+      LIM0.EPS_AXIS1 := EPS_AXIS1;
+      LIM0.EPS_AXIS2 := EPS_AXIS2;
+      LIM0.EPS_AUSGESTRECKT := EPS_AUSGESTRECKT;
+      LIM0.EPS_EINGEKLAFFT := EPS_EINGEKLAFFT;
+      LIM0.EPS_CA := EPS_CA;
+      LIM0.MAX_ITER := MAX_ITER;
+    END;
+    STATE := SEED0 XOR FNV1A (MDNAME);
+    NDROP := 0;
+    FOR I := 1 TO 4 DO WHY[I] := 0;
+    SEQ := 0;
+    NV := 0;
+    NR := 0;
+    ASSIGN (FV, INCLUDETRAILINGPATHDELIMITER (OUTDIR) + MDNAME + '_vtran.csv');
+    REWRITE (FV);
+    SETTEXTBUF (FV, BUFV);
+    ASSIGN (FR, INCLUDETRAILINGPATHDELIMITER (OUTDIR) + MDNAME + '_rtran.csv');
+    REWRITE (FR);
+    SETTEXTBUF (FR, BUFR);
+    HEADER (FV, 'mk', 'rk');
+    HEADER (FR, 'rk', 'mk');
+
+    GEN_RANDOM;
+    GEN_WRIST;
+    GEN_AXIS1;
+    GEN_ARM (1.0, 'strz', 'strn', 150, 150, 1.0E-6, 1.0E-2);
+    GEN_ARM (-1.0, 'fldz', 'fldn', 150, 150, 1.0E-6, 1.0E-2);
+    IF ABS (TRAFO_GLOBAL[1].ARM.L2 - TRAFO_GLOBAL[1].L56) < 1.0E-9 THEN
+      BEGIN
+        GEN_ARM (-1.0, 'ax2z', 'ax2n', 150, 0, 1.0, 1.0);
+        GEN_ARM (-1.0, 'ax2n', 'ax2n', 0, 100, 1.0E-11, 6.0E-11);
+        GEN_ARM (-1.0, 'ax2n', 'ax2n', 0, 100, 1.0E-7, 1.0E-2);
+      END;
+    GEN_A90;
+    GEN_UNWRAP;
+    GEN_REACH;
+    GEN_NAN;
+    GEN_KIN;
+    GEN_EXT;
+
+    CLOSE (FV);
+    CLOSE (FR);
+    WRITE (MDNAME, ': ', NV, ' VTRAN rows, ', NR, ' RTRAN rows; unstable RTRAN cases dropped:');
+    FOR I := 1 TO NDROP DO WRITE (' ', DROP_CAT[I], ' ', DROP_N[I]);
+    WRITELN;
+    WRITELN ('  (why: code under +-', NUDGE_BIG_DEG:0:6, ' deg ', WHY[1], '; code or iterations under +-1E-11 deg ',
+             WHY[2], '; MK under it ', WHY[3], '; fine solve ', WHY[4], ')');
+    (* the next file must not see this one's slot *)
+    FILLCHAR (TRAFO_GLOBAL[1], SIZEOF (TTRAFO_GLOBAL), 0);
+  END;
+END.
