@@ -261,7 +261,7 @@ CONST
 
   (* Defaults of case 34 (consts.rs), set by TRAFO_INIT35.                  *)
   DEFAULT_TOL_POS          :REAL = 1.0E-9;   (* MM                          *)
-  DEFAULT_EPS_WRIST        :REAL = 1.0E-14;  (* ON ABS(SIN G5)              *)
+  DEFAULT_EPS_WRIST        :REAL = 1.0E-10;  (* ON ABS(SIN G5)              *)
   DEFAULT_EPS_AXIS1        :REAL = 1.0E-11;  (* MM                          *)
   DEFAULT_EPS_AXIS2        :REAL = 1.0E-6;   (* MM                          *)
   DEFAULT_EPS_AUSGESTRECKT :REAL = 1.0E-12;  (* ON THE ELBOW SINE           *)
@@ -791,7 +791,7 @@ END;
 FUNCTION HAND (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
                CONST A03 :TDREH_MATRIX; MIT_VZ :BOOLEAN; VZ :REAL) :THAND;
 VAR H :THAND;
-    SABS :REAL;
+    SABS, K :REAL;
 BEGIN
   H.M := MAT_TMUL (A03, P.ZIEL.ORI);
   SABS := SQRT (H.M.MAT[1,3]*H.M.MAT[1,3] + H.M.MAT[2,3]*H.M.MAT[2,3]);
@@ -811,7 +811,18 @@ BEGIN
       H.C4 := -H.M.MAT[2,3] / H.S5;
       H.SINGULAER := FALSE;
     END;
-  H.U := MAT_VEC (A03, FLANSCH_HW (G, H.S4, H.C4, H.S5, H.C5));
+  (* FOR G5 WITHIN +-90 DEG WRITTEN WITH M13 = S4*S5, M23 = -C4*S5 AND       *)
+  (* TAN(G5/2) = S5/(1+C5): INDEPENDENT OF THE CHOICE OF G4, SO CONTINUOUS   *)
+  (* INTO THE SINGULAR BAND (ik.rs wrist)                                   *)
+  IF H.C5 >= 0.0
+  THEN
+    BEGIN
+      K := G.ARM.L7 - G.ARM.L6*H.S5/(1.0 + H.C5);
+      H.U := MAT_VEC (A03, VEC3 (H.M.MAT[1,3]*K, H.M.MAT[2,3]*K,
+                                 G.ARM.L7*H.C5 - G.ARM.L6*H.S5));
+    END
+  ELSE
+    H.U := MAT_VEC (A03, FLANSCH_HW (G, H.S4, H.C4, H.S5, H.C5));
   HAND := H;
 END;
 

@@ -45,8 +45,10 @@ pub const AXANZ_MAX: i16 = crate::layout::MAX_ACHS as i16;
 /// Default IK stop: TCP position error at most this (mm).
 pub const DEFAULT_TOL_POS: f64 = 1e-9;
 /// Default singular-wrist threshold on |sin θ5| (dimensionless). Below it θ4 keeps its old
-/// value; the orientation error this allows is at most 2·EPS_WRIST rad, far below 1e-12 rad.
-pub const DEFAULT_EPS_WRIST: f64 = 1e-14;
+/// value and θ6 takes the rest; the orientation error this allows is at most 2·EPS_WRIST rad,
+/// and only for targets within 1e-10 rad of θ5 = 0. It must exceed the |sin θ5| that rounding
+/// leaves at an exactly singular target after the IK has converged (measured up to 1e-12).
+pub const DEFAULT_EPS_WRIST: f64 = 1e-10;
 /// Default distance of the wrist point from axis 1 below which θ1 keeps its old value (mm).
 /// The position error this allows is at most this distance, well below [`DEFAULT_TOL_POS`].
 pub const DEFAULT_EPS_AXIS1: f64 = 1e-11;

@@ -190,7 +190,17 @@ impl Problem<'_> {
         } else {
             (m[0][2] / s5, -m[1][2] / s5, false)
         };
-        let u = mat_vec(r0_3, &flange_from_wrist(self.arm, s4, c4, s5, c5));
+        // Flange minus W in frame 3. For θ5 within ±90° it is written with m13 = s4·s5 and
+        // m23 = −c4·s5 and tan(θ5/2) = s5/(1 + c5), so it does not depend on how θ4 is
+        // chosen and stays continuous into the singular band (where θ4 is the old value).
+        let p3 = if c5 >= 0.0 {
+            let arm = self.arm;
+            let k = arm.l7 - arm.l6 * s5 / (1.0 + c5);
+            [m[0][2] * k, m[1][2] * k, arm.l7 * c5 - arm.l6 * s5]
+        } else {
+            flange_from_wrist(self.arm, s4, c4, s5, c5)
+        };
+        let u = mat_vec(r0_3, &p3);
         Wrist {
             m,
             sign,
