@@ -317,6 +317,20 @@ pub struct Limits {
     pub max_iter: i16,
 }
 
+impl From<&Limits> for IkParams {
+    fn from(l: &Limits) -> IkParams {
+        IkParams {
+            tol_pos: l.tol_pos,
+            eps_wrist: l.eps_wrist,
+            eps_axis1: l.eps_axis1,
+            eps_axis2: l.eps_axis2,
+            eps_stretched: l.eps_stretched,
+            eps_folded: l.eps_folded,
+            max_iter: l.max_iter,
+        }
+    }
+}
+
 impl Default for Limits {
     fn default() -> Self {
         Limits {

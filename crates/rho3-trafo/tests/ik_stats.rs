@@ -6,20 +6,9 @@ use rho3_trafo::dk::{dk, Arm};
 use rho3_trafo::ik::{solve, IkParams};
 use rho3_trafo::*;
 
-/// A fixed 64-bit LCG (Knuth's MMIX constants): the same poses on every run.
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64) / ((1u64 << 53) as f64)
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+#[path = "common/lcg.rs"]
+mod lcg;
+use lcg::Lcg;
 
 struct Stats {
     fails: usize,
@@ -40,16 +29,7 @@ fn run(noise: f64, n: usize) -> Stats {
         L7: 80.0,
         L8: 0.0,
     });
-    let l = Limits::default();
-    let par = IkParams {
-        tol_pos: l.tol_pos,
-        eps_wrist: l.eps_wrist,
-        eps_axis1: l.eps_axis1,
-        eps_axis2: l.eps_axis2,
-        eps_stretched: l.eps_stretched,
-        eps_folded: l.eps_folded,
-        max_iter: l.max_iter,
-    };
+    let par = IkParams::from(&Limits::default());
     let mut rng = Lcg(42);
     let mut hist = [0usize; 256];
     let (mut fails, mut other) = (0, 0);
