@@ -89,9 +89,10 @@ points: $(BUILD)/t35_points
 	rm -f $(POINTS)/*_vtran.csv $(POINTS)/*_rtran.csv
 	$(BUILD)/t35_points $(POINTS) $(MD_FILES)
 
-golden: points layout $(BUILD)/t35_golden
+golden: points layout $(BUILD)/t35_golden $(BUILD)/t35_arctan_check
 	mkdir -p $(GOLDEN)
 	rm -f $(GOLDEN)/*_vtran.csv $(GOLDEN)/*_rtran.csv
+	$(BUILD)/t35_arctan_check > $(GOLDEN)/arctan.txt
 	for m in $(MD_NAMES); do \
 	  for d in vtran rtran; do \
 	    $(BUILD)/t35_golden ../fixtures/md/$$m.toml $$d $(POINTS)/$${m}_$$d.csv \
