@@ -677,7 +677,8 @@ typedef struct TVAR_34 {
      */
     double R_WRIST;
     /**
-     * Extension: iteration bound of the IK (outer iterations).
+     * Extension: iteration bound of the IK per start (outer iterations); an RTRAN call
+     * makes at most two starts, so at most 2·MAX_ITER.
      */
     int16_t MAX_ITER;
     /**

@@ -1058,17 +1058,58 @@ BEGIN
   END;
 END;
 
+(* ik.rs Problem::newton: Newton on G1..G3 from Q (sines/cosines SC,       *)
+(* residual E), at most MAX_IT evaluations of the residual, E included.     *)
+(* Returns 0 with GEL and ITER, or the TRANS_ERR code 2, 3, 4 or 6.         *)
+FUNCTION NEWTON (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; Q :TPOS_VEKTOR;
+                 SC :TSC123; E :TAUSW; MAX_IT :INTEGER;
+                 VAR GEL :TGELENK; VAR ITER :INTEGER) :INTEGER;
+VAR ERR :REAL;
+    D, O1 :TPOS_VEKTOR;
+    IT :INTEGER;
+BEGIN
+  WITH G, ARM DO
+  BEGIN
+    FOR IT := 1 TO MAX_IT DO
+    BEGIN
+      ERR := VEC_NORM (E.F);
+      IF ERR <= TOL_POS
+      THEN
+        BEGIN
+          O1 := VEC3 (-L3*SC.S1, L3*SC.C1, L1);
+          IF VEC_NORM (VEC_SUB (E.W, O1)) <= EPS_AXIS2
+          THEN
+            BEGIN         (* HW-PKT LIEGT IN GELENK 2 *)
+              NEWTON := TE_GELENK_2;
+              EXIT;
+            END;
+          GEL := WINKEL (P, Q, E.HAND);
+          ITER := IT;
+          NEWTON := TE_OK;
+          EXIT;
+        END;
+      IF (NOT FINITE_R (ERR)) OR (IT = MAX_IT) THEN BREAK;
+      D := NEWTON_SCHRITT (G, P, E, SC);
+      Q := VEC3 (Q.VEC[1] + D.VEC[1], Q.VEC[2] + D.VEC[2], Q.VEC[3] + D.VEC[3]);
+      SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
+      E := AUSWERTUNG (G, P, SC);
+    END;
+    NEWTON := FEHLER_ART (G, P, E, SC);
+  END;
+END;
+
 (* ik.rs solve: the IK for the flange frame ZIEL (robot-foot frame) from    *)
 (* the old G1..G6. Returns 0 with G and ITER, or the TRANS_ERR code 2, 3,   *)
 (* 4 or 6.                                                                  *)
 FUNCTION IK_LOESEN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
                     CONST ALT :TGELENK; VAR GEL :TGELENK; VAR ITER :INTEGER) :INTEGER;
 VAR P :TIK;
-    PXY, DZ, DMIN, S4O, C4O, S5O, C5O, S6O, C6O, ERR :REAL;
-    V6, V0, W0, Q, Q0, D, O1 :TPOS_VEKTOR;
-    SC, SC0 :TSC123;
-    E :TAUSW;
-    IT :INTEGER;
+    PXY, DZ, DMIN, S4O, C4O, S5O, C5O, S6O, C6O :REAL;
+    V6, V0, W0, Q_ALT, Q0 :TPOS_VEKTOR;
+    SC_ALT, SC0 :TSC123;
+    E_ALT :TAUSW;
+    NAH :BOOLEAN;
+    RC, USED :INTEGER;
 BEGIN
   WITH G, ARM DO
   BEGIN
@@ -1091,52 +1132,38 @@ BEGIN
     P.S5_ALT := S5O;
     P.S6_ALT := S6O; P.C6_ALT := C6O;
 
-    (* START FROM THE OLD ARM ANGLES WHEN THEY ARE NEAR THE TARGET; ELSE   *)
-    (* THE REPORT'S STEP 1: W FROM THE OLD WRIST, THEN THE ARM IN CLOSED   *)
-    (* FORM WITH THE BRANCHES NEAREST THE OLD VALUES                       *)
-    Q := VEC3 (ALT[1], ALT[2], ALT[3]);
-    SC := SC123 (ALT[1], ALT[2], ALT[3]);
-    E := AUSWERTUNG (G, P, SC);
-    IF NOT (VEC_NORM (E.F) <= START_OLD_MAX_MM)      (* TRUE FOR NAN TOO *)
+    (* START FROM THE OLD ARM ANGLES WHEN THEY ARE NEAR THE TARGET; ELSE,   *)
+    (* OR WHEN THAT DOES NOT CONVERGE, THE REPORT'S STEP 1: W FROM THE OLD  *)
+    (* WRIST, THEN THE ARM IN CLOSED FORM WITH THE BRANCHES NEAREST THE OLD *)
+    (* VALUES                                                               *)
+    Q_ALT := VEC3 (ALT[1], ALT[2], ALT[3]);
+    SC_ALT := SC123 (ALT[1], ALT[2], ALT[3]);
+    E_ALT := AUSWERTUNG (G, P, SC_ALT);
+    NAH := VEC_NORM (E_ALT.F) <= START_OLD_MAX_MM;   (* FALSE FOR NAN TOO *)
+    USED := 0;
+    IF NAH
     THEN
       BEGIN
-        V6 := MAT_TVEC (A36_ORI (S4O, C4O, S5O, C5O, S6O, C6O),
-                        FLANSCH_HW (G, S4O, C4O, S5O, C5O));
-        V0 := MAT_VEC (ZIEL.ORI, V6);
-        W0 := VEC_SUB (ZIEL.POS, V0);
-        IF ARM_AUS_HW (G, W0, ALT, Q0, SC0)
+        RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, GEL, ITER);
+        IF RC <> TE_KEINE_KONV
         THEN
           BEGIN
-            Q := Q0;
-            SC := SC0;
-            E := AUSWERTUNG (G, P, SC);
+            IK_LOESEN := RC;
+            EXIT;
           END;
+        USED := MAX_ITER;
       END;
-    FOR IT := 1 TO MAX_ITER DO
-    BEGIN
-      ERR := VEC_NORM (E.F);
-      IF ERR <= TOL_POS
-      THEN
-        BEGIN
-          O1 := VEC3 (-L3*SC.S1, L3*SC.C1, L1);
-          IF VEC_NORM (VEC_SUB (E.W, O1)) <= EPS_AXIS2
-          THEN
-            BEGIN         (* HW-PKT LIEGT IN GELENK 2 *)
-              IK_LOESEN := TE_GELENK_2;
-              EXIT;
-            END;
-          GEL := WINKEL (P, Q, E.HAND);
-          ITER := IT;
-          IK_LOESEN := TE_OK;
-          EXIT;
-        END;
-      IF (NOT FINITE_R (ERR)) OR (IT = MAX_ITER) THEN BREAK;
-      D := NEWTON_SCHRITT (G, P, E, SC);
-      Q := VEC3 (Q.VEC[1] + D.VEC[1], Q.VEC[2] + D.VEC[2], Q.VEC[3] + D.VEC[3]);
-      SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
-      E := AUSWERTUNG (G, P, SC);
-    END;
-    IK_LOESEN := FEHLER_ART (G, P, E, SC);
+    V6 := MAT_TVEC (A36_ORI (S4O, C4O, S5O, C5O, S6O, C6O),
+                    FLANSCH_HW (G, S4O, C4O, S5O, C5O));
+    V0 := MAT_VEC (ZIEL.ORI, V6);
+    W0 := VEC_SUB (ZIEL.POS, V0);
+    IF ARM_AUS_HW (G, W0, ALT, Q0, SC0)
+    THEN RC := NEWTON (G, P, Q0, SC0, AUSWERTUNG (G, P, SC0), MAX_ITER, GEL, ITER)
+    ELSE IF NOT NAH
+    THEN RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, GEL, ITER)
+    ELSE RC := TE_KEINE_KONV;
+    IF RC = TE_OK THEN ITER := ITER + USED;
+    IK_LOESEN := RC;
   END;
 END;
 

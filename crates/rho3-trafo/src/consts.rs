@@ -64,8 +64,8 @@ pub const DEFAULT_EPS_LHW: f64 = 1e-9;
 /// Default singular threshold on |cos A| of the O, A, T angles (dimensionless). Below it O
 /// keeps its old value; the orientation error this allows is at most this (rad).
 pub const DEFAULT_EPS_CA: f64 = 1e-14;
-/// Default iteration bound of the IK (outer iterations). The measured p99 is 5; see
-/// `docs/kinematics.md`.
+/// Default iteration bound of the IK per start (outer iterations; a call makes at most two
+/// starts). The measured p99 is 5 with old values within 0.6°; see `docs/kinematics.md`.
 pub const DEFAULT_MAX_ITER: i16 = 30;
 /// Largest iteration bound machine data may set (outer iterations).
 pub const MAX_ITER_LIMIT: i16 = 200;

@@ -427,44 +427,70 @@ pub fn solve(
     };
     // Start from the old arm angles when they are near the target: Newton then finds the
     // solution nearest to them even where two solutions lie close together (near the
-    // stretched arm). Otherwise start from the report's step 1: W from the old wrist, then
-    // the arm in closed form with the branches nearest the old values.
-    let mut q = [old[0], old[1], old[2]];
-    let mut a = ArmSinCos::new(old[0], old[1], old[2]);
-    let mut e = pr.eval(&a);
-    let near = norm(&e.f) <= START_OLD_MAX_MM; // false for NaN too
-    if !near {
-        let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
-        // Flange minus W in the flange frame, then in the robot-foot frame.
-        let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
-        let w0 = sub(&target.p, &mat_vec(&target.r, &v6));
-        if let Some((q0, a0)) = arm_from_wrist(arm, par, &w0, old) {
-            (q, a) = (q0, a0);
-            e = pr.eval(&a);
+    // stretched arm). Otherwise, or when that does not converge (within a few centimetres of
+    // axis 1 the eccentric wrist makes θ1 ill-conditioned), start from the report's step 1:
+    // W from the old wrist, then the arm in closed form with the branches nearest the old
+    // values.
+    let q_old = [old[0], old[1], old[2]];
+    let a_old = ArmSinCos::new(old[0], old[1], old[2]);
+    let e_old = pr.eval(&a_old);
+    let near = norm(&e_old.f) <= START_OLD_MAX_MM; // false for NaN too
+    let mut used = 0;
+    if near {
+        match pr.newton(q_old, a_old, e_old, par.max_iter) {
+            Err(TransErr::NotConverged) => used = par.max_iter,
+            r => return r,
         }
     }
-    for it in 1..=par.max_iter {
-        let err = norm(&e.f);
-        if err <= par.tol_pos {
-            let o1 = [-arm.l3 * a.s1, arm.l3 * a.c1, arm.l1];
-            if norm(&sub(&e.w, &o1)) <= par.eps_axis2 {
-                return Err(TransErr::ShoulderSingular);
+    let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
+    // Flange minus W in the flange frame, then in the robot-foot frame.
+    let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
+    let w0 = sub(&target.p, &mat_vec(&target.r, &v6));
+    let r = match arm_from_wrist(arm, par, &w0, old) {
+        Some((q, a)) => pr.newton(q, a, pr.eval(&a), par.max_iter),
+        None if !near => pr.newton(q_old, a_old, e_old, par.max_iter),
+        None => Err(TransErr::NotConverged),
+    };
+    r.map(|mut s| {
+        s.iterations = s.iterations.saturating_add(used);
+        s
+    })
+}
+
+impl Problem<'_> {
+    /// Newton's method on θ1..θ3 from `q` (sines and cosines `a`, residual `e`), at most
+    /// `max_iter` evaluations of the residual, the given one included.
+    fn newton(
+        &self,
+        mut q: [f64; 3],
+        mut a: ArmSinCos,
+        mut e: Eval,
+        max_iter: i16,
+    ) -> Result<IkSolution, TransErr> {
+        let (arm, par) = (self.arm, self.par);
+        for it in 1..=max_iter {
+            let err = norm(&e.f);
+            if err <= par.tol_pos {
+                let o1 = [-arm.l3 * a.s1, arm.l3 * a.c1, arm.l1];
+                if norm(&sub(&e.w, &o1)) <= par.eps_axis2 {
+                    return Err(TransErr::ShoulderSingular);
+                }
+                return Ok(IkSolution {
+                    theta: self.angles(&q, &e.wr),
+                    iterations: it,
+                    error: err,
+                });
             }
-            return Ok(IkSolution {
-                theta: pr.angles(&q, &e.wr),
-                iterations: it,
-                error: err,
-            });
+            if !err.is_finite() || it == max_iter {
+                break;
+            }
+            let d = self.step(&e, &a);
+            q = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
+            a = ArmSinCos::new(q[0], q[1], q[2]);
+            e = self.eval(&a);
         }
-        if !err.is_finite() || it == par.max_iter {
-            break;
-        }
-        let d = pr.step(&e, &a);
-        q = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
-        a = ArmSinCos::new(q[0], q[1], q[2]);
-        e = pr.eval(&a);
+        Err(self.classify_failure(&e, &a))
     }
-    Err(pr.classify_failure(&e, &a))
 }
 
 #[cfg(test)]

@@ -451,7 +451,8 @@ pub struct TVAR_34 {
     pub GAMMA: f64,
     /// Extension: the most the wrist point can lie from the flange, `L7 + 2·L6` (mm).
     pub R_WRIST: f64,
-    /// Extension: iteration bound of the IK (outer iterations).
+    /// Extension: iteration bound of the IK per start (outer iterations); an RTRAN call
+    /// makes at most two starts, so at most 2·MAX_ITER.
     pub MAX_ITER: i16,
     /// Extension: outer iterations used by the last RTRAN call.
     pub IK_ITER: i16,

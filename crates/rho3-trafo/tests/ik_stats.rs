@@ -101,10 +101,11 @@ fn iteration_counts_and_success_rates_stay_within_their_bounds() {
     );
     let s = run(0.01, N);
     assert!(
-        s.fails <= 3 && s.other <= 15 && s.p50 <= 4 && s.p99 <= 6,
+        s.fails == 0 && s.other <= 15 && s.p50 <= 4 && s.p99 <= 6,
         "±0.01"
     );
     let s = run(0.03, N);
-    assert!(s.fails <= 5 && s.other <= 40 && s.p99 <= 8, "±0.03");
-    assert!(s.max <= Limits::default().max_iter as usize);
+    assert!(s.fails == 0 && s.other <= 40 && s.p99 <= 8, "±0.03");
+    // The bound: MAX_ITER from the old values, then MAX_ITER from the closed-form start.
+    assert!(s.max <= 2 * Limits::default().max_iter as usize);
 }
