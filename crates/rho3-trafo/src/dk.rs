@@ -163,9 +163,9 @@ pub fn dk(arm: &Arm, th: &[f64; 6]) -> (Frame, ArmSinCos) {
 
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
-    use crate::frame::{mat_mul, Frame};
+    use crate::frame::Frame;
 
     pub(crate) fn piap120() -> Arm {
         Arm::new(&TARM_L {
@@ -298,6 +298,5 @@ mod tests {
         for i in 0..3 {
             assert!((f.p[i] - arm.l7 * z[i] - w[i]).abs() < 1e-9);
         }
-        let _ = mat_mul(&f.r, &f.r);
     }
 }

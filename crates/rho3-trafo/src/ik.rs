@@ -502,30 +502,12 @@ impl Problem<'_> {
 mod tests {
     use super::*;
     use crate::dk::dk;
-    use crate::layout::TARM_L;
 
-    fn arm() -> Arm {
-        Arm::new(&TARM_L {
-            L1: 450.0,
-            L2: 1150.0,
-            L3: 350.0,
-            L4: 41.0,
-            L5: 1200.0,
-            L6: 120.0,
-            L7: 80.0,
-            L8: 0.0,
-        })
-    }
+    use crate::dk::tests::piap120 as arm;
+
+    /// The defaults a freshly initialised slot holds.
     fn par() -> IkParams {
-        IkParams {
-            tol_pos: 1e-9,
-            eps_wrist: 1e-14,
-            eps_axis1: 1e-11,
-            eps_axis2: 1e-6,
-            eps_stretched: 1e-12,
-            eps_folded: 1e-12,
-            max_iter: 30,
-        }
+        IkParams::from(&crate::trafo::Limits::default())
     }
 
     #[test]
