@@ -4,7 +4,7 @@
 (* PIAP report, shared/seed/000_9b998a29b8207d38.txt), ARC_TAN, and the       *)
 (* skeletons VTRANP35 / RTRANP35 with their bodies filled in, plus            *)
 (* TRAFO_INIT35 and SET_LIMITS35: the PIAP kinematics of the Rust core        *)
-(* (crates/rho3-trafo: frame.rs, dk.rs, ik.rs, trafo.rs), ported operation    *)
+(* (crates/rho3-t35: frame.rs, dk.rs, ik.rs, trafo.rs), ported operation    *)
 (* for operation, with its tolerances, iteration bound, branch rules and      *)
 (* TRANS_ERR codes. The golden files of fixtures/golden come from this unit.  *)
 (*                                                                            *)
@@ -16,7 +16,7 @@
 (*                                                                            *)
 (* ABI (t35-spec.md, par. 2): {$PACKRECORDS C}, REAL = Double (8 bytes),      *)
 (* INTEGER = SmallInt (2), BYTE = -128..127 (1), WORD = -32768..32767 (2),   *)
-(* BOOLEAN = 1 byte. The layout is pinned by crates/rho3-trafo/src/layout.rs  *)
+(* BOOLEAN = 1 byte. The layout is pinned by crates/rho3-t35/src/layout.rs  *)
 (* and checked by t35_layout.pas; this unit declares NO filler fields, every  *)
 (* offset comes from C packing alone.                                         *)
 (*============================================================================*)
@@ -235,7 +235,7 @@ FUNCTION ARC_TAN (Z,N :REAL) :REAL; CDECL;
 (* an untyped real constant is EXTENDED in FPC 3.2 and would make the whole *)
 (* expression run on the x87 in 80 bits, while the Rust core computes in   *)
 (* IEEE double (README.md, "Floating point"). The values are those of      *)
-(* crates/rho3-trafo/src/consts.rs and ik.rs, bit for bit (checked). The   *)
+(* crates/rho3-t35/src/consts.rs and ik.rs, bit for bit (checked). The   *)
 (* seed's truncated GRAD_* constants above stay for firmware compatibility *)
 (* only; the kinematics does not use them.                                  *)
 (*==========================================================================*)
@@ -276,7 +276,7 @@ CONST
   RTYP_T35         = 35;
   AXANZ_MIN        = 6;
 
-  (* TRANS_ERR codes (crates/rho3-trafo/src/error.rs, t35-spec.md par. 2)   *)
+  (* TRANS_ERR codes (crates/rho3-t35/src/error.rs, t35-spec.md par. 2)   *)
   TE_OK              = 0;
   TE_CA_QUAD         = 1;   (* VTRAN: CA_QUAD < -EPS_M5                     *)
   TE_AUSSER_REICHW   = 2;   (* RTRAN: WRIST POINT BEYOND REACH              *)
@@ -300,7 +300,7 @@ TYPE
 
 (*==========================================================================*)
 (* The transformation (seed skeletons, bodies filled with the PIAP          *)
-(* kinematics of crates/rho3-trafo, operation for operation).               *)
+(* kinematics of crates/rho3-t35, operation for operation).               *)
 (* T35-REF: "EXPORT PROCEDURE" -> CDECL + PUBLIC NAME (C symbol = name).    *)
 (*==========================================================================*)
 PROCEDURE VTRANP35 (VAR MK,RK :REALFELD; KIN :BYTE); CDECL;
@@ -375,7 +375,7 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
           {2} END;      (* VON ARC_TAN *)
 
 (*==========================================================================*)
-(* T35-REF: PROJECT HELPERS. The arithmetic of crates/rho3-trafo/src/      *)
+(* T35-REF: PROJECT HELPERS. The arithmetic of crates/rho3-t35/src/      *)
 (* frame.rs and dk.rs, operation for operation and in the same order, in   *)
 (* IEEE double (SSE2). SIN, COS and ARCTAN2 return EXTENDED in FPC: every   *)
 (* call goes through SIN_R, COS_R, ATAN2_R, which round the result to a     *)

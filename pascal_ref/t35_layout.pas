@@ -3,7 +3,7 @@
 (* with {$PACKRECORDS C}, one line per entry: "NAME OFFSET SIZE" (decimal).   *)
 (*                                                                            *)
 (* The names and their order are exactly those of layout_entries() and then   *)
-(* variant_entries() in crates/rho3-trafo/src/layout.rs, followed by one line *)
+(* variant_entries() in crates/rho3-t35/src/layout.rs, followed by one line *)
 (* "FTRAFO_GLOBAL 0 11200". Type lines have offset 0 and size SizeOf(type);   *)
 (* field lines have the byte offset of the field in its outermost record      *)
 (* (variant-case fields: from the start of TTRAFO_GLOBAL) and SizeOf(field).  *)

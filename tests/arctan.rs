@@ -3,7 +3,7 @@
 //! `EPS_ARC`, signed zeros and all four quadrants.
 
 use rho3_t35_tests::repo_root;
-use rho3_trafo::ARC_TAN;
+use rho3_t35::ARC_TAN;
 
 /// Free Pascal evaluates `ARCTAN(Z/N) ± PI_` in x87 extended precision and rounds once; Rust
 /// rounds the arctangent and the sum separately: at most 2 ulp apart (rad).

@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use rho3_md::{MachineData, ToolOrientation};
-use rho3_trafo::layout::{layout_entries, variant_entries};
-use rho3_trafo::{FTRAFO_GLOBAL, THOMO_TRAMA, TTRAFO_GLOBAL};
+use rho3_t35::layout::{layout_entries, variant_entries};
+use rho3_t35::{FTRAFO_GLOBAL, THOMO_TRAMA, TTRAFO_GLOBAL};
 
 use crate::fmt::f64_str;
 use crate::CliError;

@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use rho3_md::MachineData;
-use rho3_trafo::{trans_err_text, TransErr, REALFELD, T35};
+use rho3_t35::{trans_err_text, TransErr, REALFELD, T35};
 
 use crate::csvio::{numbered, point_header_axes, CsvReader, Output};
 use crate::fmt::write_f64;

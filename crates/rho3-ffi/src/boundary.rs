@@ -7,7 +7,7 @@
 use core::mem::{offset_of, size_of};
 use core::ptr;
 
-use rho3_trafo_core::{kin_index, TransErr, TTRAFO_GLOBAL};
+use rho3_t35::{kin_index, TransErr, TTRAFO_GLOBAL};
 
 #[cfg(feature = "std")]
 use crate::RHO3_TRANS_ERR_INTERNAL;
@@ -109,7 +109,7 @@ pub(crate) fn set_trans_err(code: i16) {
 
 /// `TRF_CNT := TRF_CNT + 1`, wrapping as the seed's 16-bit counter.
 pub(crate) fn count_trf_cnt() {
-    cells::update(&raw mut TRF_CNT, rho3_trafo_core::trf_cnt_next);
+    cells::update(&raw mut TRF_CNT, rho3_t35::trf_cnt_next);
 }
 
 /// A valid KIN: the index of its slot in `TRAFO_GLOBAL`.
@@ -213,8 +213,8 @@ pub(crate) fn load_toml(slot: Slot, path: &[u8]) -> i16 {
             let tran = md.to_ttran();
             let limits = md.limits();
             slot.init(|g| {
-                rho3_trafo_core::trafo_init35(&tran, g)?;
-                rho3_trafo_core::set_limits(g, &limits)
+                rho3_t35::trafo_init35(&tran, g)?;
+                rho3_t35::set_limits(g, &limits)
             })
         }
     }

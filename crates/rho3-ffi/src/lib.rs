@@ -40,7 +40,7 @@
 //!   per KIN**, like the original: calls on the same `kin` must not overlap. Calls on different
 //!   `kin` may run on different threads; then the shared global `TRANS_ERR` holds the result of
 //!   whichever finished last, so read the slot's `TRANS_ERR`. The safe Rust API of
-//!   `rho3-trafo` (`T35`) stays reentrant.
+//!   `rho3-t35` (`T35`) stays reentrant.
 //! - The library never reads or writes `TRAFO_GLOBAL[k].SEMA_TRAFO`: it is the firmware's.
 //! - Nothing unwinds across the boundary. With `std` (the default) every entry point runs
 //!   inside `catch_unwind`; a caught panic (a bug) sets code 13 and writes no output. Builds
@@ -91,13 +91,13 @@ use core::ffi::c_char;
 #[cfg(any(feature = "std", test))]
 use core::ffi::CStr;
 
-use rho3_trafo_core::TransErr;
-pub use rho3_trafo_core::{FTRAFO_GLOBAL, KORRFELD, RAUMFELD, REALFELD, TTRAFO_GLOBAL, TTRAN};
+use rho3_t35::TransErr;
+pub use rho3_t35::{FTRAFO_GLOBAL, KORRFELD, RAUMFELD, REALFELD, TTRAFO_GLOBAL, TTRAN};
 
 /// The core crate's record types (`TTRAN`, `TTRAFO_GLOBAL`, the unions …) and constructors,
 /// re-exported for Rust users of this crate.
 pub mod core_types {
-    pub use rho3_trafo_core::layout::*;
+    pub use rho3_t35::layout::*;
 }
 
 mod boundary;
@@ -119,10 +119,10 @@ pub const MAX_KIN: usize = 10;
 pub const RHO3_RTYP_T35: i8 = 35;
 
 const _: () = assert!(
-    MAX_ACHS == rho3_trafo_core::MAX_ACHS
-        && MAX_ARMLANG == rho3_trafo_core::MAX_ARMLANG
-        && MAX_KIN == rho3_trafo_core::MAX_KIN
-        && RHO3_RTYP_T35 == rho3_trafo_core::consts::RTYP_T35
+    MAX_ACHS == rho3_t35::MAX_ACHS
+        && MAX_ARMLANG == rho3_t35::MAX_ARMLANG
+        && MAX_KIN == rho3_t35::MAX_KIN
+        && RHO3_RTYP_T35 == rho3_t35::consts::RTYP_T35
 );
 
 // ---------------------------------------------------------------------------------------------
@@ -193,7 +193,7 @@ const _: () = {
         i += 1;
     }
     assert!(TransErr::ALL.len() == NAMED_CODES.len());
-    assert!(RHO3_TRANS_OK == rho3_trafo_core::TRANS_OK);
+    assert!(RHO3_TRANS_OK == rho3_t35::TRANS_OK);
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -245,7 +245,7 @@ pub unsafe extern "C" fn VTRANP35(mk: *mut REALFELD, rk: *mut REALFELD, kin: i8)
                 // to 20 readable doubles; read_unaligned copies them before anything is
                 // written, so `mk == rk` is fine.
                 let (mk_in, mut rk_io) = unsafe { (mk.read_unaligned(), rk.read_unaligned()) };
-                let r = slot.run(|g| rho3_trafo_core::vtran(g, &mk_in, &mut rk_io));
+                let r = slot.run(|g| rho3_t35::vtran(g, &mk_in, &mut rk_io));
                 if r == RHO3_TRANS_OK {
                     // SAFETY: `rk` is non-NULL and writable for 20 doubles (contract).
                     unsafe { rk.write_unaligned(rk_io) };
@@ -279,7 +279,7 @@ pub unsafe extern "C" fn RTRANP35(rk: *mut REALFELD, mk: *mut REALFELD, kin: i8)
                 // SAFETY: both pointers are non-NULL and point to 20 readable doubles
                 // (contract); both are copied before anything is written.
                 let (rk_in, mut mk_io) = unsafe { (rk.read_unaligned(), mk.read_unaligned()) };
-                let r = slot.run(|g| rho3_trafo_core::rtran(g, &rk_in, &mut mk_io).map(drop));
+                let r = slot.run(|g| rho3_t35::rtran(g, &rk_in, &mut mk_io).map(drop));
                 if r == RHO3_TRANS_OK {
                     // SAFETY: `mk` is non-NULL and writable for 20 doubles (contract).
                     unsafe { mk.write_unaligned(mk_io) };
@@ -312,7 +312,7 @@ pub unsafe extern "C" fn TRAFO_INIT35(tran: *const TTRAN, kin: i8) -> i16 {
                 // SAFETY: non-NULL and readable for a TTRAN (contract); every bit pattern is
                 // a valid TTRAN (integers, doubles and unions of doubles).
                 let t = unsafe { tran.read_unaligned() };
-                slot.init(|g| rho3_trafo_core::trafo_init35(&t, g))
+                slot.init(|g| rho3_t35::trafo_init35(&t, g))
             }
         };
         boundary::set_trans_err(code);
@@ -357,7 +357,7 @@ pub unsafe extern "C" fn rho3_md_load_toml(kin: i8, path: *const c_char) -> i16 
 /// returned).
 #[no_mangle]
 pub extern "C" fn ARC_TAN(z: f64, n: f64) -> f64 {
-    guard(0, f64::NAN, || rho3_trafo_core::ARC_TAN(z, n))
+    guard(0, f64::NAN, || rho3_t35::ARC_TAN(z, n))
 }
 
 /// The static English text of a `TRANS_ERR` code: "ok" for 0, "unknown TRANS_ERR code" for a

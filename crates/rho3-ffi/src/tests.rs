@@ -3,7 +3,7 @@
 
 use super::*;
 use core::ptr;
-use rho3_trafo_core::T35;
+use rho3_t35::T35;
 use std::sync::Mutex;
 
 static LOCK: Mutex<()> = Mutex::new(());
@@ -76,7 +76,7 @@ fn texts_match_the_core_and_are_nul_terminated() {
         assert!(!p.is_null());
         // SAFETY: a static NUL-terminated string.
         let s = unsafe { CStr::from_ptr(p) }.to_str().unwrap();
-        assert_eq!(s, rho3_trafo_core::trans_err_text(code), "code {code}");
+        assert_eq!(s, rho3_t35::trans_err_text(code), "code {code}");
     }
 }
 
@@ -275,7 +275,7 @@ fn arc_tan_is_the_seeds() {
     ] {
         assert_eq!(
             ARC_TAN(z, n).to_bits(),
-            rho3_trafo_core::ARC_TAN(z, n).to_bits()
+            rho3_t35::ARC_TAN(z, n).to_bits()
         );
     }
 }

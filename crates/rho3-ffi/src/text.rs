@@ -3,7 +3,7 @@
 
 use core::ffi::CStr;
 
-use rho3_trafo_core::TransErr;
+use rho3_t35::TransErr;
 
 /// The bytes of `s` followed by a NUL; `N` must be `s.len() + 1`.
 const fn nul_terminated<const N: usize>(s: &str) -> [u8; N] {
@@ -31,9 +31,9 @@ macro_rules! c_text {
     }};
 }
 
-/// The text of code 0 (the same as `rho3_trafo_core::trans_err_text(0)`).
+/// The text of code 0 (the same as `rho3_t35::trans_err_text(0)`).
 const OK_TEXT: &CStr = c_text!("ok");
-/// The text of a number that is no code (the same as `rho3_trafo_core::trans_err_text`).
+/// The text of a number that is no code (the same as `rho3_t35::trans_err_text`).
 const UNKNOWN_TEXT: &CStr = c_text!("unknown TRANS_ERR code");
 /// The text of code 13, also returned if the lookup itself failed.
 pub(crate) const INTERNAL_TEXT: &CStr = c_text!(TransErr::Internal.text());

@@ -8,7 +8,7 @@ use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
 use rho3_trafo::{RTRANP35, TRAFO_GLOBAL, TRANS_ERR, TRF_CNT, VTRANP35};
-use rho3_trafo_core::{REALFELD, T35, TTRAFO_GLOBAL};
+use rho3_t35::{REALFELD, T35, TTRAFO_GLOBAL};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

@@ -3,9 +3,9 @@
 
 use std::fmt::Write as _;
 
-use rho3_trafo::consts::{DEG_TO_RAD, RAD_TO_DEG};
-use rho3_trafo::frame::{oat_from_rot, rot_zxz};
-use rho3_trafo::{
+use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
+use rho3_t35::frame::{oat_from_rot, rot_zxz};
+use rho3_t35::{
     kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN,
 };
 
@@ -264,7 +264,7 @@ fn toml_str(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rho3_trafo::frame::rot_oat;
+    use rho3_t35::frame::rot_oat;
 
     #[test]
     fn zxz_converts_to_the_same_rotation() {

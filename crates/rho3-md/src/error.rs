@@ -3,7 +3,7 @@
 
 use std::fmt;
 
-use rho3_trafo::TransErr;
+use rho3_t35::TransErr;
 
 /// Where an error is: a file, and a 1-based line and column (in characters) in it.
 ///

@@ -5,7 +5,7 @@
 //! Reads, validates and writes the machine data of the PIAP 120/150 kg robot's
 //! transformation T35 (spec §3): the arm lengths, coupling factors, sign, number of axes,
 //! base and tool frames, optional IK limits and optional joint ranges. It converts them into
-//! the Bosch `TTRAN` record of [`rho3_trafo`] and back, and installs them into a
+//! the Bosch `TTRAN` record of [`rho3_t35`] and back, and installs them into a
 //! kinematics slot (`TRAFO_INIT35` plus the limits).
 //!
 //! ## Conventions
@@ -24,7 +24,7 @@
 //!
 //! ## Example
 //! ```
-//! use rho3_trafo::{T35, REALFELD};
+//! use rho3_t35::{T35, REALFELD};
 //!
 //! // The embedded default, fixtures/md/piap120.toml.
 //! let md = rho3_md::piap120();
@@ -62,7 +62,7 @@ pub use schema::{
     Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, SECTIONS,
 };
 
-use rho3_trafo::T35;
+use rho3_t35::T35;
 
 /// The text of `fixtures/md/piap120.toml`, embedded: the default machine data.
 pub const PIAP120_TOML: &str = include_str!("../../../fixtures/md/piap120.toml");
@@ -135,7 +135,7 @@ mod tests {
             [0.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0, 0.0]
         );
         assert_eq!((md.robot.axes, md.robot.pm_1, md.robot.rtyp), (6, 1, 35));
-        assert_eq!(md.limits(), rho3_trafo::Limits::default());
+        assert_eq!(md.limits(), rho3_t35::Limits::default());
         md.validate().unwrap();
     }
 

@@ -160,7 +160,7 @@ pub enum ToolOrientation {
 }
 
 /// `[limits]`: each key is optional; `None` takes the core's default
-/// ([`rho3_trafo::Limits::default`]).
+/// ([`rho3_t35::Limits::default`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct LimitsSection {
     /// `tol_pos_mm`: `TOL_POS`, IK stop on the TCP position error (mm).

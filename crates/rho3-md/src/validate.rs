@@ -4,7 +4,7 @@
 //! They are the rules `TRAFO_INIT35` and `set_limits` apply (code 10), stated per key, so that
 //! data that passes here is never rejected by the core.
 
-use rho3_trafo::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, RTYP_T35};
+use rho3_t35::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, RTYP_T35};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{MachineData, ToolOrientation};

@@ -1,7 +1,7 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
-//! # rho3-trafo: the Bosch rho3 transformation T35 for the PIAP 120/150 kg robot
+//! # rho3-t35: the Bosch rho3 transformation T35 for the PIAP 120/150 kg robot
 //!
 //! A `no_std`, allocation-free, `unsafe`-free reimplementation of the Pascal module that PIAP
 //! (Warsaw) wrote in 1996 for the rho3 controller: `VTRANP35` (machine axes to the TCP),
@@ -21,7 +21,7 @@
 //!
 //! ## Example
 //! ```
-//! use rho3_trafo::{T35, TTRAN, REALFELD};
+//! use rho3_t35::{T35, TTRAN, REALFELD};
 //!
 //! let mut t35 = T35::default();
 //! let tran = TTRAN::t35([450.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0], [0.0; 4], 1, 6);

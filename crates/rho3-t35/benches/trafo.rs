@@ -1,10 +1,10 @@
 //! ns per VTRANP35 and RTRANP35 call over a fixed pose set, and the IK iteration histogram.
 //!
-//! `cargo bench -p rho3-trafo`. The pose set: 1024 random joint vectors of the piap120 arm
+//! `cargo bench -p rho3-t35`. The pose set: 1024 random joint vectors of the piap120 arm
 //! (fixed seed), old values within ±0.01 rad of the truth (a CP interpolation step and more).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use rho3_trafo::{REALFELD, T35, TTRAN};
+use rho3_t35::{REALFELD, T35, TTRAN};
 
 #[path = "../tests/common/lcg.rs"]
 mod lcg;

@@ -2,9 +2,9 @@
 //! Run with `--nocapture` to see the histograms (the figures in docs/kinematics.md).
 #![allow(clippy::needless_range_loop)]
 
-use rho3_trafo::dk::{dk, Arm};
-use rho3_trafo::ik::{solve, IkParams};
-use rho3_trafo::*;
+use rho3_t35::dk::{dk, Arm};
+use rho3_t35::ik::{solve, IkParams};
+use rho3_t35::*;
 
 #[path = "common/lcg.rs"]
 mod lcg;

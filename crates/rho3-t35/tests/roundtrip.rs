@@ -2,9 +2,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use proptest::prelude::*;
-use rho3_trafo::consts::{DEG_TO_RAD, RAD_TO_DEG};
-use rho3_trafo::frame::{mat_tmul, rot_oat};
-use rho3_trafo::*;
+use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
+use rho3_t35::frame::{mat_tmul, rot_oat};
+use rho3_t35::*;
 
 /// Deterministic runs: a fixed seed and no regression files.
 fn fixed_seed() -> ProptestConfig {
@@ -103,7 +103,7 @@ proptest! {
 /// θ3 + γ from ±90°, with the DH θ3 = PM_1·(MK3 + F4·MK2), PM_1 = −1, F4 = 1, γ = atan2(60, 1350).
 fn elbow_margin_deg(j: &[f64; 6]) -> f64 {
     let phi = -(j[2] + j[1]) + 60.0f64.atan2(1350.0) * RAD_TO_DEG;
-    let p = rho3_trafo::frame::normalise(phi * DEG_TO_RAD) * RAD_TO_DEG;
+    let p = rho3_t35::frame::normalise(phi * DEG_TO_RAD) * RAD_TO_DEG;
     (p - 90.0).abs().min((p + 90.0).abs())
 }
 
