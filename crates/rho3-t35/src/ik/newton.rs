@@ -18,6 +18,9 @@
 //! the residual in θ1..θ3 stays well-conditioned there. The outer iterations (evaluations of
 //! F) are bounded by `MAX_ITER`; `docs/kinematics.md` gives the measured distribution.
 //! Everything is deterministic: no randomness, no restarts, a fixed operation order.
+//!
+//! The same Newton iteration, with the wrist flip held fixed, polishes every root that
+//! [`super::all`] isolates.
 
 use core::f64::consts::PI;
 
@@ -100,12 +103,14 @@ struct Eval {
 }
 
 /// Everything the evaluations share.
-struct Problem<'a> {
+pub(crate) struct Problem<'a> {
     arm: &'a Arm,
     par: &'a IkParams,
     target: &'a Frame,
     /// Old θ1..θ6 (rad).
     old: &'a [f64; 6],
+    /// The wrist flip (sign of sin θ5) held fixed, or `None`: the one nearest the old values.
+    flip: Option<f64>,
     /// sin/cos of the old θ4, θ5, θ6.
     s4_old: f64,
     c4_old: f64,
@@ -149,6 +154,34 @@ fn rot_axis(k: &Vec3, s: f64, c: f64) -> Mat3 {
             c + k[2] * k[2] * v,
         ],
     ]
+}
+
+impl<'a> Problem<'a> {
+    /// The problem of reaching `target` from the old DH joint variables `old` (rad), with the
+    /// wrist flip `flip` held fixed (`Some(±1.0)`) or chosen nearest the old values (`None`).
+    pub(crate) fn new(
+        arm: &'a Arm,
+        par: &'a IkParams,
+        target: &'a Frame,
+        old: &'a [f64; 6],
+        flip: Option<f64>,
+    ) -> Problem<'a> {
+        let (s4_old, c4_old) = libm::sincos(old[3]);
+        let s5_old = libm::sin(old[4]);
+        let (s6_old, c6_old) = libm::sincos(old[5]);
+        Problem {
+            arm,
+            par,
+            target,
+            old,
+            flip,
+            s4_old,
+            c4_old,
+            s5_old,
+            s6_old,
+            c6_old,
+        }
+    }
 }
 
 impl Problem<'_> {
@@ -219,7 +252,7 @@ impl Problem<'_> {
     fn eval(&self, a: &ArmSinCos) -> Eval {
         let w = wrist_point(self.arm, a);
         let r0_3 = r03(a);
-        let wr = self.wrist(&r0_3, None);
+        let wr = self.wrist(&r0_3, self.flip);
         let f = sub(&add(&w, &wr.u), &self.target.p);
         Eval {
             w,
@@ -396,6 +429,15 @@ fn arm_from_wrist(
     Some(([t1, t2, t3], a))
 }
 
+/// The quick reject: every wrist point lies within L7 + 2·L6 of the flange; if even the
+/// nearest shoulder position cannot reach that ball, nothing can.
+pub(crate) fn beyond_reach(arm: &Arm, par: &IkParams, target: &Frame) -> bool {
+    let pxy = libm::sqrt(target.p[0] * target.p[0] + target.p[1] * target.p[1]);
+    let dz = target.p[2] - arm.l1;
+    let dmin = libm::sqrt((pxy - arm.l3) * (pxy - arm.l3) + dz * dz);
+    dmin - arm.r_wrist() > (arm.l2 + arm.l56) * (1.0 + par.eps_stretched)
+}
+
 /// Solves the IK for the flange frame `target` (robot-foot frame), starting from, and
 /// choosing every branch nearest to, the old DH joint variables `old` (rad).
 ///
@@ -407,28 +449,13 @@ pub fn solve(
     target: &Frame,
     old: &[f64; 6],
 ) -> Result<IkSolution, TransErr> {
-    // Quick reject: every wrist point lies within L7 + 2·L6 of the flange; if even the nearest
-    // shoulder position cannot reach that ball, nothing can.
-    let pxy = libm::sqrt(target.p[0] * target.p[0] + target.p[1] * target.p[1]);
-    let dz = target.p[2] - arm.l1;
-    let dmin = libm::sqrt((pxy - arm.l3) * (pxy - arm.l3) + dz * dz);
-    if dmin - arm.r_wrist() > (arm.l2 + arm.l56) * (1.0 + par.eps_stretched) {
+    if beyond_reach(arm, par, target) {
         return Err(TransErr::OutOfReach);
     }
-    let (s4o, c4o) = libm::sincos(old[3]);
+    let pr = Problem::new(arm, par, target, old, None);
+    let (s4o, c4o) = (pr.s4_old, pr.c4_old);
     let (s5o, c5o) = libm::sincos(old[4]);
-    let (s6o, c6o) = libm::sincos(old[5]);
-    let pr = Problem {
-        arm,
-        par,
-        target,
-        old,
-        s4_old: s4o,
-        c4_old: c4o,
-        s5_old: s5o,
-        s6_old: s6o,
-        c6_old: c6o,
-    };
+    let (s6o, c6o) = (pr.s6_old, pr.c6_old);
     // Start from the old arm angles when they are near the target: Newton then finds the
     // solution nearest to them even where two solutions lie close together (near the
     // stretched arm). Otherwise, or when that does not converge (within a few centimetres of
@@ -462,6 +489,12 @@ pub fn solve(
 }
 
 impl Problem<'_> {
+    /// Newton's method from the arm angles `q` (rad), at most `max_iter` evaluations.
+    pub(crate) fn newton_from(&self, q: [f64; 3], max_iter: i16) -> Result<IkSolution, TransErr> {
+        let a = ArmSinCos::new(q[0], q[1], q[2]);
+        self.newton(q, a, self.eval(&a), max_iter)
+    }
+
     /// Newton's method on θ1..θ3 from `q` (sines and cosines `a`, residual `e`), at most
     /// `max_iter` evaluations of the residual, the given one included.
     fn newton(

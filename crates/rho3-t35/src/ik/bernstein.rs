@@ -1,0 +1,415 @@
+//! Certified real-root isolation of a degree-12 polynomial in Bernstein form on [−1, 1].
+//!
+//! The polynomial comes from 13 values at Chebyshev nodes (an exact interpolation: the
+//! function is a polynomial of degree 12) together with a bound on their errors. Descartes'
+//! rule of signs in the Bernstein basis decides an interval: no sign change in the
+//! coefficients means no root, exactly one means exactly one root. A coefficient whose
+//! magnitude is within the error bound has no certain sign; intervals that cannot be decided
+//! are halved by de Casteljau's algorithm (convex combinations: the error bound of the
+//! coefficients carries over unchanged). What remains undecided is reported as such, never
+//! dropped: an interval where every coefficient lies within the error bound (`Undecided`,
+//! the caller resamples it more finely) or an interval narrower than [`MIN_WIDTH`] that
+//! still has sign changes (`Cluster`: roots closer together than the data can separate).
+
+/// Degree of the polynomials.
+pub const DEG: usize = 12;
+/// Number of coefficients.
+pub const NCOEF: usize = DEG + 1;
+/// Bernstein coefficients on an interval.
+pub type Bern = [f64; NCOEF];
+
+/// The interpolation nodes on [−1, 1]: the 13 Chebyshev points `cos((2j+1)π/26)`, ascending.
+pub const NODES: [f64; NCOEF] = [
+    -0.992708874098054,
+    -0.9350162426854148,
+    -0.8229838658936564,
+    -0.6631226582407952,
+    -0.46472317204376856,
+    -0.23931566428755777,
+    0.0,
+    0.23931566428755777,
+    0.46472317204376856,
+    0.6631226582407952,
+    0.8229838658936564,
+    0.9350162426854148,
+    0.992708874098054,
+];
+
+/// Values at [`NODES`] → Bernstein coefficients on [−1, 1] (the inverse of the 13×13
+/// collocation matrix, computed in 60-digit arithmetic and rounded once).
+#[rustfmt::skip]
+pub const VAL_TO_BERN: [[f64; NCOEF]; NCOEF] = include!("bernstein_matrix.in");
+
+/// Smallest interval width (on [−1, 1]) that is still halved: 2⁻⁴⁰.
+pub const MIN_WIDTH: f64 = 9.094947017729282e-13;
+/// Most intervals an isolation reports; more is reported as an overflow.
+pub const MAX_PIECES: usize = 24;
+
+/// What is known of the roots in an interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Exactly one simple root; the end values have opposite signs.
+    One,
+    /// Sign changes left in an interval narrower than [`MIN_WIDTH`].
+    Cluster,
+    /// Every coefficient lies within the error bound: the data cannot tell.
+    Undecided,
+}
+
+/// An interval of [−1, 1] and what is known of its roots.
+#[derive(Clone, Copy, Debug)]
+pub struct Piece {
+    /// Left end.
+    pub lo: f64,
+    /// Right end.
+    pub hi: f64,
+    /// What is known.
+    pub kind: Kind,
+    /// For [`Kind::One`]: the root, refined on the polynomial ([`refine`]); otherwise the
+    /// middle.
+    pub root: f64,
+}
+
+/// The result of an isolation.
+#[derive(Clone, Copy, Debug)]
+pub struct Pieces {
+    /// The pieces, in ascending order; adjacent `Undecided` pieces are merged.
+    pub list: [Piece; MAX_PIECES],
+    /// How many are used.
+    pub len: usize,
+    /// More than [`MAX_PIECES`] were needed (never seen; the caller treats it as failure).
+    pub overflow: bool,
+    /// de Casteljau halvings done.
+    pub splits: u32,
+}
+
+impl Pieces {
+    fn push(&mut self, p: Piece) {
+        if self.len > 0 {
+            let last = &mut self.list[self.len - 1];
+            if last.kind == Kind::Undecided && p.kind == Kind::Undecided && last.hi == p.lo {
+                last.hi = p.hi;
+                return;
+            }
+        }
+        if self.len == MAX_PIECES {
+            self.overflow = true;
+            return;
+        }
+        self.list[self.len] = p;
+        self.len += 1;
+    }
+
+    /// The used pieces.
+    pub fn as_slice(&self) -> &[Piece] {
+        &self.list[..self.len]
+    }
+}
+
+/// Bernstein coefficients from the values at [`NODES`], and a bound on their error from the
+/// values' error bounds `err`.
+pub fn from_values(v: &[f64; NCOEF], err: &[f64; NCOEF]) -> (Bern, f64) {
+    apply(&VAL_TO_BERN, v, err)
+}
+
+/// Bernstein coefficients `m·v` from values `v` with errors `err`, and the coefficients'
+/// error bound.
+pub fn apply(m: &[[f64; NCOEF]; NCOEF], v: &[f64; NCOEF], err: &[f64; NCOEF]) -> (Bern, f64) {
+    let mut b = [0.0; NCOEF];
+    let mut bound = 0.0f64;
+    for (i, row) in m.iter().enumerate() {
+        let (mut s, mut e, mut a) = (0.0, 0.0, 0.0);
+        for j in 0..NCOEF {
+            s += row[j] * v[j];
+            e += libm::fabs(row[j]) * err[j];
+            a += libm::fabs(row[j] * v[j]);
+        }
+        b[i] = s;
+        // The product itself rounds at most 13 times per coefficient.
+        bound = bound.max(e + 2.0 * NCOEF as f64 * f64::EPSILON * a);
+    }
+    (b, bound)
+}
+
+/// de Casteljau at the midpoint: the coefficients on the left and the right half.
+pub fn split(b: &Bern) -> (Bern, Bern) {
+    let mut w = *b;
+    let mut left = [0.0; NCOEF];
+    let mut right = [0.0; NCOEF];
+    left[0] = w[0];
+    right[DEG] = w[DEG];
+    for r in 1..=DEG {
+        for i in 0..=DEG - r {
+            w[i] = 0.5 * (w[i] + w[i + 1]);
+        }
+        left[r] = w[0];
+        right[DEG - r] = w[DEG - r];
+    }
+    (left, right)
+}
+
+/// The polynomial at `x` ∈ [0, 1] of its interval (0 = left end), by Horner's scheme in
+/// `x/(1−x)` or `(1−x)/x`, whichever is at most 1.
+pub fn eval(b: &Bern, x: f64) -> f64 {
+    // Binomial coefficients C(12, i).
+    const BINOM: [f64; NCOEF] = [
+        1.0, 12.0, 66.0, 220.0, 495.0, 792.0, 924.0, 792.0, 495.0, 220.0, 66.0, 12.0, 1.0,
+    ];
+    if x <= 0.5 {
+        let y = x / (1.0 - x);
+        let mut s = b[DEG] * BINOM[DEG];
+        for i in (0..DEG).rev() {
+            s = s * y + b[i] * BINOM[i];
+        }
+        s * pow12(1.0 - x)
+    } else {
+        let y = (1.0 - x) / x;
+        let mut s = b[0] * BINOM[0];
+        for i in 1..=DEG {
+            s = s * y + b[i] * BINOM[i];
+        }
+        s * pow12(x)
+    }
+}
+
+/// `x¹²` by four multiplications.
+#[inline(always)]
+pub fn pow12(x: f64) -> f64 {
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    x4 * x4 * x4
+}
+
+/// What Descartes' rule says of coefficients `c`: `Some(Kind)` when decided, `None` when the
+/// interval must be halved, and `Err(())` when it holds no root.
+#[inline]
+fn classify(c: &Bern, bound: f64, narrow: bool) -> Result<Option<Kind>, ()> {
+    let mut small = 0usize;
+    let mut v = 0u32;
+    let mut prev = 0.0f64;
+    for &x in c {
+        if !(libm::fabs(x) > bound) {
+            small += 1;
+            continue;
+        }
+        if prev != 0.0 && (x > 0.0) != (prev > 0.0) {
+            v += 1;
+        }
+        prev = x;
+    }
+    Ok(if small == NCOEF {
+        Some(Kind::Undecided)
+    } else if small == 0 && v == 0 {
+        return Err(());
+    } else if small == 0 && v == 1 {
+        Some(Kind::One)
+    } else if narrow {
+        Some(Kind::Cluster)
+    } else {
+        None
+    })
+}
+
+/// Isolates the roots of `b` (coefficients on [−1, 1], each within `bound` of the truth).
+pub fn isolate(b: &Bern, bound: f64) -> Pieces {
+    let mut out = Pieces {
+        list: [Piece {
+            lo: 0.0,
+            hi: 0.0,
+            kind: Kind::One,
+            root: 0.0,
+        }; MAX_PIECES],
+        len: 0,
+        overflow: false,
+        splits: 0,
+    };
+    descend(b, -1.0, 1.0, bound, 0, &mut out);
+    out
+}
+
+/// Depth-first, left half first, so pieces come out in ascending order; the depth is at
+/// most [`MAX_DEPTH`] (the width halves each level down to [`MIN_WIDTH`]).
+fn descend(c: &Bern, lo: f64, hi: f64, bound: f64, depth: u32, out: &mut Pieces) {
+    let narrow = hi - lo < MIN_WIDTH || depth >= MAX_DEPTH;
+    match classify(c, bound, narrow) {
+        Err(()) => {}
+        Ok(Some(kind)) => {
+            let root = if kind == Kind::One {
+                lo + (hi - lo) * refine(c, bound)
+            } else {
+                0.5 * (lo + hi)
+            };
+            out.push(Piece { lo, hi, kind, root });
+        }
+        Ok(None) => {
+            let mid = 0.5 * (lo + hi);
+            let (l, r) = split(c);
+            out.splits += 1;
+            descend(&l, lo, mid, bound, depth + 1, out);
+            descend(&r, mid, hi, bound, depth + 1, out);
+        }
+    }
+}
+
+/// Deepest halving: log2(2 / MIN_WIDTH) = 41.
+pub const MAX_DEPTH: u32 = 41;
+
+/// The root of `c` in its interval (which holds exactly one, with end values of opposite
+/// signs), as a fraction of the interval. Newton's method on the polynomial, safeguarded by
+/// the bracket (bisection when a step leaves it), stopped when the value is within `bound`
+/// (nothing more can be known) or after [`REFINE_ITER`] steps.
+pub fn refine(c: &Bern, bound: f64) -> f64 {
+    // Derivative coefficients: 12·(b_{i+1} − b_i), degree 11.
+    let mut d = [0.0; DEG];
+    for i in 0..DEG {
+        d[i] = DEG as f64 * (c[i + 1] - c[i]);
+    }
+    let (mut a, mut b) = (0.0f64, 1.0f64);
+    let fa_pos = c[0] > 0.0;
+    let (fa, fb) = (c[0], c[DEG]);
+    let mut x = a - fa * (b - a) / (fb - fa);
+    if !(x > a && x < b) {
+        x = 0.5;
+    }
+    for _ in 0..REFINE_ITER {
+        let fx = eval(c, x);
+        if !(libm::fabs(fx) > bound) {
+            return x;
+        }
+        if (fx > 0.0) == fa_pos {
+            a = x;
+        } else {
+            b = x;
+        }
+        let dx = eval11(&d, x);
+        let mut xn = x - fx / dx;
+        if !(xn > a && xn < b) {
+            xn = 0.5 * (a + b);
+        }
+        if libm::fabs(xn - x) <= 2.0 * f64::EPSILON * libm::fabs(x).max(f64::MIN_POSITIVE) {
+            return xn;
+        }
+        x = xn;
+    }
+    x
+}
+
+/// A degree-11 Bernstein polynomial at `x` ∈ [0, 1] (the derivative in [`refine`]).
+fn eval11(d: &[f64; DEG], x: f64) -> f64 {
+    const BINOM: [f64; DEG] = [
+        1.0, 11.0, 55.0, 165.0, 330.0, 462.0, 462.0, 330.0, 165.0, 55.0, 11.0, 1.0,
+    ];
+    let n = DEG - 1;
+    if x <= 0.5 {
+        let y = x / (1.0 - x);
+        let mut s = d[n] * BINOM[n];
+        for i in (0..n).rev() {
+            s = s * y + d[i] * BINOM[i];
+        }
+        s * pow12(1.0 - x) / (1.0 - x)
+    } else {
+        let y = (1.0 - x) / x;
+        let mut s = d[0] * BINOM[0];
+        for i in 1..=n {
+            s = s * y + d[i] * BINOM[i];
+        }
+        s * pow12(x) / x
+    }
+}
+
+/// Bound on the steps of [`refine`] (safeguarded Newton converges quadratically; 60 also
+/// covers plain bisection to the double-precision resolution of [0, 1]).
+pub const REFINE_ITER: usize = 60;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A polynomial given by its roots (times a constant), sampled at the nodes, and the
+    /// error bound of its coefficients.
+    fn from_roots(roots: &[f64], scale: f64) -> (Bern, f64) {
+        let mut v = [0.0; NCOEF];
+        for (j, s) in NODES.iter().enumerate() {
+            let mut p = scale;
+            for r in roots {
+                p *= s - r;
+            }
+            // Pad to degree 12 with a positive factor.
+            for _ in roots.len()..DEG {
+                p *= 2.5 + s;
+            }
+            v[j] = p;
+        }
+        from_values(&v, &[0.0; NCOEF])
+    }
+
+    #[test]
+    fn interpolation_reproduces_a_polynomial() {
+        let (b, _) = from_roots(&[-0.3, 0.1, 0.7], 1.0);
+        for &s in &[-1.0, -0.5, 0.0, 0.25, 0.9, 1.0] {
+            let want = (s + 0.3) * (s - 0.1) * (s - 0.7) * libm::pow(2.5 + s, 9.0);
+            let got = eval(&b, 0.5 * (s + 1.0));
+            assert!(
+                (got - want).abs() < 1e-11 * want.abs().max(1.0),
+                "s {s}: {got} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn isolates_separated_roots() {
+        let roots = [-0.9, -0.2, 0.3, 0.31, 0.8];
+        let (b, bound) = from_roots(&roots, 1.0);
+        let p = isolate(&b, bound);
+        assert!(!p.overflow);
+        assert_eq!(p.len, 5, "{:?}", p.as_slice());
+        for (q, want) in p.as_slice().iter().zip(roots) {
+            assert_eq!(q.kind, Kind::One, "{q:?}");
+            let r = q.root;
+            assert!((r - want).abs() < 1e-12, "{r} vs {want}");
+        }
+    }
+
+    /// Roots closer than the data can separate are covered by pieces that say so, and no
+    /// piece claims a single root there.
+    fn covered_not_lost(roots: &[f64]) {
+        let (b, bound) = from_roots(roots, 1.0);
+        let p = isolate(&b, bound);
+        assert!(!p.overflow);
+        for r in roots {
+            let near = p
+                .as_slice()
+                .iter()
+                .any(|q| q.kind != Kind::One && q.lo - 1e-4 <= *r && *r <= q.hi + 1e-4);
+            assert!(near, "root {r} not covered: {:?}", p.as_slice());
+        }
+        for q in p.as_slice() {
+            assert!(q.kind != Kind::One, "{q:?}");
+        }
+    }
+
+    #[test]
+    fn close_pair_is_covered() {
+        covered_not_lost(&[0.3, 0.30001]);
+    }
+
+    #[test]
+    fn double_root_is_covered() {
+        covered_not_lost(&[0.25, 0.25]);
+    }
+
+    #[test]
+    fn below_the_error_bound_is_undecided_and_merged() {
+        let (b, _) = from_roots(&[0.0], 1e-20);
+        let p = isolate(&b, 1.0);
+        assert_eq!(p.len, 1);
+        assert_eq!(p.list[0].kind, Kind::Undecided);
+        assert_eq!((p.list[0].lo, p.list[0].hi), (-1.0, 1.0));
+    }
+
+    #[test]
+    fn no_root_no_piece() {
+        let (b, bound) = from_roots(&[], 3.0);
+        assert_eq!(isolate(&b, bound).len, 0);
+    }
+}

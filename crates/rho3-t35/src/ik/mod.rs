@@ -1,0 +1,22 @@
+//! Inverse kinematics of the PIAP arm.
+//!
+//! - [`solve`] (module `newton`): the fast path. Newton's method on θ1..θ3 with the exact
+//!   closed-form wrist, from the old axes. A controller calls it cycle after cycle.
+//! - [`solve_all`] (module `all`): every solution of a flange pose, with its configuration.
+//!   The IK reduces to one equation in θ5 whose product over the four branches is a
+//!   trigonometric polynomial of degree 6 ([`univariate`]); its real roots are isolated with
+//!   certainty ([`bernstein`]) and each is polished by the same Newton iteration.
+//! - [`config`]: the configuration label of a solution (shoulder, elbow, wrist flags and a
+//!   branch index), with the mapping to KUKA's Status and ABB's confdata.
+
+pub mod all;
+pub mod bernstein;
+pub mod config;
+mod newton;
+pub(crate) mod univariate;
+
+pub use all::{solve_all, Solution, Solutions, MAX_SOLUTIONS};
+pub use config::Config;
+pub use newton::{
+    solve, IkParams, IkSolution, DLS_LAMBDA_REL, FD_STEP_RAD, MAX_STEP_RAD, START_OLD_MAX_MM,
+};
