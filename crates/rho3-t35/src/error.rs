@@ -32,6 +32,8 @@ pub enum TransErr {
     MachineDataFile = 12,
     /// 13: an internal failure was caught at the C boundary (a bug: please report).
     Internal = 13,
+    /// 15, RTRAN: the pose has solutions, but none in the requested configuration.
+    ConfigNotFound = 15,
 }
 
 /// `TRANS_ERR` value of a successful call.
@@ -39,7 +41,7 @@ pub const TRANS_OK: i16 = 0;
 
 impl TransErr {
     /// Every code, in numeric order.
-    pub const ALL: [TransErr; 13] = [
+    pub const ALL: [TransErr; 14] = [
         Self::DegenerateOrientation,
         Self::OutOfReach,
         Self::InsideInnerLimit,
@@ -53,6 +55,7 @@ impl TransErr {
         Self::NullPointer,
         Self::MachineDataFile,
         Self::Internal,
+        Self::ConfigNotFound,
     ];
 
     /// The number firmware sees.
@@ -81,6 +84,7 @@ impl TransErr {
             Self::NullPointer => "null pointer",
             Self::MachineDataFile => "machine-data file could not be read or parsed",
             Self::Internal => "internal failure caught at the C boundary",
+            Self::ConfigNotFound => "RTRAN: no solution in the requested configuration",
         }
     }
 }
@@ -106,11 +110,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn codes_are_dense_stable_and_round_trip() {
+    fn codes_are_ordered_stable_and_round_trip() {
         for (i, e) in TransErr::ALL.iter().enumerate() {
-            assert_eq!(e.code(), i as i16 + 1);
+            assert!(i == 0 || TransErr::ALL[i - 1].code() < e.code());
             assert_eq!(TransErr::from_code(e.code()), Some(*e));
         }
+        assert_eq!(TransErr::ConfigNotFound.code(), 15);
         assert_eq!(TransErr::from_code(0), None);
         assert_eq!(trans_err_text(0), "ok");
         assert_eq!(trans_err_text(999), "unknown TRANS_ERR code");

@@ -53,7 +53,10 @@ pub mod trafo;
 pub use arctan::ARC_TAN;
 pub use error::{trans_err_text, TransErr, TRANS_OK};
 pub use layout::*;
-pub use trafo::{kin_index, rtran, set_limits, trafo_init35, trf_cnt_next, vtran, Limits, T35};
+pub use trafo::{
+    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_path, set_limits,
+    trafo_init35, trf_cnt_next, vtran, Limits, RtranPath, T35,
+};
 
 impl TTRAN {
     /// An all-zero record.

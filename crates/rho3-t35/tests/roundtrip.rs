@@ -179,8 +179,9 @@ fn unwrapping_across_180_and_multi_turn() {
     let mk = realfeld(&[179.9, 10.0, 20.0, -179.5, 30.0, 170.0]);
     let mut rk = [0.0; 20];
     t.vtranp35(&mk, &mut rk, 1).unwrap();
-    // Old values on the other side of ±180° and several turns away.
-    let mut back = realfeld(&[-179.9 - 360.0, 10.0, 20.0, 179.0 + 720.0, 30.0, 700.0]);
+    // Old values on the other side of ±180° and turns away, each within 2° of the pose's
+    // own axes (modulo 360°), so that its solution is the nearest one.
+    let mut back = realfeld(&[-179.9 - 360.0, 10.0, 20.0, 179.0 + 720.0, 30.0, 171.0 + 360.0]);
     t.rtranp35(&rk, &mut back, 1).unwrap();
     let expect = [
         179.9 - 720.0,
@@ -351,7 +352,8 @@ fn failures_leave_outputs_untouched_and_set_codes() {
         (sentinel, 2, 2)
     );
     // Inside the inner limit: a short forearm (L56 = 400 mm, inner radius 750 mm) and a
-    // target at the shoulder, nearer than every wrist point could be.
+    // target on axis 1, 350 mm from axis 2 whichever way axis 1 turns: every wrist point
+    // is at least 750 mm from axis 2 and the flange within 2·L6 = 240 mm of it.
     let mut short = T35::default();
     short
         .trafo_init35(
@@ -359,15 +361,17 @@ fn failures_leave_outputs_untouched_and_set_codes() {
             1,
         )
         .unwrap();
-    let near = realfeld(&[0.0, 350.0, 0.0, 0.0, 0.0, 0.0]);
+    let near = realfeld(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
     assert_eq!(
         short.rtranp35(&near, &mut mk, 1),
         Err(TransErr::InsideInnerLimit)
     );
     assert_eq!(mk, sentinel);
-    // Iteration bound: one outer iteration is not enough from distant old values.
+    // Iteration bound: with one evaluation per Newton start and a tolerance below rounding,
+    // no root can be polished: code 6, outputs untouched.
     let lim = Limits {
         max_iter: 1,
+        tol_pos: 1e-15,
         ..Limits::default()
     };
     set_limits(&mut t.TRAFO_GLOBAL[0], &lim).unwrap();

@@ -25,7 +25,9 @@ use core::f64::consts::PI;
 use super::bernstein::{self, Bern, Kind, NCOEF, NODES};
 use super::config::Config;
 use super::newton::{IkParams, Problem};
-use super::univariate::{arm_angles, branches, h_value, phi_residual, Target};
+use super::univariate::{
+    arm_angles, branches, h_value, phi_residual, wrist_distance2, Target,
+};
 use crate::dk::Arm;
 use crate::error::TransErr;
 use crate::frame::{ang_dist, normalise, Frame};
@@ -188,7 +190,8 @@ impl Chart {
 /// `old` (DH, rad) only fixes θ4 where θ5 = 0 leaves it free (and the wrist flip there); `pm`
 /// is `PM_1`, for the sign of axis 5 in the labels. Errors: code 2 or 3 when there is no
 /// solution (beyond reach, inside the inner limit), 4 when a solution has W on axis 2, 6
-/// when more candidates or charts were needed than the fixed capacities hold (never seen).
+/// when roots were found but none could be polished within `MAX_ITER` (or more candidates
+/// or charts were needed than the fixed capacities hold; never seen).
 pub fn solve_all(
     arm: &Arm,
     par: &IkParams,
@@ -217,6 +220,7 @@ pub fn solve_all(
         coef[k] = bernstein::apply(m, &v, &err);
     }
     let mut next = 0usize;
+    let mut certified_roots = 0u32;
     while next < nchart {
         let ch = charts[next];
         let (b, bound): (Bern, f64) = if next < 2 {
@@ -244,7 +248,10 @@ pub fn solve_all(
                 Candidate { lam, mu }
             };
             match p.kind {
-                Kind::One => push(&mut cands, &mut ncand, at(p.root))?,
+                Kind::One => {
+                    certified_roots += 1;
+                    push(&mut cands, &mut ncand, at(p.root))?
+                }
                 Kind::Cluster => push(&mut cands, &mut ncand, at(0.5 * (p.lo + p.hi)))?,
                 Kind::Undecided if ch.level < LOCAL_LEVELS => {
                     if nchart == MAX_CHARTS {
@@ -272,7 +279,13 @@ pub fn solve_all(
         return Err(TransErr::ShoulderSingular);
     }
     if out.is_empty() {
-        return Err(classify_empty(arm, &tg));
+        // Certain roots that no Newton start could polish are a convergence failure; no
+        // certain root means no solution.
+        return Err(if certified_roots > 0 {
+            TransErr::NotConverged
+        } else {
+            classify_empty(arm, &tg)
+        });
     }
     label(arm, pm, &mut out);
     Ok(out)
@@ -381,11 +394,12 @@ fn label(arm: &Arm, pm: f64, out: &mut Solutions) {
     }
 }
 
-/// Why a pose without solutions has none: code 2 when every real branch leaves the lower
-/// arm too short (`|V| > L2` throughout: beyond reach), code 3 when every one leaves it too
-/// long (inside the inner limit); code 2 when the branches disagree.
+/// Why a pose without solutions has none: code 3 when every wrist point the orientation
+/// allows (sampled over θ5 and the branches) lies nearer axis 2 than `|L2 − L56|`, code 2
+/// otherwise (beyond reach, or reachable only with another orientation).
 fn classify_empty(arm: &Arm, tg: &Target) -> TransErr {
-    let (mut pos, mut neg) = (false, false);
+    let inner = arm.l2 - arm.l56;
+    let inner2 = inner * inner;
     for j in 0..48 {
         let th = -PI + (j as f64 + 0.5) * (2.0 * PI / 48.0);
         let (mu, lam) = libm::sincos(0.5 * th);
@@ -394,17 +408,13 @@ fn classify_empty(arm: &Arm, tg: &Target) -> TransErr {
         };
         for b in bs.iter().filter(|b| b.r2 >= 0.0) {
             for pm_phi in [1.0, -1.0] {
-                let e = phi_residual(arm, b, pm_phi).0;
-                pos |= e > 0.0;
-                neg |= e < 0.0;
+                if !(wrist_distance2(arm, b, lam, pm_phi) < inner2) {
+                    return TransErr::OutOfReach;
+                }
             }
         }
     }
-    if neg && !pos {
-        TransErr::InsideInnerLimit
-    } else {
-        TransErr::OutOfReach
-    }
+    TransErr::InsideInnerLimit
 }
 
 #[cfg(test)]

@@ -11,6 +11,7 @@
 
 pub mod all;
 pub mod bernstein;
+pub mod certify;
 pub mod config;
 mod newton;
 pub(crate) mod univariate;

@@ -56,6 +56,13 @@ pub struct IkSolution {
     pub iterations: i16,
     /// The final flange position error (mm).
     pub error: f64,
+    /// Forward-difference Jacobian (mm/rad) of the position residual in θ1..θ3 from the
+    /// last Newton step, taken at arm angles `jac_dist` (rad, Euclidean) from the solution.
+    pub jac: Mat3,
+    /// See `jac`; infinite when the start met the tolerance without a step.
+    pub jac_dist: f64,
+    /// The wrist flip (sign of sin θ5) `jac` was formed with.
+    pub jac_flip: f64,
 }
 
 /// Forward-difference step of the Jacobian: 2⁻²³ rad.
@@ -286,7 +293,7 @@ impl Problem<'_> {
 
     /// The Newton step for θ1..θ3 at `e`: damped least squares on the difference Jacobian.
     #[inline(always)] // hot path: out of line it costs 13 % more instructions (callgrind)
-    fn step(&self, e: &Eval, a: &ArmSinCos) -> [f64; 3] {
+    fn step(&self, e: &Eval, a: &ArmSinCos) -> ([f64; 3], Mat3) {
         let mut j = [[0.0; 3]; 3];
         for c in 0..3 {
             let fc = self.eval_turned(e, a, c);
@@ -300,7 +307,21 @@ impl Problem<'_> {
             let s = MAX_STEP_RAD / big;
             d = [d[0] * s, d[1] * s, d[2] * s];
         }
-        d
+        (d, j)
+    }
+
+    /// The forward-difference Jacobian of the position residual at arm angles `q` (rad).
+    pub(crate) fn jacobian_at(&self, q: &[f64; 3]) -> Mat3 {
+        let a = ArmSinCos::new(q[0], q[1], q[2]);
+        let e = self.eval(&a);
+        let mut j = [[0.0; 3]; 3];
+        for c in 0..3 {
+            let fc = self.eval_turned(&e, &a, c);
+            for (r, row) in j.iter_mut().enumerate() {
+                row[c] = (fc[r] - e.f[r]) / FD_STEP_RAD;
+            }
+        }
+        j
     }
 
     /// θ1..θ6 (rad) of a converged evaluation with arm angles `q`.
@@ -505,6 +526,7 @@ impl Problem<'_> {
         max_iter: i16,
     ) -> Result<IkSolution, TransErr> {
         let (arm, par) = (self.arm, self.par);
+        let (mut jac, mut jac_dist, mut jac_flip) = ([[0.0; 3]; 3], f64::INFINITY, 0.0);
         for it in 1..=max_iter {
             let err = norm(&e.f);
             if err <= par.tol_pos {
@@ -516,12 +538,16 @@ impl Problem<'_> {
                     theta: self.angles(&q, &e.wr),
                     iterations: it,
                     error: err,
+                    jac,
+                    jac_dist,
+                    jac_flip,
                 });
             }
             if !err.is_finite() || it == max_iter {
                 break;
             }
-            let d = self.step(&e, &a);
+            let (d, j) = self.step(&e, &a);
+            (jac, jac_dist, jac_flip) = (j, norm(&d), e.wr.sign);
             q = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
             a = ArmSinCos::new(q[0], q[1], q[2]);
             e = self.eval(&a);

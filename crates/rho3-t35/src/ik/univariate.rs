@@ -234,6 +234,18 @@ pub(crate) fn phi_residual(arm: &Arm, b: &Branch, pm: f64) -> (f64, f64) {
     (x * x + y * y - l2q, x * x + y * y + l2q)
 }
 
+/// The squared distance of the wrist point W from axis 2 in the arm plane (mm²) on the φ
+/// branch `pm` (±1) of `b` at half-angle cosine `lam`: `W − O1 = V + f`, f the forearm
+/// vector `(L5·C − L4·S, L4·C + L5·S)`.
+pub(crate) fn wrist_distance2(arm: &Arm, b: &Branch, lam: f64, pm: f64) -> f64 {
+    let r = pm * libm::sqrt(b.r2.max(0.0));
+    let c = b.c0 + lam * r * b.cd;
+    let s = b.s0 + lam * r * b.sd;
+    let x = b.x0 + r * b.xr + arm.l5 * c - arm.l4 * s;
+    let y = b.y0 + r * b.yr + arm.l4 * c + arm.l5 * s;
+    x * x + y * y
+}
+
 /// θ1..θ3 (rad) of the φ branch `pm` (±1) of `b` at half-angle cosine `lam`, r² clipped
 /// at 0.
 pub(crate) fn arm_angles(b: &Branch, lam: f64, pm: f64) -> [f64; 3] {
