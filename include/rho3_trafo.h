@@ -125,6 +125,38 @@
 #define RHO3_TRANS_ERR_INTERNAL 13
 
 /**
+ * `TRANS_ERR` 15, RTRAN in a configuration (`rho3_rtran_cfg`): the pose has solutions, but
+ * none in the requested configuration.
+ */
+#define RHO3_TRANS_ERR_CONFIG_NOT_FOUND 15
+
+/**
+ * Most solutions `rho3_rtran_all` can report: the IK's fixed capacity (a pose of this arm
+ * has at most 12).
+ */
+#define RHO3_MAX_SOLUTIONS 16
+
+/**
+ * Bit of a configuration byte (`rho3_rtran_all`): the wrist point behind axis 1.
+ */
+#define RHO3_CFG_BACK 1
+
+/**
+ * Bit of a configuration byte: the wrist point below the lower-arm line (elbow down).
+ */
+#define RHO3_CFG_BELOW 2
+
+/**
+ * Bit of a configuration byte: axis 5 negative as the machine counts it.
+ */
+#define RHO3_CFG_WRIST_NEG 4
+
+/**
+ * Shift of the branch index in a configuration byte (bits 3..7).
+ */
+#define RHO3_CFG_INDEX_SHIFT 3
+
+/**
  * `REALFELD = ARRAY [1..MAX_ACHS] OF REAL`: machine axes (MK) or space coordinates (RK).
  */
 typedef double REALFELD[MAX_ACHS];
@@ -951,6 +983,26 @@ void VTRANP35(REALFELD *mk, REALFELD *rk, int8_t kin);
  * (no alignment needed). No other call on the same `kin` runs at the same time.
  */
 void RTRANP35(REALFELD *rk, REALFELD *mk, int8_t kin);
+
+/**
+ * Every solution of the TCP `rk` (mm, degrees): solution k goes to `mk_out[k]` (machine
+ * axes in degrees, unwrapped to the old axes, external axes copied from `rk`) and its
+ * configuration byte to `cfg_out[k]` (`RHO3_CFG_*` bits, branch index in bits 3..7),
+ * nearest first by RTRANP35's metric: the largest axis change, ties within 1e-9° broken by
+ * the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`.
+ *
+ * Returns the number of solutions (0..16; at most `cap` are written, the rest are counted
+ * only), or a negative code: −8, −11 (a NULL pointer, or `cap` < 1, which leaves no room
+ * for the old axes), −9, −7, −2..−4, −6. `TRANS_ERR` (global and slot) is 0 or that code.
+ * On failure nothing is written.
+ *
+ * # Safety
+ * `rk` is NULL or points to 20 readable doubles; `mk_out` is NULL or points to `cap`
+ * writable `REALFELD`s, the first one readable; `cfg_out` is NULL or points to `cap`
+ * writable bytes. No alignment needed; `rk` may be `mk_out[0]`. No other call on the same
+ * `kin` runs at the same time.
+ */
+int16_t rho3_rtran_all(int8_t kin, const REALFELD *rk, REALFELD *mk_out, uint8_t *cfg_out, int16_t cap);
 
 /**
  * `TRAFO_INIT35(TRAN, KIN)`: validates the machine data `tran` and initialises the slot of

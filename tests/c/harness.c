@@ -277,6 +277,63 @@ static void check_round_trip_and_aliasing(void)
     }
 }
 
+/* rho3_rtran_all: every solution nearest first, each a true solution, the first one what
+ * RTRANP35 returns; bad arguments give negative codes and write nothing. */
+static void check_rtran_all(void)
+{
+    REALFELD mk, rk, sol[RHO3_MAX_SOLUTIONS], back, probe;
+    uint8_t cfg[RHO3_MAX_SOLUTIONS], cfg0[RHO3_MAX_SOLUTIONS];
+    int i, k, n;
+    fill(&mk, MK0, 6);
+    memset(rk, 0, sizeof rk);
+    VTRANP35(&mk, &rk, 1);
+    memset(sol, 0, sizeof sol);
+    fill(&sol[0], MK0, 6);
+    sol[0][0] += 25.0; /* old axes well away from the answer */
+    sol[0][2] -= 40.0;
+    memcpy(back, sol[0], sizeof back);
+    n = rho3_rtran_all(1, (const REALFELD *)&rk, sol, cfg, RHO3_MAX_SOLUTIONS);
+    check(n >= 2 && n <= 12 && n % 2 == 0 && TRANS_ERR == 0, "rtran_all: %d solutions, %d", n,
+          TRANS_ERR);
+    RTRANP35(&rk, &back, 1);
+    check(TRANS_ERR == 0, "RTRAN from far old values: %d", TRANS_ERR);
+    for (i = 0; i < 6; i++)
+        check(fabs(back[i] - sol[0][i]) < 1e-7, "rtran_all first = RTRAN, axis %d", i + 1);
+    for (k = 0; k < n && k < RHO3_MAX_SOLUTIONS; k++) {
+        memset(probe, 0, sizeof probe);
+        probe[3] = rk[3];
+        probe[4] = rk[4];
+        probe[5] = rk[5];
+        VTRANP35(&sol[k], &probe, 1);
+        for (i = 0; i < 3; i++)
+            check(fabs(probe[i] - rk[i]) < 1e-8, "solution %d passes VTRAN: %c", k, "XYZ"[i]);
+        for (i = 0; i < k; i++)
+            check(cfg[i] != cfg[k], "solutions %d and %d share configuration %u", i, k, cfg[k]);
+    }
+    /* Capacity 1: the count is still the total, only the nearest is written. */
+    memcpy(cfg0, cfg, sizeof cfg);
+    memset(probe, 0, sizeof probe);
+    memcpy(probe, sol[0], sizeof probe);
+    {
+        REALFELD one[1];
+        uint8_t c1 = 255;
+        memcpy(one[0], back, sizeof back);
+        one[0][0] += 25.0;
+        one[0][2] -= 40.0;
+        check(rho3_rtran_all(1, (const REALFELD *)&rk, one, &c1, 1) == n && c1 == cfg0[0],
+              "rtran_all with cap 1 counts all, writes the nearest");
+    }
+    memcpy(probe, sol[0], sizeof probe);
+    check(rho3_rtran_all(1, NULL, sol, cfg, 4) == -RHO3_TRANS_ERR_NULL_POINTER &&
+              TRANS_ERR == RHO3_TRANS_ERR_NULL_POINTER, "rtran_all NULL rk");
+    check(rho3_rtran_all(1, (const REALFELD *)&rk, sol, cfg, 0) == -RHO3_TRANS_ERR_NULL_POINTER, "cap 0");
+    check(rho3_rtran_all(11, (const REALFELD *)&rk, sol, cfg, 4) == -RHO3_TRANS_ERR_KIN_OUT_OF_RANGE, "kin 11");
+    check(rho3_rtran_all(5, (const REALFELD *)&rk, sol, cfg, 4) == -RHO3_TRANS_ERR_NOT_INITIALISED, "kin 5");
+    rk[0] = 9000.0;
+    check(rho3_rtran_all(1, (const REALFELD *)&rk, sol, cfg, 4) == -RHO3_TRANS_ERR_OUT_OF_REACH, "unreachable");
+    check(same_bits(probe, sol[0]), "failures leave mk_out alone");
+}
+
 static void check_trf_cnt(void)
 {
     REALFELD mk, rk;
@@ -689,6 +746,7 @@ int main(int argc, char **argv)
     check_not_initialised();
     check_non_finite();
     check_round_trip_and_aliasing();
+    check_rtran_all();
     check_trf_cnt();
     check_init_from_c();
     check_md_errors(md_dir);

@@ -157,9 +157,12 @@ pub const RHO3_TRANS_ERR_NULL_POINTER: i16 = 11;
 pub const RHO3_TRANS_ERR_MACHINE_DATA_FILE: i16 = 12;
 /// `TRANS_ERR` 13: an internal failure (a panic) was caught at the C boundary; please report.
 pub const RHO3_TRANS_ERR_INTERNAL: i16 = 13;
+/// `TRANS_ERR` 15, RTRAN in a configuration (`rho3_rtran_cfg`): the pose has solutions, but
+/// none in the requested configuration.
+pub const RHO3_TRANS_ERR_CONFIG_NOT_FOUND: i16 = 15;
 
 /// Every named code with its core counterpart, in numeric order (checked at compile time).
-const NAMED_CODES: [(i16, TransErr); 13] = [
+const NAMED_CODES: [(i16, TransErr); 14] = [
     (
         RHO3_TRANS_ERR_DEGENERATE_ORIENTATION,
         TransErr::DegenerateOrientation,
@@ -182,13 +185,14 @@ const NAMED_CODES: [(i16, TransErr); 13] = [
     (RHO3_TRANS_ERR_NULL_POINTER, TransErr::NullPointer),
     (RHO3_TRANS_ERR_MACHINE_DATA_FILE, TransErr::MachineDataFile),
     (RHO3_TRANS_ERR_INTERNAL, TransErr::Internal),
+    (RHO3_TRANS_ERR_CONFIG_NOT_FOUND, TransErr::ConfigNotFound),
 ];
 
 const _: () = {
     let mut i = 0;
     while i < NAMED_CODES.len() {
         assert!(NAMED_CODES[i].0 == NAMED_CODES[i].1.code());
-        assert!(NAMED_CODES[i].0 == i as i16 + 1);
+        assert!(i == 0 || NAMED_CODES[i - 1].0 < NAMED_CODES[i].0);
         assert!(TransErr::ALL[i].code() == NAMED_CODES[i].1.code());
         i += 1;
     }
@@ -288,6 +292,88 @@ pub unsafe extern "C" fn RTRANP35(rk: *mut REALFELD, mk: *mut REALFELD, kin: i8)
             }
         };
         boundary::set_trans_err(code);
+    })
+}
+
+/// Most solutions `rho3_rtran_all` can report: the IK's fixed capacity (a pose of this arm
+/// has at most 12).
+pub const RHO3_MAX_SOLUTIONS: i16 = 16;
+/// Bit of a configuration byte (`rho3_rtran_all`): the wrist point behind axis 1.
+pub const RHO3_CFG_BACK: u8 = 1;
+/// Bit of a configuration byte: the wrist point below the lower-arm line (elbow down).
+pub const RHO3_CFG_BELOW: u8 = 2;
+/// Bit of a configuration byte: axis 5 negative as the machine counts it.
+pub const RHO3_CFG_WRIST_NEG: u8 = 4;
+/// Shift of the branch index in a configuration byte (bits 3..7).
+pub const RHO3_CFG_INDEX_SHIFT: u8 = 3;
+
+const _: () = assert!(
+    RHO3_MAX_SOLUTIONS as usize == rho3_t35::ik::MAX_SOLUTIONS
+        && RHO3_CFG_BACK == rho3_t35::ik::config::CFG_BACK
+        && RHO3_CFG_BELOW == rho3_t35::ik::config::CFG_BELOW
+        && RHO3_CFG_WRIST_NEG == rho3_t35::ik::config::CFG_WRIST_NEG
+        && RHO3_CFG_INDEX_SHIFT == rho3_t35::ik::config::CFG_INDEX_SHIFT
+);
+
+/// Every solution of the TCP `rk` (mm, degrees): solution k goes to `mk_out[k]` (machine
+/// axes in degrees, unwrapped to the old axes, external axes copied from `rk`) and its
+/// configuration byte to `cfg_out[k]` (`RHO3_CFG_*` bits, branch index in bits 3..7),
+/// nearest first by RTRANP35's metric: the largest axis change, ties within 1e-9° broken by
+/// the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`.
+///
+/// Returns the number of solutions (0..16; at most `cap` are written, the rest are counted
+/// only), or a negative code: −8, −11 (a NULL pointer, or `cap` < 1, which leaves no room
+/// for the old axes), −9, −7, −2..−4, −6. `TRANS_ERR` (global and slot) is 0 or that code.
+/// On failure nothing is written.
+///
+/// # Safety
+/// `rk` is NULL or points to 20 readable doubles; `mk_out` is NULL or points to `cap`
+/// writable `REALFELD`s, the first one readable; `cfg_out` is NULL or points to `cap`
+/// writable bytes. No alignment needed; `rk` may be `mk_out[0]`. No other call on the same
+/// `kin` runs at the same time.
+#[no_mangle]
+pub unsafe extern "C" fn rho3_rtran_all(
+    kin: i8,
+    rk: *const REALFELD,
+    mk_out: *mut REALFELD,
+    cfg_out: *mut u8,
+    cap: i16,
+) -> i16 {
+    guard(kin, -RHO3_TRANS_ERR_INTERNAL, || {
+        let r = match Slot::of(kin) {
+            Err(code) => -code,
+            Ok(slot) if rk.is_null() || mk_out.is_null() || cfg_out.is_null() || cap < 1 => {
+                -slot.fail(RHO3_TRANS_ERR_NULL_POINTER)
+            }
+            Ok(slot) => {
+                // SAFETY: non-NULL, 20 readable doubles each (contract); copied before
+                // anything is written.
+                let (rk_in, old) = unsafe { (rk.read_unaligned(), mk_out.read_unaligned()) };
+                let mut out = [[0.0f64; MAX_ACHS]; rho3_t35::ik::MAX_SOLUTIONS];
+                let mut cfg = [rho3_t35::ik::Config::from_byte(0); rho3_t35::ik::MAX_SOLUTIONS];
+                let mut n = 0usize;
+                let code = slot.run(|g| {
+                    n = rho3_t35::rtran_all(g, &rk_in, &old, &mut out, &mut cfg)?;
+                    Ok(())
+                });
+                if code == RHO3_TRANS_OK {
+                    let w = n.min(cap as usize);
+                    for k in 0..w {
+                        // SAFETY: k < cap: `mk_out` and `cfg_out` have `cap` writable
+                        // elements (contract); `wrapping_add` stays inside them.
+                        unsafe {
+                            mk_out.wrapping_add(k).write_unaligned(out[k]);
+                            cfg_out.wrapping_add(k).write(cfg[k].to_byte());
+                        }
+                    }
+                    n as i16
+                } else {
+                    -code
+                }
+            }
+        };
+        boundary::set_trans_err(if r < 0 { -r } else { RHO3_TRANS_OK });
+        r
     })
 }
 

@@ -38,28 +38,60 @@ const UNKNOWN_TEXT: &CStr = c_text!("unknown TRANS_ERR code");
 /// The text of code 13, also returned if the lookup itself failed.
 pub(crate) const INTERNAL_TEXT: &CStr = c_text!(TransErr::Internal.text());
 
-/// Codes 1..=13 in order.
-const CODE_TEXTS: [&CStr; 13] = [
-    c_text!(TransErr::DegenerateOrientation.text()),
-    c_text!(TransErr::OutOfReach.text()),
-    c_text!(TransErr::InsideInnerLimit.text()),
-    c_text!(TransErr::ShoulderSingular.text()),
-    c_text!(TransErr::LhwQuad.text()),
-    c_text!(TransErr::NotConverged.text()),
-    c_text!(TransErr::NonFinite.text()),
-    c_text!(TransErr::KinOutOfRange.text()),
-    c_text!(TransErr::NotInitialised.text()),
-    c_text!(TransErr::InvalidMachineData.text()),
-    c_text!(TransErr::NullPointer.text()),
-    c_text!(TransErr::MachineDataFile.text()),
-    INTERNAL_TEXT,
+/// Every code with its text, in numeric order.
+const CODE_TEXTS: [(TransErr, &CStr); 14] = [
+    (
+        TransErr::DegenerateOrientation,
+        c_text!(TransErr::DegenerateOrientation.text()),
+    ),
+    (TransErr::OutOfReach, c_text!(TransErr::OutOfReach.text())),
+    (
+        TransErr::InsideInnerLimit,
+        c_text!(TransErr::InsideInnerLimit.text()),
+    ),
+    (
+        TransErr::ShoulderSingular,
+        c_text!(TransErr::ShoulderSingular.text()),
+    ),
+    (TransErr::LhwQuad, c_text!(TransErr::LhwQuad.text())),
+    (
+        TransErr::NotConverged,
+        c_text!(TransErr::NotConverged.text()),
+    ),
+    (TransErr::NonFinite, c_text!(TransErr::NonFinite.text())),
+    (
+        TransErr::KinOutOfRange,
+        c_text!(TransErr::KinOutOfRange.text()),
+    ),
+    (
+        TransErr::NotInitialised,
+        c_text!(TransErr::NotInitialised.text()),
+    ),
+    (
+        TransErr::InvalidMachineData,
+        c_text!(TransErr::InvalidMachineData.text()),
+    ),
+    (TransErr::NullPointer, c_text!(TransErr::NullPointer.text())),
+    (
+        TransErr::MachineDataFile,
+        c_text!(TransErr::MachineDataFile.text()),
+    ),
+    (TransErr::Internal, INTERNAL_TEXT),
+    (
+        TransErr::ConfigNotFound,
+        c_text!(TransErr::ConfigNotFound.text()),
+    ),
 ];
+
+const _: () = assert!(CODE_TEXTS.len() == TransErr::ALL.len());
 
 /// The static text of any `TRANS_ERR` value.
 pub(crate) fn trans_err_c_text(code: i16) -> &'static CStr {
-    match code {
-        0 => OK_TEXT,
-        1..=13 => CODE_TEXTS[(code - 1) as usize],
-        _ => UNKNOWN_TEXT,
+    if code == 0 {
+        return OK_TEXT;
     }
+    CODE_TEXTS
+        .iter()
+        .find(|(e, _)| e.code() == code)
+        .map_or(UNKNOWN_TEXT, |(_, t)| t)
 }

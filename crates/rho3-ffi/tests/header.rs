@@ -72,6 +72,9 @@ fn header_has_every_export_and_code() {
         "int16_t TRAFO_INIT35(const struct TTRAN *tran, int8_t kin);",
         "int16_t rho3_md_load_toml(int8_t kin, const char *path);",
         "const char *rho3_trans_err_text(int16_t code);",
+        "int16_t rho3_rtran_all(int8_t kin, const REALFELD *rk, REALFELD *mk_out, uint8_t *cfg_out, int16_t cap);",
+        "#define RHO3_MAX_SOLUTIONS 16",
+        "#define RHO3_CFG_BACK 1",
         "extern FTRAFO_GLOBAL TRAFO_GLOBAL;",
         "extern int16_t TRANS_ERR;",
         "extern int16_t TRF_CNT;",
@@ -92,6 +95,6 @@ fn header_has_every_export_and_code() {
         .filter_map(|l| l.strip_prefix("#define RHO3_TRANS_ERR_"))
         .map(|l| l.split_whitespace().nth(1).unwrap().parse::<i16>().unwrap())
         .collect();
-    assert_eq!(codes, (1..=13).collect::<Vec<_>>());
+    assert_eq!(codes, (1..=13).chain([15]).collect::<Vec<_>>());
     assert!(Path::new(&header_path()).exists());
 }

@@ -687,8 +687,8 @@ impl T35 {
         cfg: &mut [ik::Config],
         kin: i8,
     ) -> Result<usize, TransErr> {
-        let r = kin_index(kin)
-            .and_then(|k| rtran_all(&mut self.TRAFO_GLOBAL[k], rk, mk_old, out, cfg));
+        let r =
+            kin_index(kin).and_then(|k| rtran_all(&mut self.TRAFO_GLOBAL[k], rk, mk_old, out, cfg));
         self.finish(r)
     }
 

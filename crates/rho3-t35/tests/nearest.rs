@@ -65,15 +65,20 @@ fn run(noise_deg: Option<f64>, seed: u64) -> Outcome {
             };
         }
         let mut got = old;
-        let iters = t
-            .rtranp35(&rk, &mut got, 1)
-            .unwrap_or_else(|e| panic!("case {case}: {e} for mk {:?} old {:?}", &mk[..6], &old[..6]));
+        let iters = t.rtranp35(&rk, &mut got, 1).unwrap_or_else(|e| {
+            panic!("case {case}: {e} for mk {:?} old {:?}", &mk[..6], &old[..6])
+        });
         max_iter = max_iter.max(iters);
         let n = t.rtranp35_all(&rk, &old, &mut out, &mut cfg, 1).unwrap();
         assert!(n >= 1, "case {case}: no solution");
         let want = &out[0];
-        let linf = |a: &[f64; 20], b: &[f64; 20]| (0..8).fold(0.0f64, |m, i| m.max((a[i] - b[i]).abs()));
-        let gap = if n > 1 { linf(&out[0], &out[1]) } else { f64::INFINITY };
+        let linf =
+            |a: &[f64; 20], b: &[f64; 20]| (0..8).fold(0.0f64, |m, i| m.max((a[i] - b[i]).abs()));
+        let gap = if n > 1 {
+            linf(&out[0], &out[1])
+        } else {
+            f64::INFINITY
+        };
         let tol = TOL_DEG.max(TOL_REL_GAP * gap);
         for i in 0..8 {
             assert!(
@@ -93,7 +98,10 @@ fn run(noise_deg: Option<f64>, seed: u64) -> Outcome {
             axis_distance(&a, &b)
         };
         for k in 1..n {
-            assert!(!nearer(d(&out[k]), d(&got)), "case {case}: solution {k} is nearer");
+            assert!(
+                !nearer(d(&out[k]), d(&got)),
+                "case {case}: solution {k} is nearer"
+            );
         }
         let (_, _, path) = rtran_path(&t.TRAFO_GLOBAL[0], &rk, &old).unwrap();
         match path {
@@ -124,13 +132,19 @@ fn nearest_from_old_values_within_cp_step() {
 #[test]
 fn nearest_from_old_values_within_1_deg() {
     let o = run(Some(1.0), 11);
-    println!("±1°: of {POSES}, {} proven by a local chart, {} fell back to solve_all; max {} iterations", o.local, o.fallbacks, o.max_iter);
+    println!(
+        "±1°: of {POSES}, {} proven by a local chart, {} fell back to solve_all; max {} iterations",
+        o.local, o.fallbacks, o.max_iter
+    );
 }
 
 #[test]
 fn nearest_from_old_values_within_5_deg() {
     let o = run(Some(5.0), 12);
-    println!("±5°: of {POSES}, {} proven by a local chart, {} fell back to solve_all; max {} iterations", o.local, o.fallbacks, o.max_iter);
+    println!(
+        "±5°: of {POSES}, {} proven by a local chart, {} fell back to solve_all; max {} iterations",
+        o.local, o.fallbacks, o.max_iter
+    );
 }
 
 #[test]

@@ -181,7 +181,14 @@ fn unwrapping_across_180_and_multi_turn() {
     t.vtranp35(&mk, &mut rk, 1).unwrap();
     // Old values on the other side of ±180° and turns away, each within 2° of the pose's
     // own axes (modulo 360°), so that its solution is the nearest one.
-    let mut back = realfeld(&[-179.9 - 360.0, 10.0, 20.0, 179.0 + 720.0, 30.0, 171.0 + 360.0]);
+    let mut back = realfeld(&[
+        -179.9 - 360.0,
+        10.0,
+        20.0,
+        179.0 + 720.0,
+        30.0,
+        171.0 + 360.0,
+    ]);
     t.rtranp35(&rk, &mut back, 1).unwrap();
     let expect = [
         179.9 - 720.0,

@@ -51,7 +51,9 @@ const RADIUS_SAFETY: f64 = 0.9;
 pub(crate) fn sym3_eigen(a: &Mat3) -> [f64; 3] {
     let p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
     let q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
-    let p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) + (a[2][2] - q) * (a[2][2] - q)
+    let p2 = (a[0][0] - q) * (a[0][0] - q)
+        + (a[1][1] - q) * (a[1][1] - q)
+        + (a[2][2] - q) * (a[2][2] - q)
         + 2.0 * p1;
     let p = libm::sqrt(p2 / 6.0);
     if !(p > 0.0) {
@@ -83,7 +85,8 @@ pub(crate) fn sigma_min_lower(j: &Mat3) -> f64 {
 
 /// `|det J| / ‖adj J‖_F`.
 fn sigma_min_adj(j: &Mat3) -> f64 {
-    let c = |r0: usize, r1: usize, c0: usize, c1: usize| j[r0][c0] * j[r1][c1] - j[r0][c1] * j[r1][c0];
+    let c =
+        |r0: usize, r1: usize, c0: usize, c1: usize| j[r0][c0] * j[r1][c1] - j[r0][c1] * j[r1][c0];
     let cof = [
         [c(1, 2, 1, 2), -c(1, 2, 0, 2), c(1, 2, 0, 1)],
         [-c(0, 2, 1, 2), c(0, 2, 0, 2), -c(0, 2, 0, 1)],
@@ -112,8 +115,7 @@ pub(crate) fn hessian_bound(arm: &Arm, q: &[f64; 3], t5: f64, r: f64) -> Option<
     let tau = libm::tan(0.5 * hi);
     let q1 = libm::sqrt(1.0 + tau * tau);
     let a2 = A_Z3 * A_Z3;
-    let m_u = arm.l6
-        * (q1 * (a2 * c / s + B_Z3 + tau * a2) + (1.0 + tau * tau) * a2 + tau * B_Z3);
+    let m_u = arm.l6 * (q1 * (a2 * c / s + B_Z3 + tau * a2) + (1.0 + tau * tau) * a2 + tau * B_Z3);
     // W(q) = ρ·e_r + z·e_z: |W''| ≤ ρ·Δ1² + 2|Δ1|(L2|Δ2| + L56|Δ2+Δ3|) + L2Δ2² + L56(Δ2+Δ3)²,
     // a quadratic form bounded by its matrix's largest row sum.
     let sc = ArmSinCos::new(q[0], q[1], q[2]);
@@ -210,9 +212,8 @@ pub(crate) fn local_root_unique(
         for b in &bs {
             for pm in [1.0, -1.0] {
                 let qa = super::univariate::arm_angles(b, lam, pm);
-                let inside = (0..3).all(|i| {
-                    crate::frame::ang_dist(qa[i], qr[i]) <= h[i] + OTHER_ROOT_SLACK_RAD
-                });
+                let inside = (0..3)
+                    .all(|i| crate::frame::ang_dist(qa[i], qr[i]) <= h[i] + OTHER_ROOT_SLACK_RAD);
                 if inside {
                     return false;
                 }
@@ -298,8 +299,14 @@ mod tests {
         assert!(s > 0.9073305083 && s <= 0.907330508351089, "{s}");
         assert!(sigma_min_adj(&j) <= s);
         let e = sym3_eigen(&[[2.0, 1.0, 0.0], [1.0, 2.0, 0.0], [0.0, 0.0, 5.0]]);
-        assert!((e[0] - 1.0).abs() < 1e-14 && (e[1] - 3.0).abs() < 1e-14 && (e[2] - 5.0).abs() < 1e-14, "{e:?}");
-        assert_eq!(sigma_min_lower(&[[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]), 0.0);
+        assert!(
+            (e[0] - 1.0).abs() < 1e-14 && (e[1] - 3.0).abs() < 1e-14 && (e[2] - 5.0).abs() < 1e-14,
+            "{e:?}"
+        );
+        assert_eq!(
+            sigma_min_lower(&[[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]),
+            0.0
+        );
     }
 
     /// The residual with the wrist held on its flip, straight from the DK pieces.
@@ -320,12 +327,21 @@ mod tests {
         let arm = piap120();
         let mut seed = 12345u64;
         let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((seed >> 11) as f64) / ((1u64 << 53) as f64) * 2.0 - 1.0
         };
         let mut worst = 0.0f64;
         for _ in 0..3000 {
-            let th = [3.0 * rnd(), 1.5 * rnd(), 2.0 * rnd(), 3.0 * rnd(), 3.0 * rnd(), 3.0 * rnd()];
+            let th = [
+                3.0 * rnd(),
+                1.5 * rnd(),
+                2.0 * rnd(),
+                3.0 * rnd(),
+                3.0 * rnd(),
+                3.0 * rnd(),
+            ];
             let (f, _) = crate::dk::dk(&arm, &th);
             let flip = if th[4] >= 0.0 { 1.0 } else { -1.0 };
             let r = 0.02;
@@ -336,7 +352,11 @@ mod tests {
             let n = libm::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
             let step = 1e-3;
             let at = |t: f64| {
-                let q = [th[0] + t * d[0] / n, th[1] + t * d[1] / n, th[2] + t * d[2] / n];
+                let q = [
+                    th[0] + t * d[0] / n,
+                    th[1] + t * d[1] / n,
+                    th[2] + t * d[2] / n,
+                ];
                 residual(&arm, &f.r, &q, flip)
             };
             let (a, b, c) = (at(-step), at(0.0), at(step));
@@ -352,4 +372,3 @@ mod tests {
         assert!(worst > 0.05, "bound far too loose: {worst}");
     }
 }
-

@@ -65,9 +65,9 @@ impl Config {
 
     /// The three flags as bits (no index): bit 0 back, bit 1 below, bit 2 wrist negative.
     pub fn flag_bits(&self) -> u8 {
-        (self.back as u8) * CFG_BACK
-            | (self.below as u8) * CFG_BELOW
-            | (self.wrist_neg as u8) * CFG_WRIST_NEG
+        ((self.back as u8) * CFG_BACK)
+            | ((self.below as u8) * CFG_BELOW)
+            | ((self.wrist_neg as u8) * CFG_WRIST_NEG)
     }
 
     /// The C ABI byte: [`Config::flag_bits`] plus the index in bits 3..7.
@@ -257,7 +257,15 @@ mod tests {
         }
         assert_eq!("S=2".parse::<Config>().map(|c| c.abb_cfx()), Ok(0));
         assert_eq!("cfx=7,3".parse::<Config>().map(|c| c.index), Ok(3));
-        for bad in ["", "front", "front,up", "S=8", "cfx=1,99", "left,up,pos", "front,up,pos,1,2"] {
+        for bad in [
+            "",
+            "front",
+            "front,up",
+            "S=8",
+            "cfx=1,99",
+            "left,up,pos",
+            "front,up,pos,1,2",
+        ] {
             assert_eq!(bad.parse::<Config>(), Err(ConfigParseError), "{bad}");
         }
     }

@@ -9,6 +9,9 @@
 //! - [`config`]: the configuration label of a solution (shoulder, elbow, wrist flags and a
 //!   branch index), with the mapping to KUKA's Status and ABB's confdata.
 
+// `!(x > bound)` is deliberate throughout: a NaN must fail every such test.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod all;
 pub mod bernstein;
 pub mod certify;

@@ -213,7 +213,8 @@ pub(crate) fn h_value(arm: &Arm, tg: &Target, lam: f64, mu: f64) -> (f64, f64) {
         + libm::fabs(mu) * arm.l6 * libm::sqrt(sq(z6[0]) + sq(z6[1]));
     let u = BRANCH_ERR_ULPS * f64::EPSILON;
     let rel_d2 = 2.0 * u * (2.0 * qm / bp.qn + 1.0);
-    let err = d2 * (libm::fabs(bm.p) * bp.perr + libm::fabs(bp.p) * bm.perr) + rel_d2 * libm::fabs(h);
+    let err =
+        d2 * (libm::fabs(bm.p) * bp.perr + libm::fabs(bp.p) * bm.perr) + rel_d2 * libm::fabs(h);
     (h, err)
 }
 
