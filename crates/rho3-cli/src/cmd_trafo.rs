@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use rho3_md::MachineData;
-use rho3_t35::{trans_err_text, TransErr, REALFELD, T35};
+use rho3_t35::{ik, trans_err_text, TransErr, REALFELD, T35};
 
 use crate::csvio::{numbered, point_header_axes, CsvReader, Output};
 use crate::fmt::write_f64;
@@ -46,6 +46,18 @@ impl Direction {
     }
 }
 
+/// What `rho3 rtran` returns per point.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RtranMode {
+    /// RTRANP35: the nearest solution.
+    Nearest,
+    /// Every solution, one row each, nearest first.
+    All,
+    /// The nearest solution in one configuration (flags, and the branch index when the
+    /// flag says so).
+    Config(ik::Config, bool),
+}
+
 /// Options of `rho3 vtran` / `rho3 rtran`.
 #[derive(Clone, Debug)]
 pub struct TrafoOpts {
@@ -59,6 +71,8 @@ pub struct TrafoOpts {
     pub output: Option<PathBuf>,
     /// No summary on stderr.
     pub quiet: bool,
+    /// RTRAN only: which solutions.
+    pub mode: RtranMode,
 }
 
 /// Loads the machine data of `--md`, or the embedded default.
@@ -74,8 +88,8 @@ pub fn load_md(path: Option<&Path>) -> Result<(MachineData, String), CliError> {
 pub struct RunStats {
     /// Rows transformed.
     pub rows: u64,
-    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 13 counted at 14).
-    pub codes: [u64; 15],
+    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 30 counted at 31).
+    pub codes: [u64; 32],
     /// Rows outside the `[joints]` ranges, per axis 1..6, and in total.
     pub outside_axis: [u64; 6],
     /// Rows with at least one axis outside.
@@ -123,6 +137,9 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
 
     let mut line = String::with_capacity(64 + 24 * n);
     line.push_str("id,trans_err,iter");
+    if o.mode == RtranMode::All {
+        line.push_str(ALL_COLUMNS);
+    }
     for c in numbered(old, n) {
         line.push(',');
         line.push_str(&c);
@@ -149,13 +166,33 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
                 Ok(()) => (0, 0),
                 Err(e) => (e.code(), 0),
             },
-            Direction::Rtran => match kin8.and_then(|k| t35.rtranp35(&a, &mut b, k)) {
-                Ok(it) => (0, it),
-                Err(e) => (e.code(), 0),
+            Direction::Rtran => match o.mode {
+                RtranMode::Nearest => match kin8.and_then(|k| t35.rtranp35(&a, &mut b, k)) {
+                    Ok(it) => (0, it),
+                    Err(e) => (e.code(), 0),
+                },
+                RtranMode::Config(want, with_index) => {
+                    match kin8.and_then(|k| t35.rtranp35_cfg(&a, &mut b, want, with_index, k)) {
+                        Ok(()) => (0, 0),
+                        Err(e) => (e.code(), 0),
+                    }
+                }
+                RtranMode::All => {
+                    let rows = all_rows(&mut t35, kin8, id, &a, &b, n);
+                    st.rows += 1;
+                    let code = rows.0;
+                    st.codes[(code.max(0) as usize).min(31)] += 1;
+                    out.write_all(rows.1.as_bytes())
+                        .map_err(|e| CliError::io(&out_name, e))?;
+                    if st.rows % 1024 == 0 {
+                        pb.set_position(r.bytes_read());
+                    }
+                    continue;
+                }
             },
         };
         st.rows += 1;
-        st.codes[(code.max(0) as usize).min(14)] += 1;
+        st.codes[(code.max(0) as usize).min(31)] += 1;
         if let Some(j) = &md.joints {
             // VTRAN: the axes given; RTRAN: the axes found (failed rows have none).
             let axes = match dir {
@@ -200,6 +237,71 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
     Ok(st)
 }
 
+/// The columns `rho3 rtran --all` adds after `iter`: the number of solutions, the rank
+/// (0 = nearest), the configuration byte and its flags, the branch index, KUKA's Status,
+/// ABB's cfx and the quadrants cf1, cf4, cf6 of the axes.
+const ALL_COLUMNS: &str =
+    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,abb_cf4,abb_cf6";
+
+/// `rho3 rtran --all` for one point: its rows (id `ID.RANK`), and the code.
+fn all_rows(
+    t35: &mut T35,
+    kin: Result<i8, TransErr>,
+    id: &str,
+    rk: &REALFELD,
+    old: &REALFELD,
+    n: usize,
+) -> (i16, String) {
+    let mut sols = [[0.0; 20]; ik::MAX_SOLUTIONS];
+    let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
+    let r = kin.and_then(|k| t35.rtranp35_all(rk, old, &mut sols, &mut cfg, k));
+    let mut s = String::new();
+    let row = |s: &mut String,
+               rank: usize,
+               code: i16,
+               count: usize,
+               c: Option<&ik::Config>,
+               mk: &REALFELD| {
+        s.push_str(&format!("{id}.{rank},{code},0,{count},{rank}"));
+        match c {
+            Some(c) => {
+                let quadrant = |x: f64| (x / 90.0).floor() as i64;
+                s.push_str(&format!(
+                    ",{},{},{},{},{},{},{},{},{},{}",
+                    c.to_byte(),
+                    c.back as u8,
+                    c.below as u8,
+                    c.wrist_neg as u8,
+                    c.index,
+                    c.kuka_status(),
+                    c.abb_cfx(),
+                    quadrant(mk[0]),
+                    quadrant(mk[3]),
+                    quadrant(mk[5])
+                ));
+            }
+            None => s.push_str(",0,0,0,0,0,0,0,0,0,0"),
+        }
+        for &x in &mk[..n] {
+            s.push(',');
+            write_f64(s, x);
+        }
+        s.push('\n');
+    };
+    match r {
+        Ok(count) => {
+            for k in 0..count.min(ik::MAX_SOLUTIONS) {
+                row(&mut s, k, 0, count, Some(&cfg[k]), &sols[k]);
+            }
+            (0, s)
+        }
+        Err(e) => {
+            row(&mut s, 0, e.code(), 0, None, old);
+            (e.code(), s)
+        }
+    }
+}
+
 fn summary(dir: Direction, st: &RunStats, out: &str) -> String {
     let failed = st.rows - st.codes[0];
     let mut s = format!(
@@ -210,7 +312,7 @@ fn summary(dir: Direction, st: &RunStats, out: &str) -> String {
         failed
     );
     if failed > 0 {
-        let parts: Vec<String> = (1..15)
+        let parts: Vec<String> = (1..32)
             .filter(|&c| st.codes[c] > 0)
             .map(|c| format!("TRANS_ERR {c}: {}", st.codes[c]))
             .collect();

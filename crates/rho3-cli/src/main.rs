@@ -18,7 +18,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 
-use crate::cmd_trafo::{Direction, TrafoOpts};
+use crate::cmd_trafo::{Direction, RtranMode, TrafoOpts};
 use crate::csvio::CsvError;
 
 /// An error that ends a command with exit status 2.
@@ -94,10 +94,12 @@ enum Cmd {
     Vtran(TrafoArgs),
     /// RTRANP35 over a point file: the TCP RK (mm, deg) to machine axes MK (deg).
     ///
-    /// Input header `id,kin,rk1,...,rkN,mk1,...,mkN` (N = 6..20); mk* are the old axes the
-    /// IK starts from. Output header `id,trans_err,iter,mk1,...,mkN`; a failed row keeps its
-    /// incoming MK.
-    Rtran(TrafoArgs),
+    /// Input header `id,kin,rk1,...,rkN,mk1,...,mkN` (N = 6..20); mk* are the old axes. The
+    /// result is the solution nearest them (the largest axis change, ties by the Euclidean
+    /// norm). Output header `id,trans_err,iter,mk1,...,mkN`; a failed row keeps its
+    /// incoming MK. --all: every solution, one row each (id ID.RANK), with the
+    /// configuration as columns; --cfg LABEL: the nearest solution in that configuration.
+    Rtran(RtranArgs),
     /// Machine data: check or show TOML files.
     #[command(subcommand)]
     Md(MdCmd),
@@ -134,6 +136,39 @@ struct TrafoArgs {
     /// No summary line on stderr.
     #[arg(short, long)]
     quiet: bool,
+}
+
+#[derive(Args, Debug)]
+struct RtranArgs {
+    #[command(flatten)]
+    t: TrafoArgs,
+    /// Every solution of each pose, nearest first: one output row per solution (id
+    /// `ID.RANK`), with columns n, rank, cfg, back, below, wrist_neg, index, kuka_s, abb_cfx,
+    /// abb_cf1, abb_cf4, abb_cf6 after `iter`.
+    #[arg(long, conflicts_with = "cfg")]
+    all: bool,
+    /// The nearest solution in one configuration: `front|back,up|down,pos|neg[,INDEX]`,
+    /// `S=<0..7>[,INDEX]` (KUKA Status) or `cfx=<0..7>[,INDEX]` (ABB). Without INDEX any
+    /// branch index; a row whose pose has no solution there gets TRANS_ERR 15.
+    #[arg(long, value_name = "LABEL", value_parser = parse_cfg)]
+    cfg: Option<(rho3_t35::ik::Config, bool)>,
+}
+
+/// A `--cfg` label, and whether it names a branch index.
+fn parse_cfg(s: &str) -> Result<(rho3_t35::ik::Config, bool), String> {
+    let c = s.parse::<rho3_t35::ik::Config>().map_err(|_| {
+        format!(
+            "{s:?} is no configuration: use front|back,up|down,pos|neg[,INDEX], S=<0..7>[,INDEX] \
+             or cfx=<0..7>[,INDEX]"
+        )
+    })?;
+    let parts = s.split(',').count();
+    let with_index = if s.starts_with("S=") || s.starts_with("cfx=") {
+        parts == 2
+    } else {
+        parts == 4
+    };
+    Ok((c, with_index))
 }
 
 #[derive(Subcommand, Debug)]
@@ -193,13 +228,14 @@ struct DiffArgs {
     strict_iter: bool,
 }
 
-fn trafo_opts(a: TrafoArgs) -> TrafoOpts {
+fn trafo_opts(a: TrafoArgs, mode: RtranMode) -> TrafoOpts {
     TrafoOpts {
         md: a.md,
         kin: a.kin,
         input: a.input,
         output: a.output,
         quiet: a.quiet,
+        mode,
     }
 }
 
@@ -212,11 +248,15 @@ fn print(s: &str) -> Result<(), CliError> {
 
 fn run(cli: Cli) -> Result<ExitCode, CliError> {
     match cli.cmd {
-        Cmd::Vtran(a) => {
-            cmd_trafo::run(Direction::Vtran, &trafo_opts(a)).map(|_| ExitCode::SUCCESS)
-        }
+        Cmd::Vtran(a) => cmd_trafo::run(Direction::Vtran, &trafo_opts(a, RtranMode::Nearest))
+            .map(|_| ExitCode::SUCCESS),
         Cmd::Rtran(a) => {
-            cmd_trafo::run(Direction::Rtran, &trafo_opts(a)).map(|_| ExitCode::SUCCESS)
+            let mode = match (a.all, a.cfg) {
+                (true, _) => RtranMode::All,
+                (false, Some((c, i))) => RtranMode::Config(c, i),
+                (false, None) => RtranMode::Nearest,
+            };
+            cmd_trafo::run(Direction::Rtran, &trafo_opts(a.t, mode)).map(|_| ExitCode::SUCCESS)
         }
         Cmd::Md(MdCmd::Check { files, all }) => Ok(if cmd_md::check(&files, all) {
             ExitCode::SUCCESS

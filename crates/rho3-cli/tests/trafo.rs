@@ -315,3 +315,133 @@ fn bad_machine_data_stops_before_any_output() {
             "fixtures/md/invalid/pm_1_two.toml:9:8: robot.pm_1: must be +1 or -1 (PM_1), got 2",
         ));
 }
+
+/// `rtran --all`: one row per solution, nearest first, the first one what plain `rtran`
+/// returns, each a true solution; `--cfg` finds every configuration `--all` lists and gives
+/// TRANS_ERR 15 for one the pose lacks.
+#[test]
+fn rtran_all_and_cfg() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |n: &str| dir.path().join(n);
+    let mk = joints(12, 6, 77);
+    std::fs::write(p("v_in.csv"), vtran_input(&mk)).unwrap();
+    run("vtran", None, &p("v_in.csv"), &p("v_out.csv"), true);
+    let v = rows(&std::fs::read_to_string(p("v_out.csv")).unwrap());
+    // Old axes 30° away from the generating ones.
+    let mut rin = format!("id,kin,{},{}\n", cols("rk", 6), cols("mk", 6));
+    for (r, m) in v[1..].iter().zip(&mk) {
+        let _ = write!(rin, "{},1,{}", r[0], r[3..].join(","));
+        for x in m {
+            let _ = write!(rin, ",{}", f(x + 30.0));
+        }
+        rin.push('\n');
+    }
+    std::fs::write(p("r_in.csv"), &rin).unwrap();
+    run("rtran", None, &p("r_in.csv"), &p("nearest.csv"), true);
+    let nearest = rows(&std::fs::read_to_string(p("nearest.csv")).unwrap());
+    let o = rho3()
+        .args(["rtran", "--all", "-q"])
+        .arg(p("r_in.csv"))
+        .arg("-o")
+        .arg(p("all.csv"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let all = rows(&std::fs::read_to_string(p("all.csv")).unwrap());
+    assert_eq!(
+        all[0].join(","),
+        format!(
+            "id,trans_err,iter,n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,\
+             abb_cf4,abb_cf6,{}",
+            cols("mk", 6)
+        )
+    );
+    let mut vin = format!("id,kin,{},{}\n", cols("mk", 6), cols("rk", 6));
+    let mut labels = Vec::new();
+    for row in &all[1..] {
+        let (id, rank) = row[0].rsplit_once('.').unwrap();
+        let n: usize = row[3].parse().unwrap();
+        assert!(n >= 2 && n % 2 == 0, "{row:?}");
+        assert_eq!(row[4], rank);
+        if rank == "0" {
+            let near = nearest.iter().find(|r| r[0] == id).unwrap();
+            for k in 0..6 {
+                let (a, b): (f64, f64) =
+                    (row[15 + k].parse().unwrap(), near[3 + k].parse().unwrap());
+                assert!(
+                    (a - b).abs() < 1e-7,
+                    "{id} axis {}: --all {a} vs rtran {b}",
+                    k + 1
+                );
+            }
+        }
+        let _ = writeln!(vin, "{},1,{},0,0,0,0,0,0", row[0], row[15..21].join(","));
+        let flags = ["front", "back"][row[6].parse::<usize>().unwrap()].to_string()
+            + ","
+            + ["up", "down"][row[7].parse::<usize>().unwrap()]
+            + ","
+            + ["pos", "neg"][row[8].parse::<usize>().unwrap()]
+            + ","
+            + &row[9];
+        labels.push((id.to_string(), flags, row[15..21].to_vec()));
+    }
+    // Every solution is one: VTRAN gives the pose back.
+    std::fs::write(p("back_in.csv"), vin).unwrap();
+    run("vtran", None, &p("back_in.csv"), &p("back.csv"), true);
+    let back = rows(&std::fs::read_to_string(p("back.csv")).unwrap());
+    for row in &back[1..] {
+        let id = row[0].rsplit_once('.').unwrap().0;
+        let want = v.iter().find(|r| r[0] == id).unwrap();
+        for k in 0..3 {
+            let (a, b): (f64, f64) = (row[3 + k].parse().unwrap(), want[3 + k].parse().unwrap());
+            assert!((a - b).abs() < 1e-8, "{}: {a} vs {b}", row[0]);
+        }
+    }
+    // --cfg finds each listed configuration: the same axes.
+    for (id, label, axes) in labels.iter().take(40) {
+        let one: String = rin
+            .lines()
+            .take(1)
+            .chain(rin.lines().filter(|l| l.starts_with(&format!("{id},"))))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        std::fs::write(p("one.csv"), one).unwrap();
+        let o = rho3()
+            .args(["rtran", "-q", "--cfg", label])
+            .arg(p("one.csv"))
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let r = rows(&stdout(&o));
+        assert_eq!(r[1][1], "0", "{id} {label}: {:?}", r[1]);
+        for k in 0..6 {
+            let (a, b): (f64, f64) = (r[1][3 + k].parse().unwrap(), axes[k].parse().unwrap());
+            assert!(
+                (a - b).abs() < 1e-7,
+                "{id} {label} axis {}: {a} vs {b}",
+                k + 1
+            );
+        }
+    }
+    // A configuration no pose of the file has in branch 9: TRANS_ERR 15, MK untouched.
+    let o = rho3()
+        .args(["rtran", "-q", "--cfg", "front,up,pos,9"])
+        .arg(p("r_in.csv"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    for (row, inp) in rows(&stdout(&o))[1..].iter().zip(rows(&rin)[1..].iter()) {
+        assert_eq!(row[1], "15", "{row:?}");
+        for k in 0..6 {
+            let (a, b): (f64, f64) = (row[3 + k].parse().unwrap(), inp[8 + k].parse().unwrap());
+            assert_eq!(a, b);
+        }
+    }
+    // A malformed label is a usage error.
+    rho3()
+        .args(["rtran", "--cfg", "sideways"])
+        .arg(p("r_in.csv"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("is no configuration"));
+}
