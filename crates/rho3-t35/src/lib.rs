@@ -43,11 +43,15 @@
 
 pub mod arctan;
 pub mod consts;
+pub mod df_circ;
+pub mod df_lin;
 pub mod dk;
 pub mod error;
 pub mod frame;
+pub mod geom;
 pub mod ik;
 pub mod layout;
+pub mod timelaw;
 pub mod trafo;
 
 pub use arctan::ARC_TAN;
