@@ -287,7 +287,7 @@ impl TimeLaw {
         };
         let duration = up.duration() + cruise + down.duration();
         let n = libm::ceil(duration / ipo_s);
-        if !(n <= MAX_CYCLES as f64) {
+        if n.is_nan() || n > MAX_CYCLES as f64 {
             return Err(TimeLawError::TooLong);
         }
         let cycles = (n as u32).max(1);
