@@ -151,6 +151,7 @@ pub fn df_lin(p: &LinParams, ori: Ori, r: f64) -> Frame {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     extern crate std;
     use super::*;

@@ -78,6 +78,7 @@ pub fn rot_angle_between(a: &Mat3, b: &Mat3) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::frame::{mat_mul, rot_oat, transpose, MAT3_IDENTITY};
