@@ -43,6 +43,7 @@
 
 pub mod arctan;
 pub mod consts;
+pub mod cp;
 pub mod df_circ;
 pub mod df_lin;
 pub mod dk;
