@@ -367,8 +367,9 @@ BEGIN
         FOR I := 1 TO NSEEN DO
           IF SEEN[I] = SECTION THEN ERR ('duplicate section');
         IF NSEEN < 16 THEN BEGIN INC (NSEEN); SEEN[NSEEN] := SECTION; END;
-        (* [joints] and its sub-tables are ignored (spec par. 3 extension) *)
-        SKIP := (SECTION = 'joints') OR (COPY (SECTION, 1, 7) = 'joints.');
+        (* [joints] and its sub-tables, and the motion layer's [dynamics], are ignored *)
+        SKIP := (SECTION = 'joints') OR (COPY (SECTION, 1, 7) = 'joints.')
+             OR (SECTION = 'dynamics');
         IF NOT SKIP AND NOT ((SECTION = 'robot') OR (SECTION = 'arm')
              OR (SECTION = 'coupling') OR (SECTION = 'base') OR (SECTION = 'tool')
              OR (SECTION = 'limits')) THEN

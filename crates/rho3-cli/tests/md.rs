@@ -9,7 +9,7 @@ const INVALID: &[(&str, &str)] = &[
     ("unknown_key.toml", "20:1: arm.l9: unknown key (allowed: l1, l2, l3, l4, l5, l6, l7, l8)"),
     (
         "unknown_section.toml",
-        "33:2: gripper: unknown section (allowed: robot, arm, coupling, base, tool, limits, joints)",
+        "33:2: gripper: unknown section (allowed: robot, arm, coupling, base, tool, limits, joints, dynamics)",
     ),
     ("wrong_type.toml", "15:6: arm.l3: must be a number (mm), got string \"350\""),
     ("nan.toml", "17:6: arm.l5: must be a finite length >= 0 mm, got nan"),
@@ -39,6 +39,10 @@ const INVALID: &[(&str, &str)] = &[
     (
         "joints_reversed.toml",
         "40:25: joints.max_deg[2]: must be >= joints.min_deg[2] = -80, got -90",
+    ),
+    (
+        "dynamics_zero_speed.toml",
+        "34:37: dynamics.speed_deg_s[3]: must be a finite limit > 0, got 0",
     ),
 ];
 

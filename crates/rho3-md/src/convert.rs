@@ -5,9 +5,7 @@ use std::fmt::Write as _;
 
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{
-    kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN,
-};
+use rho3_t35::{kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{
@@ -128,6 +126,7 @@ impl MachineData {
             },
             limits: LimitsSection::default(),
             joints: None,
+            dynamics: Default::default(),
         };
         md.validate_as("TTRAN")?;
         Ok(md)
@@ -223,6 +222,14 @@ impl MachineData {
             let _ = writeln!(s, "\n[joints]");
             let _ = writeln!(s, "min_deg = {}", arr(min_deg));
             let _ = writeln!(s, "max_deg = {}", arr(max_deg));
+        }
+        if !self.dynamics.is_empty() {
+            let _ = writeln!(s, "\n[dynamics]");
+            for (k, v) in self.dynamics.keys() {
+                if let Some(a) = v {
+                    let _ = writeln!(s, "{k} = {}", arr(&a));
+                }
+            }
         }
         s
     }

@@ -14,6 +14,9 @@
 //!   `zxz_deg = [nut, prec, obr]` is the 1996 report's tool form, `R = Rz(nut)·Rx(prec)·Rz(obr)`,
 //!   converted to O, A, T at load ([`zxz_to_oat_deg`]).
 //! - `TTRAN.RESERV1_BYTE` carries `PM_1`, `TTRAN.RESERV2_BYTE` carries `AXANZ`.
+//! - `[dynamics]` (optional) holds the axis speed, acceleration and jerk limits A1..A6 that
+//!   the motion layer checks every IPO cycle ([`DynamicsSection::axis_limits`], with
+//!   documented defaults).
 //! - Unknown keys, wrong types, non-finite numbers, negative lengths, `L2 ≤ 0`, `pm_1` other
 //!   than ±1, `axes` outside 6..20, `rtyp` other than 35 and a non-zero `l8` are errors. Every
 //!   error message names the file, line and column, key path, rule and value:
@@ -49,6 +52,7 @@
 //! ```
 
 mod convert;
+mod dynamics;
 mod error;
 mod schema;
 mod tree;
@@ -57,6 +61,9 @@ mod validate;
 use std::path::Path;
 
 pub use convert::zxz_to_oat_deg;
+pub use dynamics::{
+    DynamicsSection, DEFAULT_ACCEL_DEG_S2, DEFAULT_JERK_DEG_S3, DEFAULT_SPEED_DEG_S,
+};
 pub use error::{Loc, MdError};
 pub use schema::{
     Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, SECTIONS,
@@ -147,12 +154,22 @@ mod tests {
             "piap150.toml",
             "piap_ext.toml",
             "examples/piap150_limits_joints.toml",
+            "examples/piap120_dynamics.toml",
         ] {
             let mut t35 = T35::default();
             let md = load_into(&mut t35, 2, dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(t35.TRAFO_GLOBAL[1].RTYP, 35, "{f}");
             assert_eq!(t35.TRAFO_GLOBAL[1].AXANZ as i64, md.robot.axes);
         }
+        let dynamics = load_file(dir.join("examples/piap120_dynamics.toml")).unwrap();
+        assert_eq!(
+            dynamics.dynamics.axis_limits(),
+            DynamicsSection::default().axis_limits(),
+            "the example writes out the defaults"
+        );
+        assert!(!dynamics.dynamics.is_empty());
+        let back = parse_str(&dynamics.to_toml(), "round-trip").unwrap();
+        assert_eq!(back, dynamics);
         let ext = load_file(dir.join("piap_ext.toml")).unwrap();
         assert!(matches!(ext.tool.orientation, ToolOrientation::Zxz(_)));
         assert_eq!((ext.robot.pm_1, ext.robot.axes), (-1, 8));

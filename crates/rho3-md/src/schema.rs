@@ -7,12 +7,13 @@ use std::ops::Range;
 
 use serde_spanned::Spanned;
 
+use crate::dynamics::{DynamicsSection, DYNAMICS_KEYS};
 use crate::error::{Loc, MdError};
 use crate::tree::{Node, Source};
 
 /// The top-level sections, in schema order.
 pub const SECTIONS: &[&str] = &[
-    "robot", "arm", "coupling", "base", "tool", "limits", "joints",
+    "robot", "arm", "coupling", "base", "tool", "limits", "joints", "dynamics",
 ];
 const ROBOT_KEYS: &[&str] = &["name", "rtyp", "axes", "pm_1"];
 const ARM_KEYS: &[&str] = &["l1", "l2", "l3", "l4", "l5", "l6", "l7", "l8"];
@@ -51,6 +52,8 @@ pub struct MachineData {
     pub limits: LimitsSection,
     /// `[joints]` (optional): joint ranges, for reporting only.
     pub joints: Option<Joints>,
+    /// `[dynamics]` (optional): axis speed, acceleration and jerk limits of the motion layer.
+    pub dynamics: DynamicsSection,
 }
 
 /// `[robot]`. The integers are kept as TOML has them (`i64`) so that an out-of-range value
@@ -412,6 +415,7 @@ impl<'s> Reader<'s> {
 const MM3: (&str, &str) = ("an array of 3 numbers (mm)", "a number (mm)");
 const DEG3: (&str, &str) = ("an array of 3 numbers (degrees)", "a number (degrees)");
 const DEG6: (&str, &str) = ("an array of 6 numbers (degrees)", "a number (degrees)");
+const DYN6: (&str, &str) = ("an array of 6 numbers (A1..A6)", "a number");
 
 /// Reads the tree into [`MachineData`]; every structural error (unknown key or section,
 /// missing key or section, wrong type, both tool forms) in `Err`, in document order.
@@ -518,6 +522,15 @@ pub(crate) fn read(src: &Source<'_>, root: &Table) -> Result<(MachineData, Spans
         )
     });
 
+    let dynamics = r.section(root, "dynamics", DYNAMICS_KEYS, false).map(|s| {
+        let key = |r: &mut Reader<'_>, k| r.arr_key::<6>(&s, "dynamics", k, DYN6, false);
+        DynamicsSection {
+            speed_deg_s: key(&mut r, "speed_deg_s"),
+            accel_deg_s2: key(&mut r, "accel_deg_s2"),
+            jerk_deg_s3: key(&mut r, "jerk_deg_s3"),
+        }
+    });
+
     if !r.errors.is_empty() {
         let mut e = r.errors;
         e.sort_by_key(MdError::offset);
@@ -561,6 +574,7 @@ pub(crate) fn read(src: &Source<'_>, root: &Table) -> Result<(MachineData, Spans
             },
             limits: limits.unwrap_or_default(),
             joints,
+            dynamics: dynamics.unwrap_or_default(),
         })
     };
     match build() {

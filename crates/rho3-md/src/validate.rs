@@ -178,6 +178,16 @@ pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<Md
             }
         }
     }
+    for (key, v) in md.dynamics.keys() {
+        for (i, &x) in v.iter().flatten().enumerate() {
+            c.num(
+                &format!("dynamics.{key}[{i}]"),
+                x,
+                x.is_finite() && x > 0.0,
+                "must be a finite limit > 0",
+            );
+        }
+    }
     c.errors
 }
 
