@@ -1,11 +1,14 @@
 //! `rho3`: the command line of the rho3 transformation T35 (PIAP 120/150 kg robot).
 //!
-//! Commands: `vtran`, `rtran` (point files through the transformation), `md check`,
-//! `md show` (machine data), `diff` (numeric diff of result files), `layout` (the record
-//! layout), `demo` (a first look). Exit status: 0 success (for `diff`: equal), 1 `diff`
-//! found differences, 2 an error. Reference: docs/cli.md.
+//! Commands: `run` (a motion program through the CP loop: the main job), `lin`, `circ` (one
+//! move), `vtran`, `rtran` (point files through the transformation), `md check`, `md show`
+//! (machine data), `diff` (numeric diff of result files), `layout` (the record layout),
+//! `demo` (a first look). Exit status: 0 success (for `diff`: equal; for `run`: the program
+//! ran to its end), 1 `diff` found differences or `run` stopped at a limit, 2 an error.
+//! Reference: docs/cli.md.
 
 mod cmd_md;
+mod cmd_run;
 mod cmd_trafo;
 mod csvio;
 mod diff;
@@ -76,7 +79,7 @@ impl From<CsvError> for CliError {
 /// CSV point files, a numeric diff for their results, and the record layout.
 ///
 /// Exit status: 0 success (diff: equal), 1 diff found differences, 2 error.
-/// Start with `rho3 demo`; the reference is docs/cli.md.
+/// Start with `rho3 run`; the reference is docs/cli.md.
 #[derive(Parser, Debug)]
 #[command(name = "rho3", version, about, long_about)]
 struct Cli {
@@ -86,6 +89,17 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Cmd {
+    /// Run a motion program (PTP, LIN, CIRC) IPO cycle by IPO cycle through RTRANP35.
+    ///
+    /// Without PROGRAM: the embedded press-tending cycle on the embedded piap120 machine
+    /// data. Prints a summary per move and in total. Exit 0 when the program ran to its end,
+    /// 1 when it stopped (axis limit, failed transformation, a move that cannot be planned;
+    /// the data up to there is still written), 2 for a bad program file or option.
+    Run(RunArgs),
+    /// One LIN move from the command line (see `run` for outputs and exit status).
+    Lin(MoveArgs),
+    /// One CIRC move through --via from the command line.
+    Circ(CircArgs),
     /// VTRANP35 over a point file: machine axes MK (deg) to the TCP RK (mm, deg).
     ///
     /// Input header `id,kin,mk1,...,mkN,rk1,...,rkN` (N = 6..20); rk* are the incoming RK
@@ -113,6 +127,109 @@ enum Cmd {
     Layout,
     /// A first look: VTRAN then RTRAN on a few joint vectors with the embedded piap120.
     Demo,
+}
+
+#[derive(Args, Debug)]
+struct OutArgs {
+    /// Machine-data TOML file [default: the embedded fixtures/md/piap120.toml].
+    #[arg(long, value_name = "FILE")]
+    md: Option<PathBuf>,
+    /// Write the per-cycle data as CSV (the point-file number format; `rho3 diff` compares
+    /// two runs). Written to a temporary file and renamed at the end.
+    #[arg(long, value_name = "FILE")]
+    csv: Option<PathBuf>,
+    /// Write a plot: axis angles, axis speeds against their limits, TCP speed, path
+    /// deviation, the path from above and from the side. `.svg` or `.png`.
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
+    plot: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// Program TOML file [default: the embedded fixtures/programs/press_tending.toml].
+    #[arg(value_name = "PROGRAM.toml")]
+    program: Option<PathBuf>,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Args, Debug)]
+struct MoveArgs {
+    /// Start pose X,Y,Z,O,A,T (mm, deg); the start axes are the RTRANP35 solution nearest
+    /// all-zero axes.
+    #[arg(long, value_name = "X,Y,Z,O,A,T", value_parser = cmd_run::parse_list::<6>, allow_hyphen_values = true, conflicts_with = "from_axes", required_unless_present = "from_axes")]
+    from: Option<[f64; 6]>,
+    /// Start axes MK1..MK6 (deg).
+    #[arg(long, value_name = "MK1,...,MK6", value_parser = cmd_run::parse_list::<6>, allow_hyphen_values = true)]
+    from_axes: Option<[f64; 6]>,
+    /// Target pose X,Y,Z,O,A,T (mm, deg).
+    #[arg(long, value_name = "X,Y,Z,O,A,T", value_parser = cmd_run::parse_list::<6>, allow_hyphen_values = true)]
+    to: [f64; 6],
+    /// Path speed (mm/s).
+    #[arg(long, value_name = "MM/S", default_value_t = 1000.0)]
+    speed: f64,
+    /// Path acceleration and deceleration (mm/s²) [default: 2300].
+    #[arg(long, value_name = "MM/S2")]
+    accel: Option<f64>,
+    /// Orientation: var, constant, joint (circ also: path) [default: var; circ: path].
+    #[arg(long, value_name = "MODE")]
+    ori: Option<String>,
+    /// IPO cycle (ms) [default: 12].
+    #[arg(long, value_name = "MS")]
+    ipo_ms: Option<f64>,
+    /// Time law: trapezoid or scurve [default: trapezoid].
+    #[arg(long, value_name = "PROFILE")]
+    profile: Option<String>,
+    /// Override (percent of the speeds).
+    #[arg(long = "override", value_name = "PCT", default_value_t = 100.0)]
+    override_pct: f64,
+    #[command(flatten)]
+    out: OutArgs,
+}
+
+#[derive(Args, Debug)]
+struct CircArgs {
+    /// Auxiliary point X,Y,Z (mm): the circle runs from the start through it to --to.
+    #[arg(long, value_name = "X,Y,Z", value_parser = cmd_run::parse_list::<3>, allow_hyphen_values = true)]
+    via: [f64; 3],
+    #[command(flatten)]
+    m: MoveArgs,
+}
+
+fn out_opts(a: OutArgs) -> cmd_run::OutOpts {
+    cmd_run::OutOpts {
+        md: a.md,
+        csv: a.csv,
+        plot: a.plot,
+        quiet: a.quiet,
+    }
+}
+
+fn one_move(a: MoveArgs, via: Option<[f64; 3]>) -> Result<ExitCode, CliError> {
+    let m = cmd_run::OneMove {
+        from: a.from,
+        from_axes: a.from_axes,
+        to: a.to,
+        via,
+        speed: a.speed,
+        accel: a.accel,
+        ori: a.ori,
+        ipo_ms: a.ipo_ms,
+        profile: a.profile,
+        override_pct: a.override_pct,
+    };
+    finished(cmd_run::run_one(&m, &out_opts(a.out))?)
+}
+
+fn finished(complete: bool) -> Result<ExitCode, CliError> {
+    Ok(if complete {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 #[derive(Args, Debug)]
@@ -212,6 +329,12 @@ fn print(s: &str) -> Result<(), CliError> {
 
 fn run(cli: Cli) -> Result<ExitCode, CliError> {
     match cli.cmd {
+        Cmd::Run(a) => finished(cmd_run::run_program(
+            a.program.as_deref(),
+            &out_opts(a.out),
+        )?),
+        Cmd::Lin(a) => one_move(a, None),
+        Cmd::Circ(a) => one_move(a.m, Some(a.via)),
         Cmd::Vtran(a) => {
             cmd_trafo::run(Direction::Vtran, &trafo_opts(a)).map(|_| ExitCode::SUCCESS)
         }

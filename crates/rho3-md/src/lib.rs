@@ -55,7 +55,7 @@ mod convert;
 mod dynamics;
 mod error;
 mod schema;
-mod tree;
+pub mod tree;
 mod validate;
 
 use std::path::Path;

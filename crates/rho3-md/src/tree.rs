@@ -1,6 +1,9 @@
 //! The TOML document as a tree that keeps the byte span of every key and value, and the
 //! translation of byte offsets into 1-based line and column numbers.
 //!
+//! Public so that other files validated the same way (the motion programs of `rho3-motion`)
+//! give the same `FILE:LINE:COL: KEY: RULE, got VALUE` messages.
+//!
 //! Parsing goes through `toml`'s serde deserializer with [`serde_spanned::Spanned`] keys and
 //! values. `toml` 0.8 gives no span to the keys of implicit tables (`[tool.sub]`, dotted keys
 //! `a.b = 1`) nor to date-times; none of them is part of the machine-data schema, and a
@@ -14,11 +17,11 @@ use serde_spanned::Spanned;
 use crate::error::{Loc, MdError};
 
 /// The entries of a table in document order, each key and value with its span.
-pub(crate) type Entries = Vec<(Spanned<String>, Spanned<Node>)>;
+pub type Entries = Vec<(Spanned<String>, Spanned<Node>)>;
 
 /// A TOML value with the spans of its parts.
 #[derive(Clone, Debug, PartialEq)]
-pub(crate) enum Node {
+pub enum Node {
     /// A table: its entries in document order, each key with its span.
     Table(Entries),
     /// An array, each element with its span.
@@ -35,7 +38,7 @@ pub(crate) enum Node {
 
 impl Node {
     /// How an error message names this value: `string "350"`, `integer 6`, `table`.
-    pub(crate) fn describe(&self) -> String {
+    pub fn describe(&self) -> String {
         match self {
             Node::Table(_) => "a table".to_string(),
             Node::Array(v) => format!("an array of {} elements", v.len()),
@@ -49,7 +52,7 @@ impl Node {
 
 /// A number as an error message shows it: Rust's shortest form, `nan`, `inf`, `-inf`
 /// (TOML's spelling, so that the message shows what the file says).
-pub(crate) fn fmt_num(x: f64) -> String {
+pub fn fmt_num(x: f64) -> String {
     if x.is_nan() {
         "nan".to_string()
     } else if x.is_infinite() {
@@ -109,7 +112,7 @@ impl<'de> Deserialize<'de> for Node {
 
 /// A source text with its name and the offsets of its line starts.
 #[derive(Clone, Debug)]
-pub(crate) struct Source<'a> {
+pub struct Source<'a> {
     /// The file name as messages show it.
     pub name: &'a str,
     /// The text.
@@ -118,7 +121,8 @@ pub(crate) struct Source<'a> {
 }
 
 impl<'a> Source<'a> {
-    pub(crate) fn new(name: &'a str, text: &'a str) -> Self {
+    /// A source named `name` (as messages show it) with its text.
+    pub fn new(name: &'a str, text: &'a str) -> Self {
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
         Source {
@@ -129,7 +133,7 @@ impl<'a> Source<'a> {
     }
 
     /// The 1-based line and column (in characters) of a byte offset.
-    pub(crate) fn line_col(&self, offset: usize) -> (usize, usize) {
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = self.line_starts.partition_point(|&s| s <= offset) - 1;
         let start = self.line_starts[line];
@@ -141,7 +145,7 @@ impl<'a> Source<'a> {
     }
 
     /// The location of a span's start.
-    pub(crate) fn loc(&self, span: Option<&Range<usize>>) -> Loc {
+    pub fn loc(&self, span: Option<&Range<usize>>) -> Loc {
         match span {
             Some(s) => {
                 let (line, col) = self.line_col(s.start);
@@ -171,7 +175,7 @@ fn one_line(msg: &str) -> String {
 /// A TOML syntax error becomes [`MdError::Syntax`]. A document that is valid TOML but that the
 /// spanned tree cannot hold (a dotted key, a `[section.sub]` header, a date-time) becomes
 /// [`MdError::Unsupported`] at the span `toml` names.
-pub(crate) fn parse(src: &Source<'_>) -> Result<Entries, MdError> {
+pub fn parse(src: &Source<'_>) -> Result<Entries, MdError> {
     match toml::from_str::<Node>(src.text) {
         Ok(Node::Table(t)) => Ok(t),
         Ok(other) => Err(MdError::Unsupported {

@@ -1,0 +1,978 @@
+//! Motion programs: a start, then a list of PTP, LIN and CIRC moves with their speeds,
+//! orientation mode and override; the TOML form and its validation.
+//!
+//! Messages are those of the machine data (`rho3-md`): `FILE:LINE:COL: KEY: RULE, got VALUE`.
+//! Moves are numbered from 1, as a teach pendant shows them: `move[3].speed_mm_s`.
+
+use rho3_md::tree::{parse, Entries, Node, Source};
+use rho3_md::{Loc, MdError};
+use rho3_t35::cp::{CpLimits, Dyn};
+use rho3_t35::df_lin::Ori;
+use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S, IPO_MAX_S, IPO_MIN_S};
+
+/// Default path speed (mm/s): KUKA `$VEL.CP` 2 m/s.
+pub const DEFAULT_SPEED_MM_S: f64 = 2000.0;
+/// Default path acceleration and deceleration (mm/s²): KUKA `$ACC.CP` 2.3 m/s².
+pub const DEFAULT_ACCEL_MM_S2: f64 = 2300.0;
+/// Default path jerk (mm/s³): ten times the acceleration (0.1 s ramps).
+pub const DEFAULT_JERK_MM_S3: f64 = 23000.0;
+/// Default swivel and roll speed (deg/s): KUKA `$VEL.ORI1`, `$VEL.ORI2` 200 deg/s.
+pub const DEFAULT_ORI_DEG_S: f64 = 200.0;
+/// Default swivel and roll acceleration (deg/s²): KUKA `$ACC.ORI1`, `$ACC.ORI2` 100 deg/s².
+pub const DEFAULT_ORI_DEG_S2: f64 = 100.0;
+/// Default swivel and roll jerk (deg/s³): ten times the acceleration.
+pub const DEFAULT_ORI_DEG_S3: f64 = 1000.0;
+
+/// The text of `fixtures/programs/press_tending.toml`, embedded: the default program.
+pub const PRESS_TENDING_TOML: &str = include_str!("../../../fixtures/programs/press_tending.toml");
+/// The file name messages use for [`PRESS_TENDING_TOML`].
+pub const PRESS_TENDING_NAME: &str = "<embedded press_tending.toml>";
+
+/// A motion program.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Program {
+    /// The file name messages use.
+    pub file: String,
+    /// `program.name`.
+    pub name: String,
+    /// `program.ipo_ms`, as seconds (default 12 ms).
+    pub ipo_s: f64,
+    /// `program.profile`: `trapezoid` (default) or `scurve`.
+    pub profile: Profile,
+    /// `start.axes_deg`: MK1..MK6 at the start (deg).
+    pub start: [f64; 6],
+    /// The moves, in order.
+    pub moves: Vec<Move>,
+}
+
+/// One move.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Move {
+    /// `name` (default `ptp 1`, `lin 2`, ...).
+    pub name: String,
+    /// Where the move's `[[move]]` header is.
+    pub loc: Loc,
+    /// What it does.
+    pub kind: MoveKind,
+    /// `override_pct` (0 < ov ≤ 100): scales the speeds.
+    pub override_pct: f64,
+}
+
+/// A PTP target.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PtpTarget {
+    /// `axes_deg`: MK1..MK6 (deg).
+    Axes([f64; 6]),
+    /// `pose`: X, Y, Z (mm), O, A, T (deg), solved by RTRANP35 from the start axes.
+    Pose([f64; 6]),
+}
+
+/// The kind of a move and its own data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MoveKind {
+    /// A synchronised joint move.
+    Ptp {
+        /// Where to.
+        target: PtpTarget,
+        /// `speed_pct`: percent of each axis's speed limit.
+        speed_pct: f64,
+        /// `accel_pct`: percent of each axis's acceleration limit.
+        accel_pct: f64,
+    },
+    /// A straight line.
+    Lin {
+        /// `to`: X, Y, Z (mm), O, A, T (deg).
+        to: [f64; 6],
+        /// `ori`: `var` (default), `constant` or `joint`.
+        ori: Ori,
+        /// Path and orientation limits.
+        lim: CpLimits,
+    },
+    /// A circle through an auxiliary point.
+    Circ {
+        /// `via`: X, Y, Z (mm) of the auxiliary point (an O, A, T given with it is ignored,
+        /// as KUKA's CIRC ignores the auxiliary point's orientation).
+        via: [f64; 3],
+        /// `to`: X, Y, Z (mm), O, A, T (deg).
+        to: [f64; 6],
+        /// `ori`: `path` (default), `var`, `constant` or `joint`.
+        ori: Ori,
+        /// Path and orientation limits.
+        lim: CpLimits,
+    },
+}
+
+impl MoveKind {
+    /// `ptp`, `lin` or `circ`.
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            MoveKind::Ptp { .. } => "ptp",
+            MoveKind::Lin { .. } => "lin",
+            MoveKind::Circ { .. } => "circ",
+        }
+    }
+}
+
+/// The default path and orientation limits of a CP move (KUKA's controller defaults).
+pub fn default_limits() -> CpLimits {
+    Speeds::default().lim
+}
+
+/// The name of an orientation mode in programs and on the command line.
+pub fn ori_name(o: Ori) -> &'static str {
+    match o {
+        Ori::Var => "var",
+        Ori::Constant => "constant",
+        Ori::Joint => "joint",
+        Ori::Path => "path",
+    }
+}
+
+/// An orientation mode from its name.
+pub fn ori_from_name(s: &str) -> Option<Ori> {
+    match s {
+        "var" => Some(Ori::Var),
+        "constant" => Some(Ori::Constant),
+        "joint" => Some(Ori::Joint),
+        "path" => Some(Ori::Path),
+        _ => None,
+    }
+}
+
+const TOP: &[&str] = &["program", "start", "defaults", "move"];
+const PROGRAM_KEYS: &[&str] = &["name", "ipo_ms", "profile"];
+const START_KEYS: &[&str] = &["axes_deg"];
+/// Speed keys allowed in `[defaults]` (and, by kind, in each move).
+const DEFAULTS_KEYS: &[&str] = &[
+    "speed_mm_s",
+    "accel_mm_s2",
+    "decel_mm_s2",
+    "jerk_mm_s3",
+    "ori1_deg_s",
+    "ori1_deg_s2",
+    "ori2_deg_s",
+    "ori2_deg_s2",
+    "ori_jerk_deg_s3",
+    "speed_pct",
+    "accel_pct",
+    "override_pct",
+];
+const PTP_KEYS: &[&str] = &[
+    "type",
+    "name",
+    "axes_deg",
+    "pose",
+    "speed_pct",
+    "accel_pct",
+    "override_pct",
+];
+const LIN_KEYS: &[&str] = &[
+    "type",
+    "name",
+    "to",
+    "ori",
+    "speed_mm_s",
+    "accel_mm_s2",
+    "decel_mm_s2",
+    "jerk_mm_s3",
+    "ori1_deg_s",
+    "ori1_deg_s2",
+    "ori2_deg_s",
+    "ori2_deg_s2",
+    "ori_jerk_deg_s3",
+    "override_pct",
+];
+const CIRC_KEYS: &[&str] = &[
+    "type",
+    "name",
+    "via",
+    "to",
+    "ori",
+    "speed_mm_s",
+    "accel_mm_s2",
+    "decel_mm_s2",
+    "jerk_mm_s3",
+    "ori1_deg_s",
+    "ori1_deg_s2",
+    "ori2_deg_s",
+    "ori2_deg_s2",
+    "ori_jerk_deg_s3",
+    "override_pct",
+];
+const MOVE_TYPES: &[&str] = &["ptp", "lin", "circ"];
+
+type Table = [(serde_spanned::Spanned<String>, serde_spanned::Spanned<Node>)];
+
+fn entry<'t>(
+    t: &'t Table,
+    key: &str,
+) -> Option<&'t (serde_spanned::Spanned<String>, serde_spanned::Spanned<Node>)> {
+    t.iter().find(|(k, _)| k.get_ref() == key)
+}
+
+/// Reads the tree, collecting every error.
+struct Reader<'s> {
+    src: &'s Source<'s>,
+    errors: Vec<MdError>,
+}
+
+impl Reader<'_> {
+    fn loc(&self, span: &std::ops::Range<usize>) -> Loc {
+        self.src.loc(Some(span))
+    }
+
+    fn invalid(
+        &mut self,
+        span: &std::ops::Range<usize>,
+        key: &str,
+        rule: &str,
+        got: Option<String>,
+    ) {
+        self.errors.push(MdError::Invalid {
+            loc: self.loc(span),
+            key: key.to_string(),
+            rule: rule.to_string(),
+            got,
+        });
+    }
+
+    fn unknown_keys(&mut self, t: &Table, path: &str, allowed: &'static [&'static str]) {
+        for (k, _) in t {
+            if !allowed.contains(&k.get_ref().as_str()) {
+                self.errors.push(MdError::UnknownKey {
+                    loc: self.loc(&k.span()),
+                    key: format!("{path}.{}", k.get_ref()),
+                    section: false,
+                    allowed,
+                });
+            }
+        }
+    }
+
+    fn table<'t>(
+        &mut self,
+        root: &'t Table,
+        name: &str,
+    ) -> Option<(&'t Table, std::ops::Range<usize>)> {
+        let (k, v) = entry(root, name)?;
+        match v.get_ref() {
+            Node::Table(t) => Some((t, k.span())),
+            other => {
+                self.errors.push(MdError::WrongType {
+                    loc: self.loc(&v.span()),
+                    key: name.to_string(),
+                    expected: "a table",
+                    got: other.describe(),
+                });
+                None
+            }
+        }
+    }
+
+    /// A number; `rule` names the admissible range, `ok` checks it.
+    fn num(
+        &mut self,
+        t: &Table,
+        path: &str,
+        key: &str,
+        expected: &'static str,
+        ok: fn(f64) -> bool,
+        rule: &str,
+    ) -> Option<f64> {
+        let (_, v) = entry(t, key)?;
+        let p = format!("{path}.{key}");
+        let x = match v.get_ref() {
+            Node::Float(x) => *x,
+            Node::Int(i) => *i as f64,
+            other => {
+                self.errors.push(MdError::WrongType {
+                    loc: self.loc(&v.span()),
+                    key: p,
+                    expected,
+                    got: other.describe(),
+                });
+                return None;
+            }
+        };
+        if !ok(x) {
+            self.invalid(&v.span(), &p, rule, Some(rho3_md::tree::fmt_num(x)));
+            return None;
+        }
+        Some(x)
+    }
+
+    fn string(
+        &mut self,
+        t: &Table,
+        path: &str,
+        key: &str,
+    ) -> Option<(String, std::ops::Range<usize>)> {
+        let (_, v) = entry(t, key)?;
+        match v.get_ref() {
+            Node::Str(s) => Some((s.clone(), v.span())),
+            other => {
+                self.errors.push(MdError::WrongType {
+                    loc: self.loc(&v.span()),
+                    key: format!("{path}.{key}"),
+                    expected: "a string",
+                    got: other.describe(),
+                });
+                None
+            }
+        }
+    }
+
+    /// An array of `n` finite numbers (`lens` lists the lengths allowed).
+    fn array(
+        &mut self,
+        t: &Table,
+        path: &str,
+        key: &str,
+        lens: &[usize],
+        expected: &'static str,
+    ) -> Option<Vec<f64>> {
+        let (_, v) = entry(t, key)?;
+        let p = format!("{path}.{key}");
+        let Node::Array(items) = v.get_ref() else {
+            self.errors.push(MdError::WrongType {
+                loc: self.loc(&v.span()),
+                key: p,
+                expected,
+                got: v.get_ref().describe(),
+            });
+            return None;
+        };
+        if !lens.contains(&items.len()) {
+            self.errors.push(MdError::WrongType {
+                loc: self.loc(&v.span()),
+                key: p,
+                expected,
+                got: v.get_ref().describe(),
+            });
+            return None;
+        }
+        let mut out = Vec::with_capacity(items.len());
+        for (i, item) in items.iter().enumerate() {
+            let pi = format!("{p}[{i}]");
+            match item.get_ref() {
+                Node::Float(x) if x.is_finite() => out.push(*x),
+                Node::Int(x) => out.push(*x as f64),
+                Node::Float(x) => {
+                    self.invalid(
+                        &item.span(),
+                        &pi,
+                        "must be a finite number",
+                        Some(rho3_md::tree::fmt_num(*x)),
+                    );
+                    return None;
+                }
+                other => {
+                    self.errors.push(MdError::WrongType {
+                        loc: self.loc(&item.span()),
+                        key: pi,
+                        expected: "a number",
+                        got: other.describe(),
+                    });
+                    return None;
+                }
+            }
+        }
+        Some(out)
+    }
+}
+
+fn positive(x: f64) -> bool {
+    x.is_finite() && x > 0.0
+}
+
+fn percent(x: f64) -> bool {
+    x > 0.0 && x <= 100.0
+}
+
+fn ipo_ms(x: f64) -> bool {
+    (IPO_MIN_S * 1000.0..=IPO_MAX_S * 1000.0).contains(&x)
+}
+
+const POS: &str = "a finite number > 0";
+const PCT: &str = "a percentage in 0 < x <= 100";
+
+/// The speed settings of `[defaults]` or a move, over a base.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Speeds {
+    lim: CpLimits,
+    speed_pct: f64,
+    accel_pct: f64,
+    override_pct: f64,
+}
+
+impl Default for Speeds {
+    fn default() -> Self {
+        let ori = Dyn {
+            vel: DEFAULT_ORI_DEG_S,
+            acc: DEFAULT_ORI_DEG_S2,
+            dec: DEFAULT_ORI_DEG_S2,
+            jerk: DEFAULT_ORI_DEG_S3,
+        };
+        Speeds {
+            lim: CpLimits {
+                path: Dyn {
+                    vel: DEFAULT_SPEED_MM_S,
+                    acc: DEFAULT_ACCEL_MM_S2,
+                    dec: DEFAULT_ACCEL_MM_S2,
+                    jerk: DEFAULT_JERK_MM_S3,
+                },
+                ori1: ori,
+                ori2: ori,
+            },
+            speed_pct: 100.0,
+            accel_pct: 100.0,
+            override_pct: 100.0,
+        }
+    }
+}
+
+impl Reader<'_> {
+    /// Reads the speed keys of `t` over `base`. A given `accel_mm_s2` sets the deceleration
+    /// too unless `decel_mm_s2` is also given.
+    fn speeds(&mut self, t: &Table, path: &str, base: &Speeds) -> Speeds {
+        let mut s = *base;
+        let mm = "a number (mm/s, mm/s², mm/s³)";
+        let deg = "a number (deg/s, deg/s², deg/s³)";
+        if let Some(x) = self.num(
+            t,
+            path,
+            "speed_mm_s",
+            mm,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.path.vel = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "accel_mm_s2",
+            mm,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.path.acc = x;
+            s.lim.path.dec = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "decel_mm_s2",
+            mm,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.path.dec = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "jerk_mm_s3",
+            mm,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.path.jerk = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "ori1_deg_s",
+            deg,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.ori1.vel = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "ori1_deg_s2",
+            deg,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.ori1.acc = x;
+            s.lim.ori1.dec = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "ori2_deg_s",
+            deg,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.ori2.vel = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "ori2_deg_s2",
+            deg,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.ori2.acc = x;
+            s.lim.ori2.dec = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "ori_jerk_deg_s3",
+            deg,
+            positive,
+            &format!("must be {POS}"),
+        ) {
+            s.lim.ori1.jerk = x;
+            s.lim.ori2.jerk = x;
+        }
+        let pct = "a number (percent)";
+        if let Some(x) = self.num(
+            t,
+            path,
+            "speed_pct",
+            pct,
+            percent,
+            &format!("must be {PCT}"),
+        ) {
+            s.speed_pct = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "accel_pct",
+            pct,
+            percent,
+            &format!("must be {PCT}"),
+        ) {
+            s.accel_pct = x;
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "override_pct",
+            pct,
+            percent,
+            &format!("must be {PCT}"),
+        ) {
+            s.override_pct = x;
+        }
+        s
+    }
+
+    fn pose(&mut self, t: &Table, path: &str, key: &str) -> Option<[f64; 6]> {
+        let v = self.array(
+            t,
+            path,
+            key,
+            &[6],
+            "an array of 6 numbers (X, Y, Z mm, O, A, T deg)",
+        )?;
+        Some([v[0], v[1], v[2], v[3], v[4], v[5]])
+    }
+
+    fn missing(&mut self, span: &std::ops::Range<usize>, key: String) {
+        self.errors.push(MdError::Missing {
+            loc: self.loc(span),
+            key,
+            section: false,
+        });
+    }
+
+    fn ori(&mut self, t: &Table, path: &str, allowed: &[Ori], default: Ori) -> Ori {
+        let Some((name, span)) = self.string(t, path, "ori") else {
+            return default;
+        };
+        match ori_from_name(&name) {
+            Some(o) if allowed.contains(&o) => o,
+            _ => {
+                let names: Vec<&str> = allowed.iter().map(|o| ori_name(*o)).collect();
+                self.invalid(
+                    &span,
+                    &format!("{path}.ori"),
+                    &format!("must be one of {}", names.join(", ")),
+                    Some(format!("{name:?}")),
+                );
+                default
+            }
+        }
+    }
+
+    fn one_move(
+        &mut self,
+        t: &Table,
+        span: &std::ops::Range<usize>,
+        n: usize,
+        base: &Speeds,
+    ) -> Option<Move> {
+        let path = format!("move[{n}]");
+        let Some((ty, ty_span)) = self.string(t, &path, "type") else {
+            if entry(t, "type").is_none() {
+                self.missing(span, format!("{path}.type"));
+            }
+            return None;
+        };
+        let allowed = match ty.as_str() {
+            "ptp" => PTP_KEYS,
+            "lin" => LIN_KEYS,
+            "circ" => CIRC_KEYS,
+            _ => {
+                self.invalid(
+                    &ty_span,
+                    &format!("{path}.type"),
+                    &format!("must be one of {}", MOVE_TYPES.join(", ")),
+                    Some(format!("{ty:?}")),
+                );
+                return None;
+            }
+        };
+        self.unknown_keys(t, &path, allowed);
+        let name = self
+            .string(t, &path, "name")
+            .map(|(s, _)| s)
+            .unwrap_or_else(|| format!("{ty} {n}"));
+        let s = self.speeds(t, &path, base);
+        let kind = match ty.as_str() {
+            "ptp" => {
+                let axes = self.array(
+                    t,
+                    &path,
+                    "axes_deg",
+                    &[6],
+                    "an array of 6 numbers (MK1..MK6, deg)",
+                );
+                let pose = self.pose(t, &path, "pose");
+                let target = match (entry(t, "axes_deg"), entry(t, "pose")) {
+                    (Some(_), Some(p)) => {
+                        self.invalid(
+                            &p.0.span(),
+                            &format!("{path}.pose"),
+                            "give either axes_deg or pose, not both",
+                            None,
+                        );
+                        return None;
+                    }
+                    (None, None) => {
+                        self.missing(span, format!("{path}.axes_deg or {path}.pose"));
+                        return None;
+                    }
+                    (Some(_), None) => {
+                        let a = axes?;
+                        PtpTarget::Axes([a[0], a[1], a[2], a[3], a[4], a[5]])
+                    }
+                    (None, Some(_)) => PtpTarget::Pose(pose?),
+                };
+                MoveKind::Ptp {
+                    target,
+                    speed_pct: s.speed_pct,
+                    accel_pct: s.accel_pct,
+                }
+            }
+            "lin" => {
+                let ori = self.ori(t, &path, &[Ori::Var, Ori::Constant, Ori::Joint], Ori::Var);
+                if entry(t, "to").is_none() {
+                    self.missing(span, format!("{path}.to"));
+                }
+                MoveKind::Lin {
+                    to: self.pose(t, &path, "to")?,
+                    ori,
+                    lim: s.lim,
+                }
+            }
+            _ => {
+                let ori = self.ori(
+                    t,
+                    &path,
+                    &[Ori::Path, Ori::Var, Ori::Constant, Ori::Joint],
+                    Ori::Path,
+                );
+                for k in ["via", "to"] {
+                    if entry(t, k).is_none() {
+                        self.missing(span, format!("{path}.{k}"));
+                    }
+                }
+                let via = self.array(
+                    t,
+                    &path,
+                    "via",
+                    &[3, 6],
+                    "an array of 3 or 6 numbers (X, Y, Z mm, [O, A, T deg])",
+                );
+                let to = self.pose(t, &path, "to");
+                let via = via?;
+                MoveKind::Circ {
+                    via: [via[0], via[1], via[2]],
+                    to: to?,
+                    ori,
+                    lim: s.lim,
+                }
+            }
+        };
+        Some(Move {
+            name,
+            loc: self.loc(span),
+            kind,
+            override_pct: s.override_pct,
+        })
+    }
+}
+
+/// Parses and validates a program from TOML text; `name` is the file name messages use.
+/// Returns every error, in document order.
+pub fn parse_program(text: &str, name: &str) -> Result<Program, Vec<MdError>> {
+    let src = Source::new(name, text);
+    let root: Entries = parse(&src).map_err(|e| vec![e])?;
+    let mut r = Reader {
+        src: &src,
+        errors: Vec::new(),
+    };
+    for (k, _) in &root {
+        if !TOP.contains(&k.get_ref().as_str()) {
+            r.errors.push(MdError::UnknownKey {
+                loc: r.loc(&k.span()),
+                key: k.get_ref().clone(),
+                section: true,
+                allowed: TOP,
+            });
+        }
+    }
+    let mut prog_name = String::from("program");
+    let mut ipo_s = IPO_DEFAULT_S;
+    let mut profile = Profile::Trapezoid;
+    if let Some((t, _)) = r.table(&root, "program") {
+        r.unknown_keys(t, "program", PROGRAM_KEYS);
+        if let Some((s, _)) = r.string(t, "program", "name") {
+            prog_name = s;
+        }
+        if let Some(x) = r.num(
+            t,
+            "program",
+            "ipo_ms",
+            "a number (ms)",
+            ipo_ms,
+            "must be an IPO cycle of 0.1 to 100 ms",
+        ) {
+            ipo_s = x / 1000.0;
+        }
+        if let Some((p, span)) = r.string(t, "program", "profile") {
+            match p.as_str() {
+                "trapezoid" => profile = Profile::Trapezoid,
+                "scurve" => profile = Profile::SCurve,
+                _ => r.invalid(
+                    &span,
+                    "program.profile",
+                    "must be trapezoid or scurve",
+                    Some(format!("{p:?}")),
+                ),
+            }
+        }
+    }
+    let mut start = None;
+    match r.table(&root, "start") {
+        Some((t, span)) => {
+            r.unknown_keys(t, "start", START_KEYS);
+            match r.array(
+                t,
+                "start",
+                "axes_deg",
+                &[6],
+                "an array of 6 numbers (MK1..MK6, deg)",
+            ) {
+                Some(a) => start = Some([a[0], a[1], a[2], a[3], a[4], a[5]]),
+                None if entry(t, "axes_deg").is_none() => r.missing(&span, "start.axes_deg".into()),
+                None => {}
+            }
+        }
+        None if entry(&root, "start").is_none() => r.errors.push(MdError::Missing {
+            loc: Loc::at_start(name),
+            key: "start".into(),
+            section: true,
+        }),
+        None => {}
+    }
+    let mut base = Speeds::default();
+    if let Some((t, _)) = r.table(&root, "defaults") {
+        r.unknown_keys(t, "defaults", DEFAULTS_KEYS);
+        base = r.speeds(t, "defaults", &Speeds::default());
+    }
+    let mut moves = Vec::new();
+    match entry(&root, "move") {
+        None => r.errors.push(MdError::Missing {
+            loc: Loc::at_start(name),
+            key: "move".into(),
+            section: true,
+        }),
+        Some((k, v)) => match v.get_ref() {
+            Node::Array(items) if !items.is_empty() => {
+                for (i, item) in items.iter().enumerate() {
+                    match item.get_ref() {
+                        Node::Table(t) => {
+                            // The span of a table in an array of tables starts at its first key;
+                            // messages about the move point at the line above it, the header.
+                            let span = header_span(&src, item.span());
+                            if let Some(m) = r.one_move(t, &span, i + 1, &base) {
+                                moves.push(m);
+                            }
+                        }
+                        other => r.errors.push(MdError::WrongType {
+                            loc: r.loc(&item.span()),
+                            key: format!("move[{}]", i + 1),
+                            expected: "a table ([[move]])",
+                            got: other.describe(),
+                        }),
+                    }
+                }
+            }
+            other => r.errors.push(MdError::WrongType {
+                loc: r.loc(&k.span()),
+                key: "move".into(),
+                expected: "a non-empty array of tables ([[move]])",
+                got: other.describe(),
+            }),
+        },
+    }
+    if !r.errors.is_empty() {
+        let mut e = r.errors;
+        e.sort_by_key(|e| e.loc().map_or(0, |l| l.offset));
+        return Err(e);
+    }
+    Ok(Program {
+        file: name.to_string(),
+        name: prog_name,
+        ipo_s,
+        profile,
+        start: start.unwrap_or([0.0; 6]),
+        moves,
+    })
+}
+
+/// The span of the `[[move]]` header line before the table's first key, when there is one.
+fn header_span(src: &Source<'_>, span: std::ops::Range<usize>) -> std::ops::Range<usize> {
+    let before = &src.text[..span.start.min(src.text.len())];
+    match before.rfind("[[") {
+        Some(i)
+            if before[i..]
+                .trim_start_matches("[[")
+                .trim_start()
+                .starts_with("move") =>
+        {
+            i..i + 1
+        }
+        _ => span,
+    }
+}
+
+/// Reads and parses a program file. Messages name the path as given.
+pub fn load_program(path: &std::path::Path) -> Result<Program, Vec<MdError>> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| {
+        vec![MdError::Io {
+            file: name.clone(),
+            source,
+        }]
+    })?;
+    parse_program(&text, &name)
+}
+
+/// The embedded default program ([`PRESS_TENDING_TOML`]).
+pub fn press_tending() -> Program {
+    // The embedded file is valid: the unit test `embedded_program_is_valid` proves it.
+    parse_program(PRESS_TENDING_TOML, PRESS_TENDING_NAME).expect("the embedded program is valid")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn errs(text: &str) -> Vec<String> {
+        parse_program(text, "p.toml")
+            .unwrap_err()
+            .iter()
+            .map(ToString::to_string)
+            .collect()
+    }
+
+    const GOOD: &str = "[program]\nname = \"t\"\n\n[start]\naxes_deg = [0, 0, 0, 0, 30, 0]\n\n\
+        [[move]]\ntype = \"ptp\"\naxes_deg = [10, 0, 0, 0, 30, 0]\n\n\
+        [[move]]\ntype = \"lin\"\nto = [1000, 0, 1200, 0, 90, 0]\nspeed_mm_s = 500\n\n\
+        [[move]]\ntype = \"circ\"\nvia = [1100, 100, 1200]\nto = [1000, 200, 1200, 0, 90, 0]\n";
+
+    #[test]
+    fn embedded_program_is_valid() {
+        let p = press_tending();
+        assert!(p.moves.len() >= 6);
+        assert_eq!(p.ipo_s, 0.012);
+    }
+
+    #[test]
+    fn reads_moves_with_defaults() {
+        let p = parse_program(GOOD, "p.toml").unwrap();
+        assert_eq!(p.moves.len(), 3);
+        assert_eq!(p.moves[0].name, "ptp 1");
+        assert_eq!(p.moves[1].loc.line, 11);
+        match p.moves[1].kind {
+            MoveKind::Lin { ori, lim, .. } => {
+                assert_eq!(ori, Ori::Var);
+                assert_eq!(lim.path.vel, 500.0);
+                assert_eq!(lim.path.acc, DEFAULT_ACCEL_MM_S2);
+            }
+            _ => panic!(),
+        }
+        match p.moves[2].kind {
+            MoveKind::Circ { ori, .. } => assert_eq!(ori, Ori::Path),
+            _ => panic!(),
+        }
+    }
+
+    #[test]
+    fn errors_name_file_line_column_and_key() {
+        let bad = GOOD
+            .replace("speed_mm_s = 500", "speed_mm_s = -5\ncolour = 1")
+            .replace("type = \"circ\"", "type = \"circ\"\nori = \"sideways\"")
+            .replace("axes_deg = [10, 0, 0, 0, 30, 0]", "axes_deg = [10, 0, 0]");
+        assert_eq!(
+            errs(&bad),
+            [
+                "p.toml:9:12: move[1].axes_deg: must be an array of 6 numbers (MK1..MK6, deg), got an array of 3 elements",
+                "p.toml:13:14: move[2].speed_mm_s: must be a finite number > 0, got -5",
+                "p.toml:14:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct)",
+                "p.toml:18:7: move[3].ori: must be one of path, var, constant, joint, got \"sideways\"",
+            ]
+        );
+        let e = errs(&GOOD.replace(
+            "type = \"lin\"\nto = [1000, 0, 1200, 0, 90, 0]",
+            "type = \"lin\"",
+        ));
+        assert_eq!(e, ["p.toml:11:1: move[2].to: required key is missing"]);
+        let e = errs(&GOOD.replace("[start]\naxes_deg = [0, 0, 0, 0, 30, 0]\n", ""));
+        assert_eq!(
+            e,
+            ["p.toml:1:1: start: required section [start] is missing"]
+        );
+        let e = errs("[start\n");
+        assert!(e[0].starts_with("p.toml:1:7: syntax:"), "{e:?}");
+        let e = errs(&GOOD.replace("type = \"ptp\"", "type = \"spline\""));
+        assert_eq!(
+            e,
+            ["p.toml:8:8: move[1].type: must be one of ptp, lin, circ, got \"spline\""]
+        );
+        let e = errs(&format!("{GOOD}\n[program2]\n"));
+        assert!(e[0].starts_with("p.toml:"), "{e:?}");
+        let e = errs(&GOOD.replace("name = \"t\"", "name = \"t\"\nipo_ms = 0"));
+        assert_eq!(
+            e,
+            ["p.toml:3:10: program.ipo_ms: must be an IPO cycle of 0.1 to 100 ms, got 0"]
+        );
+        let e = errs(&GOOD.replace("type = \"lin\"", "type = \"lin\"\nori = \"path\""));
+        assert!(
+            e[0].contains("move[2].ori: must be one of var, constant, joint"),
+            "{e:?}"
+        );
+    }
+}
