@@ -10,8 +10,8 @@
 //!
 //! ## Conventions
 //! Time in s, angles in degrees, lengths in mm, as the run records them. The format follows
-//! the file name: `.svg` (text as SVG text) or `.png` (rendered with the embedded DejaVu
-//! Sans, so no system font is needed). The file is written to a temporary file in the same
+//! the file name: `.svg` (text as SVG text, laid out with the embedded DejaVu Sans) or
+//! `.png` (rendered with it, so no system font is needed). The file is written to a temporary file in the same
 //! directory and renamed at the end.
 //!
 //! ## Example
@@ -64,16 +64,14 @@ pub fn plot(run: &Run, path: &Path) -> io::Result<()> {
     };
     match ext.as_deref() {
         Some("svg") => {
+            register_font();
             let mut text = String::new();
             {
                 let root = SVGBackend::with_string(&mut text, SIZE).into_drawing_area();
                 draw(run, &root).map_err(err)?;
                 root.present().map_err(err)?;
             }
-            let mut tmp = tempfile::Builder::new()
-                .prefix(".rho3-")
-                .suffix(".svg")
-                .tempfile_in(&dir)?;
+            let mut tmp = temp(&dir, ".svg")?;
             io::Write::write_all(&mut tmp, text.as_bytes())?;
             tmp.as_file().sync_all()?;
             tmp.persist(path).map_err(|e| e.error)?;
@@ -81,10 +79,7 @@ pub fn plot(run: &Run, path: &Path) -> io::Result<()> {
         }
         Some("png") => {
             register_font();
-            let tmp = tempfile::Builder::new()
-                .prefix(".rho3-")
-                .suffix(".png")
-                .tempfile_in(&dir)?;
+            let tmp = temp(&dir, ".png")?;
             {
                 let root = BitMapBackend::new(tmp.path(), SIZE).into_drawing_area();
                 draw(run, &root).map_err(err)?;
@@ -98,6 +93,18 @@ pub fn plot(run: &Run, path: &Path) -> io::Result<()> {
             "the plot file must end in .svg or .png",
         )),
     }
+}
+
+/// A temporary file beside the target, readable as a normal file would be once renamed.
+fn temp(dir: &Path, suffix: &str) -> io::Result<tempfile::NamedTempFile> {
+    let mut b = tempfile::Builder::new();
+    b.prefix(".rho3-").suffix(suffix);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        b.permissions(std::fs::Permissions::from_mode(0o644));
+    }
+    b.tempfile_in(dir)
 }
 
 fn register_font() {
@@ -326,6 +333,15 @@ where
     Ok(())
 }
 
+/// A tick label: no decimals for whole numbers, else one.
+fn tick(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.1}")
+    }
+}
+
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for x in v.filter(|x| x.is_finite()) {
@@ -369,6 +385,8 @@ where
     c.configure_mesh()
         .x_desc(x)
         .y_desc(y)
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .label_style((FONT, 20))
         .axis_desc_style((FONT, 22))
         .light_line_style(WHITE.mix(0.0))
