@@ -8,7 +8,9 @@
 #   make -C pascal_ref points     regenerate ../fixtures/points/ (t35_points)
 #   make -C pascal_ref golden     points, layout, then ../fixtures/golden/: every
 #                                 md of ../fixtures/md/*.toml in both directions
-#                                 through t35_golden (deterministic: CI diffs it)
+#                                 through t35_golden, and the CP generator's files
+#                                 (DF_LIN, DF_CIRC, whole CP moves on piap120)
+#                                 through t35_df_golden (deterministic: CI diffs it)
 #   make -C pascal_ref clean      remove build/
 #
 # FPC ?= fpc selects the compiler: make -C pascal_ref FPC=/opt/fpc/bin/fpc
@@ -33,7 +35,7 @@ BUILD    := build
 FPCOUT   := -FU$(BUILD) -FE$(BUILD) -Fu$(BUILD)
 
 PROGRAMS := $(BUILD)/t35_layout $(BUILD)/t35_arctan_check $(BUILD)/t35_golden \
-            $(BUILD)/t35_points
+            $(BUILD)/t35_points $(BUILD)/t35_df_golden
 
 # The golden files: every machine-data file directly in ../fixtures/md (not
 # ../fixtures/md/invalid or examples), in name order.
@@ -45,7 +47,7 @@ LAYOUT   := ../fixtures/layout
 
 .PHONY: all layout arctan check points golden clean
 
-all: $(BUILD)/t35.ppu $(BUILD)/t35_io.ppu $(PROGRAMS)
+all: $(BUILD)/t35.ppu $(BUILD)/t35_io.ppu $(BUILD)/t35_df.ppu $(PROGRAMS)
 
 $(BUILD):
 	mkdir -p $(BUILD)
@@ -56,7 +58,12 @@ $(BUILD)/t35.ppu: t35.pas | $(BUILD)
 $(BUILD)/t35_io.ppu: t35_io.pas $(BUILD)/t35.ppu | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) t35_io.pas
 
+$(BUILD)/t35_df.ppu: t35_df.pas $(BUILD)/t35.ppu | $(BUILD)
+	$(FPC) $(FPCFLAGS) $(FPCOUT) t35_df.pas
+
 $(BUILD)/t35_golden $(BUILD)/t35_points: $(BUILD)/t35_io.ppu
+
+$(BUILD)/t35_df_golden: $(BUILD)/t35_io.ppu $(BUILD)/t35_df.ppu
 
 $(BUILD)/%: %.pas $(BUILD)/t35.ppu | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) $<
@@ -89,9 +96,11 @@ points: $(BUILD)/t35_points
 	rm -f $(POINTS)/*_vtran.csv $(POINTS)/*_rtran.csv
 	$(BUILD)/t35_points $(POINTS) $(MD_FILES)
 
-golden: points layout $(BUILD)/t35_golden $(BUILD)/t35_arctan_check
+golden: points layout $(BUILD)/t35_golden $(BUILD)/t35_arctan_check $(BUILD)/t35_df_golden
 	mkdir -p $(GOLDEN)
 	rm -f $(GOLDEN)/*_vtran.csv $(GOLDEN)/*_rtran.csv
+	rm -f $(GOLDEN)/df_lin.csv $(GOLDEN)/df_circ.csv $(GOLDEN)/cp_moves_def.csv $(GOLDEN)/cp_moves.csv
+	$(BUILD)/t35_df_golden $(GOLDEN) ../fixtures/md/piap120.toml
 	$(BUILD)/t35_arctan_check > $(GOLDEN)/arctan.txt
 	for m in $(MD_NAMES); do \
 	  for d in vtran rtran; do \
