@@ -227,6 +227,18 @@ fn progress_bar(moves: usize, quiet: bool) -> ProgressBar {
 
 /// Runs, prints the summary, writes the CSV and the plot. `Ok(true)`: ran to the end.
 fn execute(program: &Program, o: &OutOpts) -> Result<bool, CliError> {
+    if let Some(p) = &o.plot {
+        let ext = p
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        if !matches!(ext.as_deref(), Some("svg" | "png")) {
+            return Err(CliError::Usage(format!(
+                "--plot {}: the file must end in .svg or .png",
+                p.display()
+            )));
+        }
+    }
     let (md, md_name) = load_md(o.md.as_deref())?;
     let pb = progress_bar(program.moves.len(), o.quiet);
     let mut last_no = 0;

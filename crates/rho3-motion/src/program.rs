@@ -810,12 +810,12 @@ pub fn parse_program(text: &str, name: &str) -> Result<Program, Vec<MdError>> {
         }),
         Some((k, v)) => match v.get_ref() {
             Node::Array(items) if !items.is_empty() => {
+                let headers = move_headers(text);
                 for (i, item) in items.iter().enumerate() {
                     match item.get_ref() {
                         Node::Table(t) => {
-                            // The span of a table in an array of tables starts at its first key;
-                            // messages about the move point at the line above it, the header.
-                            let span = header_span(&src, item.span());
+                            // Messages about a move as a whole point at its `[[move]]` header.
+                            let span = headers.get(i).cloned().unwrap_or_else(|| item.span());
                             if let Some(m) = r.one_move(t, &span, i + 1, &base) {
                                 moves.push(m);
                             }
@@ -852,20 +852,23 @@ pub fn parse_program(text: &str, name: &str) -> Result<Program, Vec<MdError>> {
     })
 }
 
-/// The span of the `[[move]]` header line before the table's first key, when there is one.
-fn header_span(src: &Source<'_>, span: std::ops::Range<usize>) -> std::ops::Range<usize> {
-    let before = &src.text[..span.start.min(src.text.len())];
-    match before.rfind("[[") {
-        Some(i)
-            if before[i..]
-                .trim_start_matches("[[")
-                .trim_start()
-                .starts_with("move") =>
-        {
-            i..i + 1
+/// The byte spans of the `[[move]]` header lines, in order. (`toml` gives the tables of an
+/// array of tables no span of their own.)
+fn move_headers(text: &str) -> Vec<std::ops::Range<usize>> {
+    let mut out = Vec::new();
+    let mut off = 0;
+    for line in text.split_inclusive('\n') {
+        let t = line.trim_start();
+        if let Some(rest) = t.strip_prefix("[[") {
+            let name = rest.split("]]").next().unwrap_or("").trim();
+            if name == "move" {
+                let start = off + (line.len() - t.len());
+                out.push(start..start + 1);
+            }
         }
-        _ => span,
+        off += line.len();
     }
+    out
 }
 
 /// Reads and parses a program file. Messages name the path as given.
@@ -940,9 +943,9 @@ mod tests {
             errs(&bad),
             [
                 "p.toml:9:12: move[1].axes_deg: must be an array of 6 numbers (MK1..MK6, deg), got an array of 3 elements",
-                "p.toml:13:14: move[2].speed_mm_s: must be a finite number > 0, got -5",
-                "p.toml:14:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct)",
-                "p.toml:18:7: move[3].ori: must be one of path, var, constant, joint, got \"sideways\"",
+                "p.toml:14:14: move[2].speed_mm_s: must be a finite number > 0, got -5",
+                "p.toml:15:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct)",
+                "p.toml:19:7: move[3].ori: must be one of path, var, constant, joint, got \"sideways\"",
             ]
         );
         let e = errs(&GOOD.replace(

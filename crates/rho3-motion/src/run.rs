@@ -433,3 +433,144 @@ impl Run {
         self.records.last().map_or(0.0, |r| r.time_s)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::program::parse_program;
+
+    fn run_text(text: &str, md: &MachineData) -> Run {
+        let p = parse_program(text, "t.toml").unwrap_or_else(|e| panic!("{}", e[0]));
+        run(&p, md, &mut |_| {}).unwrap()
+    }
+
+    #[test]
+    fn the_default_program_runs_cleanly_within_1e_6_mm() {
+        let r = run(&crate::press_tending(), &rho3_md::piap120(), &mut |_| {}).unwrap();
+        assert!(r.stop.is_none(), "{:?}", r.stop);
+        assert_eq!(r.moves.len(), crate::press_tending().moves.len());
+        let cp: Vec<&Record> = r.records.iter().filter(|x| x.iter > 0).collect();
+        assert!(cp.len() > 500);
+        for x in &r.records {
+            assert!(x.dev_mm <= 1e-6, "cycle {}: {} mm", x.cycle, x.dev_mm);
+            assert!(x.dev_deg <= 1e-6, "cycle {}: {} deg", x.cycle, x.dev_deg);
+            assert_eq!(x.trans_err, 0);
+            for i in 0..6 {
+                assert!(x.vel[i].abs() <= r.limits.vel[i] && x.acc[i].abs() <= r.limits.acc[i]);
+            }
+        }
+        // Cycle numbers and times are continuous; every move ends at rest.
+        for (i, x) in r.records.iter().enumerate() {
+            assert_eq!(x.cycle as usize, i);
+        }
+        for m in &r.moves {
+            assert_eq!(m.cycles, m.planned);
+            assert_eq!(r.move_records(m.no).last().unwrap().r, 1.0);
+        }
+        // Long moves with orientation changes, as the issue asks.
+        assert!(r
+            .moves
+            .iter()
+            .any(|m| m.kind.starts_with("circ") && m.length_mm > 1500.0));
+        assert!(r.moves.iter().filter(|m| m.kind == "ptp").count() >= 2);
+    }
+
+    const START: &str =
+        "[program]\nname = \"t\"\n[start]\naxes_deg = [0.0, 0.0, 0.0, -90.0, 90.0, 0.0]\n";
+
+    #[test]
+    fn a_speed_limit_stops_the_run_naming_the_axis_and_keeps_the_data() {
+        let mut md = rho3_md::piap120();
+        md.dynamics.speed_deg_s = Some([30.0, 115.0, 120.0, 280.0, 250.0, 350.0]);
+        let text = format!(
+            "{START}[[move]]\ntype = \"lin\"\nto = [1200.0, 600.0, 1000.0, 30.0, 10.0, 180.0]\nspeed_mm_s = 1500\n"
+        );
+        let r = run_text(&text, &md);
+        let s = r.stop.as_ref().expect("must stop");
+        assert!(
+            s.message.starts_with("axis speed exceeded A1: "),
+            "{}",
+            s.message
+        );
+        assert!(
+            s.message
+                .ends_with(&format!("deg/s > 30 deg/s at cycle {}", s.cycle)),
+            "{}",
+            s.message
+        );
+        assert_eq!(r.records.last().unwrap().cycle, s.cycle);
+        assert_eq!(s.loc.line, 5);
+        assert!(r.records.len() > 2, "cycles before the stop are kept");
+        assert!(r.records[..r.records.len() - 1]
+            .iter()
+            .all(|x| x.vel[0].abs() <= 30.0));
+    }
+
+    #[test]
+    fn a_failure_mid_path_keeps_the_data_up_to_it() {
+        // Start, auxiliary and end are reachable; the arc between bulges out of reach.
+        let text = format!(
+            "{START}[[move]]\ntype = \"ptp\"\npose = [1800.0, -600.0, 500.0, 90.0, 0.0, 180.0]\n\
+             [[move]]\ntype = \"circ\"\nvia = [1800.0, 600.0, 500.0]\nto = [1700.0, 0.0, 500.0, 90.0, 0.0, 180.0]\nori = \"constant\"\nspeed_mm_s = 500\n"
+        );
+        let mut md = rho3_md::piap120();
+        md.dynamics.speed_deg_s = Some([1e6; 6]);
+        md.dynamics.accel_deg_s2 = Some([1e9; 6]);
+        let r = run_text(&text, &md);
+        let s = r.stop.as_ref().expect("must stop");
+        assert!(
+            s.message.starts_with("transformation failed: TRANS_ERR 2"),
+            "{}",
+            s.message
+        );
+        assert_eq!(s.move_no, 2);
+        let last = r.records.last().unwrap();
+        assert_eq!((last.trans_err, last.move_no), (2, 2));
+        let m2 = &r.moves[1];
+        assert!(
+            m2.cycles > 5 && m2.cycles < m2.planned,
+            "{} of {}",
+            m2.cycles,
+            m2.planned
+        );
+        assert!(r.move_records(2)[..m2.cycles as usize - 1]
+            .iter()
+            .all(|x| x.trans_err == 0));
+    }
+
+    #[test]
+    fn a_move_that_cannot_be_planned_stops_before_its_first_cycle() {
+        let text = format!(
+            "{START}[[move]]\ntype = \"circ\"\nvia = [0.0, 1430.0, 1311.0000001]\nto = [0.0, 1430.0, 1311.0, 90.0, 0.0, 180.0]\n"
+        );
+        let r = run_text(&text, &rho3_md::piap120());
+        let s = r.stop.as_ref().unwrap();
+        assert!(
+            s.message
+                .starts_with("CIRC: two of start, auxiliary and end point coincide"),
+            "{}",
+            s.message
+        );
+        assert_eq!(r.records.len(), 1);
+        assert_eq!(s.to_string(), format!("t.toml:5:1: move 1: {}", s.message));
+    }
+
+    #[test]
+    fn the_same_program_twice_gives_the_same_records() {
+        let md = rho3_md::piap120();
+        let p = crate::press_tending();
+        let strip = |r: Run| {
+            r.records
+                .into_iter()
+                .map(|mut x| {
+                    x.compute_ns = 0;
+                    x.vtran_ns = 0;
+                    x
+                })
+                .collect::<Vec<_>>()
+        };
+        let a = strip(run(&p, &md, &mut |_| {}).unwrap());
+        let b = strip(run(&p, &md, &mut |_| {}).unwrap());
+        assert!(a == b);
+    }
+}
