@@ -275,6 +275,15 @@ fn pct_of(v: f64, lim: f64) -> String {
     format!("{:.0}", 100.0 * v / lim)
 }
 
+/// A deviation: `0` when exactly zero (PTP, `joint` orientation), else `8.451e-10`.
+fn dev(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
 fn us(ns: u64) -> String {
     format!("{:.2} µs", ns as f64 / 1000.0)
 }
@@ -325,15 +334,15 @@ pub fn summary(run: &Run, prog: &str, md: &str, program: &Program) -> String {
         };
         let _ = writeln!(
             s,
-            "{:>3}  {:<22} {:<14} {:>6} {:>7.3} {:>9} {:>11.3e} {:>11.3e} {:>4}  {}",
+            "{:>3}  {:<22} {:<14} {:>6} {:>7.3} {:>9} {:>11} {:>11} {:>4}  {}",
             m.no,
             name,
             m.kind,
             cycles,
             m.cycles as f64 * run.ipo_s,
             path,
-            dev_mm,
-            dev_deg,
+            dev(dev_mm),
+            dev(dev_deg),
             iter,
             pcts.join(" ")
         );

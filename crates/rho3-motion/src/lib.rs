@@ -3,7 +3,7 @@
 //! # rho3-motion: motion programs for the rho3 T35 robot
 //!
 //! PTP, LIN and CIRC moves of the PIAP 120/150 kg robot, read from a validated TOML program
-//! ([`program`]) and run IPO cycle by IPO cycle ([`run`]): every cycle interpolates the
+//! ([`program`]) and run IPO cycle by IPO cycle ([`run()`]): every cycle interpolates the
 //! path (`DF_LIN`, `DF_CIRC` of the core), transforms it with `RTRANP35` seeded with the
 //! previous cycle's axes, and checks each axis's speed and acceleration against the
 //! machine data's `[dynamics]`, as the seed's figure 2 draws it. The run stops at the

@@ -438,3 +438,36 @@ where
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stopped_run_is_drawn_with_its_stop_and_bad_names_are_refused() {
+        let text =
+            "[start]\naxes_deg = [0.0, 0.0, 0.0, -90.0, 90.0, 0.0]\n[[move]]\ntype = \"lin\"\n\
+                    to = [1200.0, 600.0, 1000.0, 30.0, 10.0, 180.0]\n";
+        let p = rho3_motion::parse_program(text, "t.toml").unwrap();
+        let mut md = rho3_md::piap120();
+        md.dynamics.speed_deg_s = Some([20.0, 115.0, 120.0, 280.0, 250.0, 350.0]);
+        let run = rho3_motion::run(&p, &md, &mut |_| {}).unwrap();
+        assert!(run.stop.is_some());
+        let dir = tempfile::tempdir().unwrap();
+        let svg = dir.path().join("s.svg");
+        plot(&run, &svg).unwrap();
+        let t = std::fs::read_to_string(&svg).unwrap();
+        assert!(
+            t.contains("STOPPED in move 1: axis speed exceeded A1"),
+            "title"
+        );
+        assert!(t.contains("TCP path, X–Y (from above)"));
+        let e = plot(&run, &dir.path().join("s.jpg")).unwrap_err();
+        assert_eq!(e.kind(), io::ErrorKind::InvalidInput);
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "no temporary file left"
+        );
+    }
+}

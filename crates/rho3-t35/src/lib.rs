@@ -19,6 +19,13 @@
 //! - Indices are 0-based here (Pascal `MK[1]` is `mk[0]`); see [`consts`] for named indices.
 //! - `TRANS_ERR` codes are in [`error`]; on failure the output array is left untouched.
 //!
+//! ## Continuous-path motion
+//! The seed's CP generator around the transformation: [`df_lin`] (Paul's drive function,
+//! eqs. 46–68 rederived), [`df_circ`] (the circle through an auxiliary point), [`timelaw`]
+//! (trapezoid and S-curve on the path parameter) and [`cp`] (one IPO cycle: `T_POS(r)` →
+//! `RTRANP35` seeded with the previous cycle's axes, and the axis speed and acceleration
+//! checks). All of it allocation-free and bounded; `docs/cp-motion.md` has the method.
+//!
 //! ## Example
 //! ```
 //! use rho3_t35::{T35, TTRAN, REALFELD};
