@@ -155,6 +155,8 @@ where
     // 1. Axis angles.
     {
         let (lo, hi) = range(recs.iter().flat_map(|r| r.mk.iter().copied()));
+        // Headroom above the data for the legend.
+        let hi = hi + 0.45 * (hi - lo);
         let mut c = chart(&panels[0], "Axis angles MK1..MK6", 0.0..t_end, lo..hi)?;
         mesh(&mut c, "time (s)", "angle (deg)")?;
         for i in 0..6 {
@@ -177,7 +179,7 @@ where
             .iter()
             .flat_map(|r| (0..6).map(move |i| pct(r, i)))
             .fold(100.0f64, f64::max)
-            * 1.08;
+            * 1.6; // headroom for the legend
         let mut c = chart(
             &panels[1],
             "Axis speeds |v| against their limits",
