@@ -394,6 +394,39 @@ fn ipo_ms(x: f64) -> bool {
 }
 
 const POS: &str = "a finite number > 0";
+
+const MM: &str = "a number (mm/s, mm/s², mm/s³)";
+const DEG: &str = "a number (deg/s, deg/s², deg/s³)";
+const PERCENT: &str = "a number (percent)";
+
+/// Each speed key, what it must be, and what it sets.
+type Setter = (&'static str, &'static str, fn(&mut Speeds, f64));
+const SPEED_SETTERS: &[Setter] = &[
+    ("speed_mm_s", MM, |s, x| s.lim.path.vel = x),
+    ("accel_mm_s2", MM, |s, x| {
+        s.lim.path.acc = x;
+        s.lim.path.dec = x;
+    }),
+    ("decel_mm_s2", MM, |s, x| s.lim.path.dec = x),
+    ("jerk_mm_s3", MM, |s, x| s.lim.path.jerk = x),
+    ("ori1_deg_s", DEG, |s, x| s.lim.ori1.vel = x),
+    ("ori1_deg_s2", DEG, |s, x| {
+        s.lim.ori1.acc = x;
+        s.lim.ori1.dec = x;
+    }),
+    ("ori2_deg_s", DEG, |s, x| s.lim.ori2.vel = x),
+    ("ori2_deg_s2", DEG, |s, x| {
+        s.lim.ori2.acc = x;
+        s.lim.ori2.dec = x;
+    }),
+    ("ori_jerk_deg_s3", DEG, |s, x| {
+        s.lim.ori1.jerk = x;
+        s.lim.ori2.jerk = x;
+    }),
+    ("speed_pct", PERCENT, |s, x| s.speed_pct = x),
+    ("accel_pct", PERCENT, |s, x| s.accel_pct = x),
+    ("override_pct", PERCENT, |s, x| s.override_pct = x),
+];
 const PCT: &str = "a percentage in 0 < x <= 100";
 
 /// The speed settings of `[defaults]` or a move, over a base.
@@ -436,132 +469,17 @@ impl Reader<'_> {
     /// too unless `decel_mm_s2` is also given.
     fn speeds(&mut self, t: &Table, path: &str, base: &Speeds) -> Speeds {
         let mut s = *base;
-        let mm = "a number (mm/s, mm/s², mm/s³)";
-        let deg = "a number (deg/s, deg/s², deg/s³)";
-        if let Some(x) = self.num(
-            t,
-            path,
-            "speed_mm_s",
-            mm,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.path.vel = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "accel_mm_s2",
-            mm,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.path.acc = x;
-            s.lim.path.dec = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "decel_mm_s2",
-            mm,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.path.dec = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "jerk_mm_s3",
-            mm,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.path.jerk = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "ori1_deg_s",
-            deg,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.ori1.vel = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "ori1_deg_s2",
-            deg,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.ori1.acc = x;
-            s.lim.ori1.dec = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "ori2_deg_s",
-            deg,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.ori2.vel = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "ori2_deg_s2",
-            deg,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.ori2.acc = x;
-            s.lim.ori2.dec = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "ori_jerk_deg_s3",
-            deg,
-            positive,
-            &format!("must be {POS}"),
-        ) {
-            s.lim.ori1.jerk = x;
-            s.lim.ori2.jerk = x;
-        }
-        let pct = "a number (percent)";
-        if let Some(x) = self.num(
-            t,
-            path,
-            "speed_pct",
-            pct,
-            percent,
-            &format!("must be {PCT}"),
-        ) {
-            s.speed_pct = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "accel_pct",
-            pct,
-            percent,
-            &format!("must be {PCT}"),
-        ) {
-            s.accel_pct = x;
-        }
-        if let Some(x) = self.num(
-            t,
-            path,
-            "override_pct",
-            pct,
-            percent,
-            &format!("must be {PCT}"),
-        ) {
-            s.override_pct = x;
+        // The keys applied in this order, so that `decel_mm_s2` wins over the deceleration
+        // that `accel_mm_s2` sets.
+        for (key, expected, set) in SPEED_SETTERS {
+            let (ok, rule): (fn(f64) -> bool, &str) = if key.ends_with("_pct") {
+                (percent, PCT)
+            } else {
+                (positive, POS)
+            };
+            if let Some(x) = self.num(t, path, key, expected, ok, &format!("must be {rule}")) {
+                set(&mut s, x);
+            }
         }
         s
     }
