@@ -126,6 +126,7 @@ impl MachineData {
             },
             limits: LimitsSection::default(),
             joints: None,
+            dynamics: Default::default(),
         };
         md.validate_as("TTRAN")?;
         Ok(md)
@@ -221,6 +222,14 @@ impl MachineData {
             let _ = writeln!(s, "\n[joints]");
             let _ = writeln!(s, "min_deg = {}", arr(min_deg));
             let _ = writeln!(s, "max_deg = {}", arr(max_deg));
+        }
+        if !self.dynamics.is_empty() {
+            let _ = writeln!(s, "\n[dynamics]");
+            for (k, v) in self.dynamics.keys() {
+                if let Some(a) = v {
+                    let _ = writeln!(s, "{k} = {}", arr(&a));
+                }
+            }
         }
         s
     }
