@@ -302,6 +302,52 @@ pub fn solve_all(
     Ok(out)
 }
 
+/// Below this |sin θ5| a root is refined on the exact branch product before Newton
+/// ([`refine_theta5`]), dimensionless.
+pub const STEEP_SIN5: f64 = 0.2;
+/// Step of the difference quotient in [`refine_theta5`]: 2⁻²³ rad of θ5.
+const REFINE_STEP: f64 = 1.1920928955078125e-07;
+/// `(cos, sin)` of half of [`REFINE_STEP`].
+const REFINE_HALF: (f64, f64) = (0.9999999999999982, 5.960464477539059e-08);
+/// Secant steps of [`refine_theta5`].
+const REFINE_STEPS: usize = 3;
+
+/// Refines a root θ5 of the shoulder branch `k` on the exact `P_σ` by secant steps from the
+/// polynomial's root (accurate to its coefficients), keeping a step only when it lowers
+/// |P_σ|. Returns the half-angle coordinates and the branch there.
+fn refine_theta5(
+    arm: &Arm,
+    tg: &Target,
+    lam: f64,
+    mu: f64,
+    k: usize,
+    b: &super::univariate::Branch,
+) -> (f64, f64, super::univariate::Branch) {
+    let (mut lam, mut mu, mut b) = (lam, mu, *b);
+    for _ in 0..REFINE_STEPS {
+        let (c, s) = REFINE_HALF;
+        let Some(bh) = branches(arm, tg, lam * c - mu * s, mu * c + lam * s) else {
+            break;
+        };
+        let d = -b.p * REFINE_STEP / (bh[k].p - b.p);
+        if !(libm::fabs(d) < 1e-3) {
+            break;
+        }
+        // Turn the half-angle by d/2 (|d/2| < 5e-4: three Taylor terms are exact).
+        let h = 0.5 * d;
+        let (c, s) = (1.0 - 0.5 * h * h, h - h * h * h / 6.0);
+        let (ln, mn) = (lam * c - mu * s, mu * c + lam * s);
+        let Some(bn) = branches(arm, tg, ln, mn) else {
+            break;
+        };
+        if !(libm::fabs(bn[k].p) < libm::fabs(b.p)) {
+            break;
+        }
+        (lam, mu, b) = (ln, mn, bn[k]);
+    }
+    (lam, mu, b)
+}
+
 /// Appends a candidate; code 6 when the capacity is exhausted (never seen).
 fn push(
     cands: &mut [Candidate; MAX_CANDIDATES],
@@ -360,7 +406,16 @@ fn polish_candidate(
         if !(rel <= BRANCH_REL_TOL || rel == best) {
             continue;
         }
-        let q = arm_angles(&bs[k], c.lam, pm_phi);
+        // Near θ5 = 0 and ±180° the position residual in θ1..θ3 is steep (θ4 is poorly fixed
+        // by the orientation there): start from the root refined to double precision on the
+        // exact branch product, so Newton starts within rounding of the solution.
+        let (lam, mu, b) = if libm::fabs(s5) < STEEP_SIN5 {
+            refine_theta5(arm, tg, c.lam, c.mu, k, &bs[k])
+        } else {
+            (c.lam, c.mu, bs[k])
+        };
+        let _ = mu;
+        let q = arm_angles(&b, lam, pm_phi);
         let r = pr.newton_from(q, par.max_iter);
         out.starts += 1;
         out.evaluations = out.evaluations.saturating_add(match &r {
