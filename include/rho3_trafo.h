@@ -11,7 +11,8 @@
  *    RTRANP35 (and any NULL pointer) also TRAFO_GLOBAL[kin - 1].TRANS_ERR for kin in 1..10.
  *    On failure no output is written, and a failed TRAFO_INIT35 / rho3_md_load_toml leaves
  *    the slot as it was. Checks in this order: kin (8), NULL pointers (11), slot initialised
- *    (9), finite inputs (7), then the kinematics (1..6).
+ *    (9), finite inputs (7), inputs within the documented domain (14), then the kinematics
+ *    (1..6).
  *  - Inputs are copied before any output is written: mk == rk is allowed.
  *  - NOT REENTRANT PER KIN: the state is per KIN (TRAFO_GLOBAL[kin - 1]), like the original;
  *    calls on the same kin must not overlap. Calls on different kin may run on different
@@ -123,6 +124,12 @@
  * `TRANS_ERR` 13: an internal failure (a panic) was caught at the C boundary; please report.
  */
 #define RHO3_TRANS_ERR_INTERNAL 13
+
+/**
+ * `TRANS_ERR` 14: a finite input outside the documented domain: an angle beyond ±1e6°, a
+ * position or length beyond ±1e5 mm, a coupling factor beyond ±10 (`docs/robustness.md`).
+ */
+#define RHO3_TRANS_ERR_OUT_OF_DOMAIN 14
 
 /**
  * `REALFELD = ARRAY [1..MAX_ACHS] OF REAL`: machine axes (MK) or space coordinates (RK).
@@ -927,7 +934,7 @@ extern int16_t TRF_CNT;
  * written to `rk` (X, Y, Z in mm, then O, A, T in degrees; external axes copied).
  *
  * The incoming `rk[3..5]` are the old O, A, T (branch choice and unwrapping). Results in
- * `TRANS_ERR`: 0, or 8, 11, 9, 7, 1 (in that order of checks); on failure `rk` is left
+ * `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 1 (in that order of checks); on failure `rk` is left
  * exactly as it was. Counts `TRF_CNT` on every call. `mk == rk` is allowed.
  *
  * # Safety
@@ -942,7 +949,7 @@ void VTRANP35(REALFELD *mk, REALFELD *rk, int8_t kin);
  *
  * The incoming `mk[0..5]` are the old axes: the iteration starts from them, every branch is
  * chosen nearest to them and every result is unwrapped to within ±180° of them. Results in
- * `TRANS_ERR`: 0, or 8, 11, 9, 7, 2..6 (in that order of checks); on failure `mk` is left
+ * `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 2..6 (in that order of checks); on failure `mk` is left
  * exactly as it was. On success the slot's `VAR.V34.IK_ITER` holds the outer iterations
  * used. `mk == rk` is allowed.
  *
@@ -955,7 +962,7 @@ void RTRANP35(REALFELD *rk, REALFELD *mk, int8_t kin);
 /**
  * `TRAFO_INIT35(TRAN, KIN)`: validates the machine data `tran` and initialises the slot of
  * `kin` from it (frames, case 34, default tolerances). Returns the code it also stores in
- * `TRANS_ERR`: 0, 8, 11 or 10.
+ * `TRANS_ERR`: 0, 8, 11, 10 or 14 (machine data beyond the domain).
  *
  * On failure the slot is left exactly as it was (a slot that was initialised stays usable),
  * as the Pascal `TRAFO_INIT35` does; a NULL `tran` also sets the slot's `TRANS_ERR` to 11. On

@@ -288,6 +288,12 @@ CONST
   TE_KIN             = 8;   (* KIN OUTSIDE 1..MAX_KIN                       *)
   TE_NICHT_INIT      = 9;   (* SLOT NOT INITIALISED (RTYP <> 35)            *)
   TE_MASCHINENDATEN  = 10;  (* INVALID MACHINE DATA                         *)
+  TE_DOMAENE         = 14;  (* FINITE INPUT OUTSIDE THE DOCUMENTED DOMAIN   *)
+                            (* (11..13 ARE THE C ABI'S)                     *)
+  (*T35-REF: project: the input domain (domain.rs), bounds inclusive       *)
+  ANGLE_MAX_DEG      = 1.0E6;   (* EVERY ANGLE, ALSO COUPLED (DEGREES)      *)
+  POS_MAX_MM         = 1.0E5;   (* EVERY POSITION AND LENGTH (MM)           *)
+  KOPPL_MAX          = 10.0;    (* EVERY COUPLING FACTOR F1..F4             *)
 
 TYPE
   (*T35-REF: project: the tolerances and the bound machine data may set    *)
@@ -1181,6 +1187,57 @@ END;
 (*   to the global one (inside WITH, TRANS_ERR is the slot's field).        *)
 (*==========================================================================*)
 
+(*T35-REF: project: the input domain of every entry point (domain.rs       *)
+(* check_vtran, check_rtran, check_tran), after the finiteness checks.     *)
+FUNCTION IM_BEREICH (X, MAX :REAL) :BOOLEAN;
+BEGIN
+  IM_BEREICH := ABS (X) <= MAX;
+END;
+
+(* MK1..6 and their coupled joint values (degrees) within ANGLE_MAX_DEG     *)
+FUNCTION ACHSEN_IM_BEREICH (CONSTREF G :TTRAFO_GLOBAL; CONST MK :REALFELD) :BOOLEAN;
+VAR I :INTEGER;
+BEGIN
+  ACHSEN_IM_BEREICH := FALSE;
+  FOR I := 1 TO 6 DO
+    IF NOT IM_BEREICH (MK[I], ANGLE_MAX_DEG) THEN EXIT;
+  WITH G.KOPPL DO
+    ACHSEN_IM_BEREICH := IM_BEREICH (MK[3] + F4*MK[2], ANGLE_MAX_DEG)
+      AND IM_BEREICH (MK[5] + F1*MK[4], ANGLE_MAX_DEG)
+      AND IM_BEREICH (MK[6] + F2*MK[4] + F3*MK[5], ANGLE_MAX_DEG);
+END;
+
+FUNCTION DOMAENE_VTRAN (CONSTREF G :TTRAFO_GLOBAL; CONST MK, RK :REALFELD) :BOOLEAN;
+BEGIN
+  DOMAENE_VTRAN := ACHSEN_IM_BEREICH (G, MK) AND IM_BEREICH (RK[4], ANGLE_MAX_DEG)
+    AND IM_BEREICH (RK[5], ANGLE_MAX_DEG) AND IM_BEREICH (RK[6], ANGLE_MAX_DEG);
+END;
+
+FUNCTION DOMAENE_RTRAN (CONSTREF G :TTRAFO_GLOBAL; CONST RK, MK :REALFELD) :BOOLEAN;
+BEGIN
+  DOMAENE_RTRAN := IM_BEREICH (RK[1], POS_MAX_MM) AND IM_BEREICH (RK[2], POS_MAX_MM)
+    AND IM_BEREICH (RK[3], POS_MAX_MM) AND IM_BEREICH (RK[4], ANGLE_MAX_DEG)
+    AND IM_BEREICH (RK[5], ANGLE_MAX_DEG) AND IM_BEREICH (RK[6], ANGLE_MAX_DEG)
+    AND ACHSEN_IM_BEREICH (G, MK);
+END;
+
+FUNCTION DOMAENE_TRAN (CONSTREF T :TTRAN) :BOOLEAN;
+VAR I :INTEGER;
+BEGIN
+  DOMAENE_TRAN := FALSE;
+  FOR I := 1 TO 7 DO
+    IF NOT IM_BEREICH (T.ACHS_LANG.VEC[I], POS_MAX_MM) THEN EXIT;
+  FOR I := 1 TO 4 DO
+    IF NOT IM_BEREICH (T.KOPPL_FAKTOR.VEC[I], KOPPL_MAX) THEN EXIT;
+  FOR I := 1 TO 3 DO
+    IF NOT (IM_BEREICH (T.RK_OFFSET[I], POS_MAX_MM)
+            AND IM_BEREICH (T.FLANSCH_KORR[I], POS_MAX_MM)) THEN EXIT;
+  FOR I := 4 TO 6 DO
+    IF NOT (IM_BEREICH (T.RK_OFFSET[I], ANGLE_MAX_DEG)
+            AND IM_BEREICH (T.FLANSCH_KORR[I], ANGLE_MAX_DEG)) THEN EXIT;
+  DOMAENE_TRAN := TRUE;
+END;
+
 (* The number of axes of the slot, AXANZ clamped to 6..MAX_ACHS (trafo.rs)  *)
 FUNCTION ACHSANZAHL (CONSTREF G :TTRAFO_GLOBAL) :INTEGER;
 VAR N :INTEGER;
@@ -1257,6 +1314,11 @@ BEGIN
           TRANS_ERR := TE_NICHT_ENDLICH;
           GOTO 99;
         END;
+    IF NOT DOMAENE_VTRAN (TRAFO_GLOBAL[KIN], MK, RK) THEN
+      BEGIN
+        TRANS_ERR := TE_DOMAENE;
+        GOTO 99;
+      END;
 
     MK1 := MK[1] * DEG_TO_RAD;
     MK2 := MK[2] * DEG_TO_RAD;
@@ -1400,6 +1462,11 @@ BEGIN
           TRANS_ERR := TE_NICHT_ENDLICH;
           GOTO 99;
         END;
+    IF NOT DOMAENE_RTRAN (TRAFO_GLOBAL[KIN], RK, MK) THEN
+      BEGIN
+        TRANS_ERR := TE_DOMAENE;
+        GOTO 99;
+      END;
 
     MK1_ALT := MK[1] * DEG_TO_RAD;
     MK2_ALT := MK[2] * DEG_TO_RAD;
@@ -1525,6 +1592,12 @@ BEGIN
   THEN
     BEGIN
       TRANS_ERR := TE_MASCHINENDATEN;
+      EXIT;
+    END;
+  IF NOT DOMAENE_TRAN (TRAN)
+  THEN
+    BEGIN
+      TRANS_ERR := TE_DOMAENE;
       EXIT;
     END;
   FILLCHAR (S, SIZEOF (S), 0);

@@ -22,6 +22,7 @@
 (*   nan   NaN, +Inf, -Inf in every input column                             *)
 (*   kin   invalid KIN: out of 1..10, out of -128..127, uninitialised slots   *)
 (*   ext   external axes (AXANZ > 6)                                          *)
+(*   dom   beyond the input domain (code 14)  domin  at its bounds, subnormal *)
 (*                                                                            *)
 (* Poses of RTRAN rows are made by VTRANP35 of unit T35 from generated        *)
 (* joints; the old MK are the joints plus a perturbation (mostly up to 0.01  *)
@@ -792,6 +793,120 @@ BEGIN
   END;
 END;
 
+(* The input domain (domain.rs, code 14): every bounded column beyond its   *)
+(* bound (the next double, log-uniform up to 1E308, the largest double),    *)
+(* coupled joints beyond it while every MK is inside (coupled md only),     *)
+(* and inside: exactly at the bounds (multi-turn old values at +-1E6 deg)   *)
+(* and subnormals. The boundary rows are spelled, so that the stability    *)
+(* test (which nudges by 1E-6 deg, over the bound) does not drop them.     *)
+PROCEDURE GEN_DOMAIN;
+CONST NEXT_ANG :REAL = 1000000.0000000001;    (* 1E6 + 1 ULP               *)
+      NEXT_POS :REAL = 100000.00000000001;    (* 1E5 + 1 ULP               *)
+      MAXD     :REAL = 1.7976931348623157E308;
+      SUBN     :REAL = 4.9406564584124654E-324;
+VAR I, J, S :INTEGER;
+    MK, RK, ALT :REALFELD;
+    BOUND, X :REAL;
+
+  FUNCTION BEYOND (B, NEXT :REAL; K :INTEGER) :REAL;
+  BEGIN
+    CASE K MOD 4 OF
+      0 : BEYOND := NEXT;
+      1 : BEYOND := MAXD;
+      ELSE BEYOND := B * LOGUNI (1.0000001, 1.0E302);
+    END;
+  END;
+
+BEGIN
+  FOR J := 1 TO 6 DO
+    FOR S := 0 TO 3 DO
+    BEGIN
+      (* VTRAN: axis J beyond, then the old O/A/T J-3 beyond *)
+      RAND_MK (MK);
+      OLD_OAT_RAND (ALT);
+      MK[J] := (1 - 2*(S MOD 2)) * BEYOND (ANGLE_MAX_DEG, NEXT_ANG, S);
+      WRITE_V ('dom', 1, MK, ALT);
+      IF J >= 4 THEN
+        BEGIN
+          RAND_MK (MK);
+          OLD_OAT_RAND (ALT);
+          ALT[J] := (1 - 2*(S MOD 2)) * BEYOND (ANGLE_MAX_DEG, NEXT_ANG, S + 1);
+          WRITE_V ('dom', 1, MK, ALT);
+        END;
+      (* RTRAN: target column J beyond, then the old axis J beyond *)
+      RAND_MK (MK);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      RAND_EXT (RK);
+      PERTURB (MK, 0.01, ALT);
+      IF J <= 3 THEN BOUND := POS_MAX_MM ELSE BOUND := ANGLE_MAX_DEG;
+      IF J <= 3 THEN X := BEYOND (BOUND, NEXT_POS, S) ELSE X := BEYOND (BOUND, NEXT_ANG, S);
+      RK[J] := (1 - 2*(S MOD 2)) * X;
+      WRITE_R ('dom', 1, RK, ALT);
+      PERTURB (MK, 0.01, ALT);
+      ALT[J] := (1 - 2*(S MOD 2)) * BEYOND (ANGLE_MAX_DEG, NEXT_ANG, S + 2);
+      WRITE_R ('dom', 1, RK, ALT);
+    END;
+  (* coupled joint values beyond the bound, every MK inside it *)
+  WITH TRAFO_GLOBAL[1].KOPPL DO
+    IF ABS (F4) > 0.25 THEN
+      FOR I := 1 TO 8 DO
+      BEGIN
+        RAND_MK (MK);
+        MK[2] := 0.9 * ANGLE_MAX_DEG * (1 - 2*(I MOD 2));
+        IF F4 < 0.0 THEN MK[3] := -MK[2] ELSE MK[3] := MK[2];
+        OLD_OAT_RAND (ALT);
+        WRITE_V ('dom', 1, MK, ALT);
+        RAND_MK (MK);
+        IF NOT POSE (MK, RK) THEN CONTINUE;
+        RAND_EXT (RK);
+        PERTURB (MK, 0.01, ALT);
+        ALT[2] := 0.9 * ANGLE_MAX_DEG * (1 - 2*(I MOD 2));
+        IF F4 < 0.0 THEN ALT[3] := -ALT[2] ELSE ALT[3] := ALT[2];
+        WRITE_R ('dom', 1, RK, ALT);
+      END;
+  (* inside: each axis, and each old O/A/T, exactly at +-1E6 deg; the true *)
+  (* joint a fraction of a degree inside, so RTRAN unwraps onto +-1E6 deg   *)
+  FOR J := 1 TO 6 DO
+    FOR S := 0 TO 1 DO
+    BEGIN
+      RAND_MK (MK);
+      MK[J] := (1 - 2*S) * ANGLE_MAX_DEG;
+      OLD_OAT_RAND (ALT);
+      SPELL[1, J] := FLD (MK[J]);
+      WRITE_V ('domin', 1, MK, ALT);
+      RAND_MK (MK);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      IF J >= 4 THEN
+        BEGIN
+          OLD_OAT_NEAR (RK, FALSE, ALT);
+          ALT[J] := (1 - 2*S) * ANGLE_MAX_DEG;
+          SPELL[2, J] := FLD (ALT[J]);
+          WRITE_V ('domin', 1, MK, ALT);
+        END;
+      MK[J] := (1 - 2*S) * (ANGLE_MAX_DEG - UNI (0.0, 0.5));
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      RAND_EXT (RK);
+      PERTURB (MK, 0.01, ALT);
+      ALT[J] := (1 - 2*S) * ANGLE_MAX_DEG;
+      SPELL[2, J] := FLD (ALT[J]);
+      WRITE_R ('domin', 1, RK, ALT);
+    END;
+  (* inside: subnormal axes, old values and target columns *)
+  FOR I := 1 TO 12 DO
+  BEGIN
+    RAND_MK (MK);
+    MK[1 + I MOD 6] := SUBN * (1 - 2*(I MOD 2));
+    OLD_OAT_RAND (ALT);
+    ALT[4 + I MOD 3] := -SUBN;
+    WRITE_V ('domin', 1, MK, ALT);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    PERTURB (MK, 0.01, ALT);
+    ALT[1 + I MOD 6] := SUBN;
+    WRITE_R ('domin', 1, RK, ALT);
+  END;
+END;
+
 PROCEDURE HEADER (VAR F :TEXT; CONST A, B :ANSISTRING);
 VAR S :ANSISTRING;
     I :INTEGER;
@@ -857,6 +972,7 @@ BEGIN
     GEN_NAN;
     GEN_KIN;
     GEN_EXT;
+    GEN_DOMAIN;
 
     CLOSE (FV);
     CLOSE (FR);

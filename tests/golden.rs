@@ -18,12 +18,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
-use rho3_t35_tests::md::{self, Md, ToolOri};
-use rho3_t35_tests::repo_root;
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
 use rho3_t35::{set_limits, Limits, REALFELD, T35, TTRAN};
+use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
+use rho3_t35_tests::md::{self, Md, ToolOri};
+use rho3_t35_tests::repo_root;
 
 /// Largest deviation allowed between the Pascal reference and the core (mm or degrees).
 const TOL: f64 = 1e-9;

@@ -74,8 +74,8 @@ pub fn load_md(path: Option<&Path>) -> Result<(MachineData, String), CliError> {
 pub struct RunStats {
     /// Rows transformed.
     pub rows: u64,
-    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 13 counted at 14).
-    pub codes: [u64; 15],
+    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 14 counted at 15).
+    pub codes: [u64; 16],
     /// Rows outside the `[joints]` ranges, per axis 1..6, and in total.
     pub outside_axis: [u64; 6],
     /// Rows with at least one axis outside.
@@ -155,7 +155,7 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
             },
         };
         st.rows += 1;
-        st.codes[(code.max(0) as usize).min(14)] += 1;
+        st.codes[(code.max(0) as usize).min(15)] += 1;
         if let Some(j) = &md.joints {
             // VTRAN: the axes given; RTRAN: the axes found (failed rows have none).
             let axes = match dir {
@@ -210,7 +210,7 @@ fn summary(dir: Direction, st: &RunStats, out: &str) -> String {
         failed
     );
     if failed > 0 {
-        let parts: Vec<String> = (1..15)
+        let parts: Vec<String> = (1..16)
             .filter(|&c| st.codes[c] > 0)
             .map(|c| format!("TRANS_ERR {c}: {}", st.codes[c]))
             .collect();

@@ -32,7 +32,7 @@
 //!   `rho3_md_load_toml` leaves the slot exactly as it was, as the Pascal `TRAFO_INIT35` does.
 //!   On any failure no output is written (the skeleton's `GOTO 99`). Checks run in this order:
 //!   `kin` in 1..10 (code 8), pointers not NULL (11), slot initialised (9), inputs finite (7),
-//!   then the kinematics (1..6).
+//!   inputs within the documented domain (14), then the kinematics (1..6).
 //! - Inputs are copied before any output is written, so `mk == rk` is allowed.
 //! - `VTRANP35` counts `TRF_CNT` on every call, failing ones included (wrapping 32767 →
 //!   −32768).
@@ -157,9 +157,12 @@ pub const RHO3_TRANS_ERR_NULL_POINTER: i16 = 11;
 pub const RHO3_TRANS_ERR_MACHINE_DATA_FILE: i16 = 12;
 /// `TRANS_ERR` 13: an internal failure (a panic) was caught at the C boundary; please report.
 pub const RHO3_TRANS_ERR_INTERNAL: i16 = 13;
+/// `TRANS_ERR` 14: a finite input outside the documented domain: an angle beyond ±1e6°, a
+/// position or length beyond ±1e5 mm, a coupling factor beyond ±10 (`docs/robustness.md`).
+pub const RHO3_TRANS_ERR_OUT_OF_DOMAIN: i16 = 14;
 
 /// Every named code with its core counterpart, in numeric order (checked at compile time).
-const NAMED_CODES: [(i16, TransErr); 13] = [
+const NAMED_CODES: [(i16, TransErr); 14] = [
     (
         RHO3_TRANS_ERR_DEGENERATE_ORIENTATION,
         TransErr::DegenerateOrientation,
@@ -182,6 +185,7 @@ const NAMED_CODES: [(i16, TransErr); 13] = [
     (RHO3_TRANS_ERR_NULL_POINTER, TransErr::NullPointer),
     (RHO3_TRANS_ERR_MACHINE_DATA_FILE, TransErr::MachineDataFile),
     (RHO3_TRANS_ERR_INTERNAL, TransErr::Internal),
+    (RHO3_TRANS_ERR_OUT_OF_DOMAIN, TransErr::OutOfDomain),
 ];
 
 const _: () = {
@@ -227,7 +231,7 @@ pub static mut TRF_CNT: i16 = 0;
 /// written to `rk` (X, Y, Z in mm, then O, A, T in degrees; external axes copied).
 ///
 /// The incoming `rk[3..5]` are the old O, A, T (branch choice and unwrapping). Results in
-/// `TRANS_ERR`: 0, or 8, 11, 9, 7, 1 (in that order of checks); on failure `rk` is left
+/// `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 1 (in that order of checks); on failure `rk` is left
 /// exactly as it was. Counts `TRF_CNT` on every call. `mk == rk` is allowed.
 ///
 /// # Safety
@@ -262,7 +266,7 @@ pub unsafe extern "C" fn VTRANP35(mk: *mut REALFELD, rk: *mut REALFELD, kin: i8)
 ///
 /// The incoming `mk[0..5]` are the old axes: the iteration starts from them, every branch is
 /// chosen nearest to them and every result is unwrapped to within ±180° of them. Results in
-/// `TRANS_ERR`: 0, or 8, 11, 9, 7, 2..6 (in that order of checks); on failure `mk` is left
+/// `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 2..6 (in that order of checks); on failure `mk` is left
 /// exactly as it was. On success the slot's `VAR.V34.IK_ITER` holds the outer iterations
 /// used. `mk == rk` is allowed.
 ///
@@ -293,7 +297,7 @@ pub unsafe extern "C" fn RTRANP35(rk: *mut REALFELD, mk: *mut REALFELD, kin: i8)
 
 /// `TRAFO_INIT35(TRAN, KIN)`: validates the machine data `tran` and initialises the slot of
 /// `kin` from it (frames, case 34, default tolerances). Returns the code it also stores in
-/// `TRANS_ERR`: 0, 8, 11 or 10.
+/// `TRANS_ERR`: 0, 8, 11, 10 or 14 (machine data beyond the domain).
 ///
 /// On failure the slot is left exactly as it was (a slot that was initialised stays usable),
 /// as the Pascal `TRAFO_INIT35` does; a NULL `tran` also sets the slot's `TRANS_ERR` to 11. On

@@ -38,8 +38,8 @@ const UNKNOWN_TEXT: &CStr = c_text!("unknown TRANS_ERR code");
 /// The text of code 13, also returned if the lookup itself failed.
 pub(crate) const INTERNAL_TEXT: &CStr = c_text!(TransErr::Internal.text());
 
-/// Codes 1..=13 in order.
-const CODE_TEXTS: [&CStr; 13] = [
+/// Codes 1..=14 in order.
+const CODE_TEXTS: [&CStr; 14] = [
     c_text!(TransErr::DegenerateOrientation.text()),
     c_text!(TransErr::OutOfReach.text()),
     c_text!(TransErr::InsideInnerLimit.text()),
@@ -53,13 +53,16 @@ const CODE_TEXTS: [&CStr; 13] = [
     c_text!(TransErr::NullPointer.text()),
     c_text!(TransErr::MachineDataFile.text()),
     INTERNAL_TEXT,
+    c_text!(TransErr::OutOfDomain.text()),
 ];
+
+const _: () = assert!(CODE_TEXTS.len() == TransErr::ALL.len());
 
 /// The static text of any `TRANS_ERR` value.
 pub(crate) fn trans_err_c_text(code: i16) -> &'static CStr {
     match code {
         0 => OK_TEXT,
-        1..=13 => CODE_TEXTS[(code - 1) as usize],
+        1..=14 => CODE_TEXTS[(code - 1) as usize],
         _ => UNKNOWN_TEXT,
     }
 }

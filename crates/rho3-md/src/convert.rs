@@ -5,9 +5,7 @@ use std::fmt::Write as _;
 
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{
-    kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN,
-};
+use rho3_t35::{kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{

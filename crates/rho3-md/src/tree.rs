@@ -54,6 +54,9 @@ pub(crate) fn fmt_num(x: f64) -> String {
         "nan".to_string()
     } else if x.is_infinite() {
         if x > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if x != 0.0 && !(1e-5..1e16).contains(&x.abs()) {
+        // Shortest round-trip digits either way; `{x}` would print 1e300 as 301 digits.
+        format!("{x:e}")
     } else {
         format!("{x}")
     }

@@ -5,6 +5,7 @@
 //! data that passes here is never rejected by the core.
 
 use rho3_t35::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, RTYP_T35};
+use rho3_t35::domain::{ANGLE_MAX_DEG, KOPPL_MAX, POS_MAX_MM};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{MachineData, ToolOrientation};
@@ -34,6 +35,25 @@ impl Check<'_> {
     fn finite_all(&mut self, key: &str, v: &[f64], rule: &str) {
         for (i, &x) in v.iter().enumerate() {
             self.num(&format!("{key}[{i}]"), x, x.is_finite(), rule);
+        }
+    }
+
+    /// The core's input domain (`rho3_t35::domain`, code 14 there): a finite |x| above `max`.
+    fn within(&mut self, key: &str, x: f64, max: f64, unit: &str) {
+        if x.is_finite() && x.abs() > max {
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
+            let rule = format!("must be within ±{}{unit} (the input domain)", fmt_num(max));
+            self.fail(key, &rule, Some(fmt_num(x)));
+        }
+    }
+
+    fn within_all(&mut self, key: &str, v: &[f64], max: f64, unit: &str) {
+        for (i, &x) in v.iter().enumerate() {
+            self.within(&format!("{key}[{i}]"), x, max, unit);
         }
     }
 }
@@ -76,6 +96,7 @@ pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<Md
             x.is_finite() && x >= 0.0,
             "must be a finite length >= 0 mm",
         );
+        c.within(&key, x, POS_MAX_MM, "mm");
         if i == 1 && x == 0.0 {
             c.fail(
                 &key,
@@ -94,12 +115,9 @@ pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<Md
     c.num("arm.l8", l[7], l[7] == 0.0, "must be 0 (L8 is unused)");
 
     for (i, &x) in md.coupling.to_array().iter().enumerate() {
-        c.num(
-            &format!("coupling.f{}", i + 1),
-            x,
-            x.is_finite(),
-            "must be a finite number",
-        );
+        let key = format!("coupling.f{}", i + 1);
+        c.num(&key, x, x.is_finite(), "must be a finite number");
+        c.within(&key, x, KOPPL_MAX, "");
     }
 
     c.finite_all(
@@ -117,14 +135,15 @@ pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<Md
         &md.tool.xyz_mm,
         "must be a finite offset in mm",
     );
-    match &md.tool.orientation {
-        ToolOrientation::Oat(a) => {
-            c.finite_all("tool.oat_deg", a, "must be a finite angle in degrees")
-        }
-        ToolOrientation::Zxz(a) => {
-            c.finite_all("tool.zxz_deg", a, "must be a finite angle in degrees")
-        }
-    }
+    let (ori_key, ori) = match &md.tool.orientation {
+        ToolOrientation::Oat(a) => ("tool.oat_deg", a),
+        ToolOrientation::Zxz(a) => ("tool.zxz_deg", a),
+    };
+    c.finite_all(ori_key, ori, "must be a finite angle in degrees");
+    c.within_all("base.xyz_mm", &md.base.xyz_mm, POS_MAX_MM, "mm");
+    c.within_all("base.oat_deg", &md.base.oat_deg, ANGLE_MAX_DEG, "degrees");
+    c.within_all("tool.xyz_mm", &md.tool.xyz_mm, POS_MAX_MM, "mm");
+    c.within_all(ori_key, ori, ANGLE_MAX_DEG, "degrees");
 
     let lim = &md.limits;
     let tols = [
@@ -255,5 +274,33 @@ mod tests {
                 "m: joints.max_deg[2]: must be >= joints.min_deg[2] = -10, got -20",
             ]
         );
+    }
+
+    #[test]
+    fn the_core_domain_is_checked_so_the_core_never_gives_14() {
+        let mut md = crate::piap120();
+        md.arm.l7 = 1e300;
+        md.coupling.f4 = -10.5;
+        md.base.xyz_mm[1] = 2e5;
+        md.base.oat_deg[0] = 1e18;
+        md.tool.xyz_mm[2] = -100000.00000000001;
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: arm.l7: must be within ±100000 mm (the input domain), got 1e300",
+                "m: coupling.f4: must be within ±10 (the input domain), got -10.5",
+                "m: base.xyz_mm[1]: must be within ±100000 mm (the input domain), got 200000",
+                "m: base.oat_deg[0]: must be within ±1000000 degrees (the input domain), got 1e18",
+                "m: tool.xyz_mm[2]: must be within ±100000 mm (the input domain), got -100000.00000000001",
+            ]
+        );
+        // At the bounds: valid here and in the core.
+        let mut md = crate::piap120();
+        md.coupling.f1 = 10.0;
+        md.base.xyz_mm = [1e5, -1e5, 0.0];
+        md.base.oat_deg = [1e6, 0.0, -1e6];
+        assert!(msgs(&md).is_empty());
+        let mut g = rho3_t35::TTRAFO_GLOBAL::zeroed();
+        assert_eq!(rho3_t35::trafo_init35(&md.to_ttran(), &mut g), Ok(()));
     }
 }

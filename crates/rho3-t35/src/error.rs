@@ -32,6 +32,9 @@ pub enum TransErr {
     MachineDataFile = 12,
     /// 13: an internal failure was caught at the C boundary (a bug: please report).
     Internal = 13,
+    /// 14: a finite input outside the documented domain ([`crate::domain`]: angles beyond
+    /// ±1e6°, positions and lengths beyond ±1e5 mm, coupling factors beyond ±10).
+    OutOfDomain = 14,
 }
 
 /// `TRANS_ERR` value of a successful call.
@@ -39,7 +42,7 @@ pub const TRANS_OK: i16 = 0;
 
 impl TransErr {
     /// Every code, in numeric order.
-    pub const ALL: [TransErr; 13] = [
+    pub const ALL: [TransErr; 14] = [
         Self::DegenerateOrientation,
         Self::OutOfReach,
         Self::InsideInnerLimit,
@@ -53,6 +56,7 @@ impl TransErr {
         Self::NullPointer,
         Self::MachineDataFile,
         Self::Internal,
+        Self::OutOfDomain,
     ];
 
     /// The number firmware sees.
@@ -81,6 +85,7 @@ impl TransErr {
             Self::NullPointer => "null pointer",
             Self::MachineDataFile => "machine-data file could not be read or parsed",
             Self::Internal => "internal failure caught at the C boundary",
+            Self::OutOfDomain => "input outside the documented domain",
         }
     }
 }

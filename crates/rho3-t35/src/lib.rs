@@ -18,6 +18,8 @@
 //!   intrinsic Z-Y'-X'' angles, `R = Rz(O)·Ry(A)·Rx(T)`. The TCP is `RKSYS·T(θ)·G_MATRIX`.
 //! - Indices are 0-based here (Pascal `MK[1]` is `mk[0]`); see [`consts`] for named indices.
 //! - `TRANS_ERR` codes are in [`error`]; on failure the output array is left untouched.
+//! - Every entry point accepts the input domain of [`domain`] (angles within ±1e6°,
+//!   positions within ±1e5 mm) and refuses anything beyond it with code 14.
 //!
 //! ## Example
 //! ```
@@ -44,6 +46,7 @@
 pub mod arctan;
 pub mod consts;
 pub mod dk;
+pub mod domain;
 pub mod error;
 pub mod frame;
 pub mod ik;

@@ -122,6 +122,7 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     if !all_finite(&mk[..n]) || !all_finite(&rk[RK_O..=RK_T]) {
         return Err(TransErr::NonFinite);
     }
+    crate::domain::check_vtran(g, mk, rk)?;
     let th = Coupling::of(g).couple(&rad6(mk));
     let arm = Arm::new(g.ARM.l());
     let (flange, sc) = dk(&arm, &th);
@@ -167,6 +168,7 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
     if !all_finite(&rk[..n]) || !all_finite(&mk[..AX_EXT]) {
         return Err(TransErr::NonFinite);
     }
+    crate::domain::check_rtran(g, rk, mk)?;
     let cp = Coupling::of(g);
     let mk_old = rad6(mk);
     let g_old = cp.couple(&mk_old);
@@ -208,9 +210,11 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
 ///
 /// Rules: `RTYP` = 35; `PM_1` (`RESERV1_BYTE`) ±1; `AXANZ` (`RESERV2_BYTE`) 6..20; L1..L7
 /// finite and ≥ 0 with L2 > 0 and L4² + L5² > 0; L8 = 0; F1..F4 finite, F5..F8 = 0;
-/// `RK_OFFSET` and `FLANSCH_KORR` finite.
+/// `RK_OFFSET` and `FLANSCH_KORR` finite (code 10); then the domain of [`crate::domain`]
+/// (code 14).
 pub fn trafo_init35(tran: &TTRAN, g: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
     validate_tran(tran)?;
+    crate::domain::check_tran(tran)?;
     let mut s = TTRAFO_GLOBAL::zeroed();
     s.GK_ERLAUBT = tran.GK_ERLAUBT;
     s.AXANZ = tran.RESERV2_BYTE as i16;
