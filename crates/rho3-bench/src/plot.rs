@@ -73,6 +73,28 @@ fn ecdf(sorted: &[f64]) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// 1-2-5 ticks within [lo, hi] (µs): plotters' log axis labels only the powers of ten.
+fn ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let mut t = Vec::new();
+    let mut dec = 10f64.powf(lo.log10().floor());
+    while dec <= hi {
+        for m in [1.0, 2.0, 5.0] {
+            let x = m * dec;
+            if (lo..=hi).contains(&x) {
+                t.push(x);
+            }
+        }
+        dec *= 10.0;
+    }
+    t
+}
+
+/// A 1-2-5 tick without trailing zeros: 0.2, 5, 2000.
+fn fmt_tick(x: f64) -> String {
+    let s = format!("{x:.3}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
 fn fmt_us(x: f64) -> String {
     if x >= 10.0 {
         format!("{x:.0}")
@@ -105,26 +127,30 @@ pub fn plot(
             })
             .collect();
         sorted.retain(|(_, v)| !v.is_empty());
-        // The axis spans the 0.1 % quantile of the fastest to the 99.99 % of the slowest:
-        // single interrupted calls of a shared machine would squeeze everything else.
+        // The axis spans the 0.1 % quantile of the fastest to the 99.9 % of the slowest:
+        // the few calls a shared machine interrupts for milliseconds would squeeze the rest
+        // into a corner (the legend and docs/performance.md give p99 and max).
         let q = |v: &[f64], q: f64| v[((q * v.len() as f64) as usize).min(v.len() - 1)];
         let lo = sorted
             .iter()
             .map(|(_, v)| q(v, 0.001))
             .fold(f64::INFINITY, f64::min);
-        let hi = sorted.iter().map(|(_, v)| q(v, 0.9999)).fold(0.0, f64::max);
+        let hi = sorted.iter().map(|(_, v)| q(v, 0.999)).fold(0.0, f64::max);
         let (lo, hi) = ((lo / 1.6 / 1000.0).max(0.01), hi * 1.6 / 1000.0);
         let mut chart = ChartBuilder::on(area)
             .caption(*title, ("sans-serif", 22))
             .margin(18)
             .x_label_area_size(48)
             .y_label_area_size(62)
-            .build_cartesian_2d((lo..hi).log_scale(), 0.0..1.0)?;
+            .build_cartesian_2d(
+                (lo..hi).log_scale().with_key_points(ticks(lo, hi)),
+                0.0..1.0,
+            )?;
         chart
             .configure_mesh()
             .x_desc("time per call (µs, log scale)")
             .y_desc("fraction of calls at most this long")
-            .x_label_formatter(&|x| fmt_us(*x))
+            .x_label_formatter(&|x| fmt_tick(*x))
             .y_label_formatter(&|y| format!("{y:.1}"))
             .label_style(("sans-serif", 16))
             .axis_desc_style(("sans-serif", 17))
@@ -140,7 +166,7 @@ pub fn plot(
                 fmt_us(c.stats.p99_ns / 1000.0)
             );
             chart
-                .draw_series(LineSeries::new(pts, col.stroke_width(3)))?
+                .draw_series(LineSeries::new(pts, col.stroke_width(2)))?
                 .label(label)
                 .legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 24, y)], col.stroke_width(3))
@@ -172,5 +198,10 @@ mod tests {
         assert!(p.windows(2).all(|w| w[0].0 <= w[1].0 && w[0].1 <= w[1].1));
         assert_eq!(fmt_us(0.456), "0.46");
         assert_eq!(fmt_us(62.3), "62");
+        assert_eq!(
+            [fmt_tick(0.2), fmt_tick(5.0), fmt_tick(2000.0)],
+            ["0.2", "5", "2000"]
+        );
+        assert_eq!(ticks(0.15, 30.0), [0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0]);
     }
 }

@@ -14,8 +14,10 @@ pub const OPS: [&str; 2] = ["vtran", "rtran"];
 /// A call counts as ok when it reports success and its TCP is within this of the target
 /// (mm): ten times the solvers' 1e-9 mm, room for the rounding of the check's own FK.
 pub const OK_TOL_MM: f64 = 1e-8;
-/// … and its orientation within this (largest |ΔR| entry, ≈ rad).
-pub const OK_TOL_ROT: f64 = 1e-9;
+/// … and its orientation within this (largest |ΔR| entry, ≈ rad). Not tighter: KDL measures
+/// its orientation error through an `acos`, blind below about 1e-8 rad, and reports success
+/// with errors up to about 1e-7 rad; the `ORIENT` lines show each implementation's largest.
+pub const OK_TOL_ROT: f64 = 1e-6;
 
 /// The figures of one implementation and operation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,6 +34,8 @@ pub struct Stats {
     pub n: usize,
     /// Largest TCP error of the calls that reported success (mm; 0 if none did).
     pub max_err_mm: f64,
+    /// Largest orientation error of the calls that reported success (|ΔR| entry).
+    pub max_err_rot: f64,
 }
 
 /// The value at quantile `q` (nearest rank) of sorted `v`.
@@ -54,7 +58,8 @@ pub fn stats(s: &[Sample]) -> Stats {
             .filter(|x| x.code == 0 && x.err_mm <= OK_TOL_MM && x.err_rot <= OK_TOL_ROT)
             .count(),
         n: s.len(),
-        max_err_mm: success.map(|x| x.err_mm).fold(0.0, f64::max),
+        max_err_mm: success.clone().map(|x| x.err_mm).fold(0.0, f64::max),
+        max_err_rot: success.map(|x| x.err_rot).fold(0.0, f64::max),
     }
 }
 
@@ -91,6 +96,14 @@ pub fn render(all: &[(&str, &str, Stats, Vec<Sample>)]) -> String {
     let mut s = String::new();
     for (imp, op, st, _) in all {
         let _ = writeln!(s, "{}", result_line(imp, op, st));
+    }
+    let _ = writeln!(s);
+    for (imp, op, st, _) in all {
+        let _ = writeln!(
+            s,
+            "ORIENT impl={imp} op={op} max_err_rot={:.3e} (largest |ΔR| entry of a reported success)",
+            st.max_err_rot
+        );
     }
     let _ = writeln!(s);
     for (imp, op, st, _) in all.iter().filter(|x| x.0 != "rust") {
@@ -206,7 +219,7 @@ mod tests {
         let mut s: Vec<Sample> = (0..100).map(|i| ok(100.0 + i as f64)).collect();
         s[3].code = 6;
         s[4].err_mm = 2e-8; // success reported, answer too far off: not ok, seen in max_err
-        s[5].err_rot = 1e-6;
+        s[5].err_rot = 2e-6;
         let st = stats(&s);
         assert_eq!((st.ok, st.n), (97, 100));
         assert_eq!(st.max_err_mm, 2e-8);
