@@ -1379,6 +1379,13 @@ BEGIN
         TRANS_ERR := TE_CA_QUAD;
         GOTO 99;
       END;
+    (*T35-REF: project: the result stays in the domain (domain.rs check_oat_result) *)
+    IF NOT (IM_BEREICH (O * RAD_TO_DEG, ANGLE_MAX_DEG) AND IM_BEREICH (A * RAD_TO_DEG, ANGLE_MAX_DEG)
+            AND IM_BEREICH (T * RAD_TO_DEG, ANGLE_MAX_DEG)) THEN
+      BEGIN
+        TRANS_ERR := TE_DOMAENE;
+        GOTO 99;
+      END;
 
     SINCOS_EXPORT.SIN1 := SIN_G1;
     SINCOS_EXPORT.SIN2 := SIN_G2;
@@ -1431,6 +1438,7 @@ VAR I :INTEGER;                 (*T35-REF: seed "FAST INTEGER"*)
     G_IK :TGELENK;              (*GELENKWINKEL DER IK, NICHT ENTFALTET*)
 
     R1, R2 :THOMO_TRAMA;        (*TCP IM RKS, FLANSCH IM FUSS-SYSTEM*)
+    ERG :REALFELD;              (*T35-REF: MK1..6 DES ERGEBNISSES (GRAD)*)
 
 BEGIN
   (*T35-REF: KIN CHECK BEFORE THE SLOT IS INDEXED *)
@@ -1529,13 +1537,21 @@ BEGIN
     MK5 := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK4, MK5_ALT);
     MK6 := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK4 - KOPPL.F3*MK5, MK6_ALT);
 
-    (* RAD -> WINKEL *)
-    MK[1] := MK1 * RAD_TO_DEG;
-    MK[2] := MK2 * RAD_TO_DEG;
-    MK[3] := MK3 * RAD_TO_DEG;
-    MK[4] := MK4 * RAD_TO_DEG;
-    MK[5] := MK5 * RAD_TO_DEG;
-    MK[6] := MK6 * RAD_TO_DEG;
+    (* RAD -> WINKEL; T35-REF: project: the result stays in the domain     *)
+    (* (domain.rs check_result), else 14 and MK untouched                  *)
+    ERG[1] := MK1 * RAD_TO_DEG;
+    ERG[2] := MK2 * RAD_TO_DEG;
+    ERG[3] := MK3 * RAD_TO_DEG;
+    ERG[4] := MK4 * RAD_TO_DEG;
+    ERG[5] := MK5 * RAD_TO_DEG;
+    ERG[6] := MK6 * RAD_TO_DEG;
+    IF NOT ACHSEN_IM_BEREICH (TRAFO_GLOBAL[KIN], ERG) THEN
+      BEGIN
+        TRANS_ERR := TE_DOMAENE;
+        GOTO 99;
+      END;
+    FOR I := 1 TO 6 DO
+      MK[I] := ERG[I];
 
     FOR I:=7 TO N DO
       MK[I] := RK[I];

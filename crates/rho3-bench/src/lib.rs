@@ -27,6 +27,7 @@
 //! ```
 
 pub mod oracle;
+#[cfg(feature = "plot")]
 pub mod plot;
 pub mod poses;
 pub mod report;

@@ -166,6 +166,7 @@ impl PoseSet {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 

@@ -71,8 +71,11 @@ pub fn result_line(imp: &str, op: &str, st: &Stats) -> String {
     )
 }
 
+/// One implementation and operation: its names, stats and samples.
+pub type Entry = (&'static str, &'static str, Stats, Vec<Sample>);
+
 /// Every (implementation, operation, stats) present in `dir`, in report order.
-pub fn collect(dir: &Path) -> io::Result<Vec<(&'static str, &'static str, Stats, Vec<Sample>)>> {
+pub fn collect(dir: &Path) -> io::Result<Vec<Entry>> {
     let mut out = Vec::new();
     for imp in IMPLS {
         for op in OPS {
@@ -86,13 +89,13 @@ pub fn collect(dir: &Path) -> io::Result<Vec<(&'static str, &'static str, Stats,
     Ok(out)
 }
 
-fn find<'a>(all: &'a [(&str, &str, Stats, Vec<Sample>)], imp: &str, op: &str) -> Option<&'a Stats> {
+fn find<'a>(all: &'a [Entry], imp: &str, op: &str) -> Option<&'a Stats> {
     all.iter().find(|x| x.0 == imp && x.1 == op).map(|x| &x.2)
 }
 
 /// The whole report: `RESULT` lines, then `RATIO` lines (to Rust, same run), then the
 /// issue's targets with `met` or `MISSED`.
-pub fn render(all: &[(&str, &str, Stats, Vec<Sample>)]) -> String {
+pub fn render(all: &[Entry]) -> String {
     let mut s = String::new();
     for (imp, op, st, _) in all {
         let _ = writeln!(s, "{}", result_line(imp, op, st));

@@ -134,11 +134,11 @@ pub fn run(calls: u64, seed: u64) -> SoakReport {
             *x = r.uni(-5000.0, 5000.0);
         }
         if vtran {
-            for i in 0..6 {
-                a[i] = angle(&mut r);
+            for x in a.iter_mut().take(6) {
+                *x = angle(&mut r);
             }
-            for i in 3..6 {
-                b[i] = angle(&mut r);
+            for x in b.iter_mut().take(6).skip(3) {
+                *x = angle(&mut r);
             }
         } else {
             let kind = r.below(10);
@@ -161,14 +161,14 @@ pub fn run(calls: u64, seed: u64) -> SoakReport {
                     b[i] = mk[i] + off + 360.0 * turns;
                 }
             } else {
-                for i in 0..3 {
-                    a[i] = r.uni(-3000.0, 3000.0);
+                for x in a.iter_mut().take(3) {
+                    *x = r.uni(-3000.0, 3000.0);
                 }
-                for i in 3..6 {
-                    a[i] = angle(&mut r);
+                for x in a.iter_mut().take(6).skip(3) {
+                    *x = angle(&mut r);
                 }
-                for i in 0..6 {
-                    b[i] = angle(&mut r);
+                for x in b.iter_mut().take(6) {
+                    *x = angle(&mut r);
                 }
             }
         }

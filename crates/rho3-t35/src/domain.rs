@@ -13,6 +13,10 @@
 //! | coupling factors F1..F4 | \|F\| ≤ [`KOPPL_MAX`] = 10 | gear couplings are ratios near 1; beyond 10 the coupled joints leave the angle bound within a few turns |
 //! | external axes (MK/RK 7..AXANZ) | finite | copied bit for bit, never computed with |
 //!
+//! Results obey the same angle bound ([`check_result`], [`check_oat_result`]): unwrapped
+//! near old values close to ±1e6° they could pass it by up to 180°, and the next call would
+//! refuse them; the call answers 14 instead. Every success can be fed back.
+//!
 //! Non-finite values are not this module's business: they keep code 7 (VTRAN, RTRAN) and
 //! code 10 (TRAFO_INIT35), checked before the domain. The checks are plain comparisons in a
 //! fixed order, which the Pascal reference (`DOMAENE_*` in `pascal_ref/t35.pas`) repeats.
@@ -44,7 +48,7 @@ fn all_within(v: &[f64], max: f64) -> bool {
 
 /// The coupled joint values of MK1..6 (degrees), as `Coupling::couple` forms them in radians.
 /// Bounding these bounds what the kinematics unwraps.
-fn coupled_within(g: &TTRAFO_GLOBAL, mk: &REALFELD) -> bool {
+fn coupled_within(g: &TTRAFO_GLOBAL, mk: &[f64]) -> bool {
     let f = g.KOPPL.f();
     // PM_1 is ±1: it does not change a magnitude.
     within(mk[AX3] + f.F4 * mk[AX2], ANGLE_MAX_DEG)
@@ -78,6 +82,19 @@ pub fn check_rtran(g: &TTRAFO_GLOBAL, rk: &REALFELD, mk: &REALFELD) -> Result<()
             && all_within(&mk[AX1..AX_EXT], ANGLE_MAX_DEG)
             && coupled_within(g, mk),
     )
+}
+
+/// RTRAN's result MK1..6 (degrees), before it is written: unwrapped to within ±180° of old
+/// values at the domain's edge, it can leave the domain, and then VTRAN would refuse it. So
+/// RTRAN refuses it first (code 14, `mk` untouched): every success lies in the domain.
+pub fn check_result(g: &TTRAFO_GLOBAL, mk: &[f64; AX_EXT]) -> Result<(), TransErr> {
+    ok_or_14(all_within(mk, ANGLE_MAX_DEG) && coupled_within(g, mk))
+}
+
+/// VTRAN's result O, A, T (degrees), before it is written: the same reason as
+/// [`check_result`], for old O, A, T near ±1e6°.
+pub fn check_oat_result(oat: &[f64; 3]) -> Result<(), TransErr> {
+    ok_or_14(all_within(oat, ANGLE_MAX_DEG))
 }
 
 /// TRAFO_INIT35: the arm lengths L1..L7, the coupling factors F1..F4, the base `RK_OFFSET`
@@ -146,6 +163,47 @@ mod tests {
         mk[AX3] = 2.5e5; // 1.05e6°: out, though every MK is in
         assert_eq!(check_vtran(&g, &mk, &[0.0; 20]), Err(TransErr::OutOfDomain));
         assert_eq!(check_rtran(&g, &[0.0; 20], &mk), Err(TransErr::OutOfDomain));
+    }
+
+    #[test]
+    fn results_at_the_edge_are_refused_and_leave_the_output() {
+        let g = slot([0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(check_result(&g, &[0.0, 0.0, 0.0, 0.0, 0.0, 1e6]), Ok(()));
+        assert_eq!(
+            check_result(&g, &[0.0, 0.0, 0.0, 0.0, 0.0, 1e6 + 100.0]),
+            Err(TransErr::OutOfDomain)
+        );
+        // coupled: G3 = MK3 + MK2
+        assert_eq!(
+            check_result(&g, &[0.0, 6e5, 6e5, 0.0, 0.0, 0.0]),
+            Err(TransErr::OutOfDomain)
+        );
+        assert_eq!(check_oat_result(&[-1e6, 0.0, 1e6]), Ok(()));
+        assert_eq!(
+            check_oat_result(&[0.0, -1e6 - 0.1, 0.0]),
+            Err(TransErr::OutOfDomain)
+        );
+        // Through RTRAN: old axis 6 at +1e6°, the solution 170° above it mod 360.
+        let mut t35 = crate::T35::default();
+        let t = TTRAN::t35(
+            [0.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0],
+            [0.0; 4],
+            1,
+            6,
+        );
+        t35.trafo_init35(&t, 1).unwrap();
+        let mut mk = [0.0; 20];
+        mk[..6].copy_from_slice(&[10.0, 20.0, -30.0, 40.0, 50.0, 1e6 + 170.0 - 360.0 * 2778.0]);
+        let mut rk = [0.0; 20];
+        t35.vtranp35(&mk, &mut rk, 1).unwrap();
+        let mut old = mk;
+        old[AX6] = 1e6;
+        let keep = old;
+        assert_eq!(t35.rtranp35(&rk, &mut old, 1), Err(TransErr::OutOfDomain));
+        assert_eq!(old, keep);
+        old[AX6] = 1e6 - 20.0; // the solution 1e6 − 190° + 360° … now inside
+        assert!(t35.rtranp35(&rk, &mut old, 1).is_ok());
+        assert!(old[AX6] <= ANGLE_MAX_DEG, "{}", old[AX6]);
     }
 
     #[test]

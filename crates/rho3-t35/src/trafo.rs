@@ -136,6 +136,8 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     ];
     let oat =
         oat_from_rot(&tcp.r, old, g.VAR.v34().EPS_CA).ok_or(TransErr::DegenerateOrientation)?;
+    let oat_deg = oat.oat.map(|x| x * RAD_TO_DEG);
+    crate::domain::check_oat_result(&oat_deg)?;
     let e = g.SINCOS_EXPORT.sc_mut();
     (e.SIN1, e.SIN2, e.SIN3) = (sc.s1, sc.s2, sc.s23);
     (e.COS1, e.COS2, e.COS3) = (sc.c1, sc.c2, sc.c23);
@@ -143,9 +145,7 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     rk[RK_X] = tcp.p[0];
     rk[RK_Y] = tcp.p[1];
     rk[RK_Z] = tcp.p[2];
-    rk[RK_O] = oat.oat[0] * RAD_TO_DEG;
-    rk[RK_A] = oat.oat[1] * RAD_TO_DEG;
-    rk[RK_T] = oat.oat[2] * RAD_TO_DEG;
+    rk[RK_O..=RK_T].copy_from_slice(&oat_deg);
     rk[AX_EXT..n].copy_from_slice(&mk[AX_EXT..n]);
     Ok(())
 }
@@ -195,9 +195,10 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
     let sol = ik::solve(&arm, &ik_params(g), &flange, &g_old)?;
     let th: [f64; 6] = core::array::from_fn(|i| unwrap_near(sol.theta[i], g_old[i]));
     let out = cp.decouple(&th, &mk_old);
-    for i in 0..AX_EXT {
-        mk[i] = out[i] * RAD_TO_DEG;
-    }
+    let out: [f64; AX_EXT] = core::array::from_fn(|i| out[i] * RAD_TO_DEG);
+    // Unwrapped near old values at the domain's edge, a result can leave it (code 14).
+    crate::domain::check_result(g, &out)?;
+    mk[..AX_EXT].copy_from_slice(&out);
     mk[AX_EXT..n].copy_from_slice(&rk[AX_EXT..n]);
     let v = g.VAR.v34_mut();
     v.IK_ITER = sol.iterations;

@@ -1,0 +1,136 @@
+//! The real-time paths allocate nothing, and the IK's iteration bound holds and is hit.
+//!
+//! A counting global allocator (the `allocation-counter` crate) replaces the allocator of
+//! this test binary; every VTRANP35 and RTRANP35 call below, successes and every kind of
+//! failure, must make zero allocations. The bound: `RTRANP35` makes at most two starts of at
+//! most `MAX_ITER` outer iterations each (docs/kinematics.md), so it reports at most
+//! 2·`MAX_ITER` iterations or fails with code 6.
+//!
+//! Hook for the CP generator (branch `cp`): one interpolation cycle joins
+//! `real_time_paths_allocate_nothing` as a third measured closure, on the same slot.
+
+use rho3_t35::consts::DEFAULT_MAX_ITER;
+use rho3_t35::{set_limits, Limits, TransErr, REALFELD, T35, TTRAN};
+
+/// The piap_ext fixture's record: coupling, PM_1 = −1, base, tool, 8 axes.
+fn slot() -> T35 {
+    let mut t = TTRAN::t35(
+        [450.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 80.0],
+        [0.1, -0.05, 0.02, 1.0],
+        -1,
+        8,
+    );
+    t.RK_OFFSET = [1200.0, -350.0, 150.0, 30.0, 4.0, -2.5];
+    t.FLANSCH_KORR = [20.0, 10.0, 180.0, 30.0, 45.0, -60.0];
+    let mut t35 = T35::default();
+    t35.trafo_init35(&t, 1).expect("valid record");
+    t35
+}
+
+fn field(v: &[f64]) -> REALFELD {
+    let mut f = [0.0; 20];
+    f[..v.len()].copy_from_slice(v);
+    f
+}
+
+#[test]
+fn real_time_paths_allocate_nothing() {
+    // The counter is live: a Vec is seen.
+    let probe = allocation_counter::measure(|| {
+        std::hint::black_box(vec![1u8; 16]);
+    });
+    assert!(
+        probe.count_total >= 1,
+        "the counting allocator is not active"
+    );
+    let mut t35 = slot();
+    let mk = field(&[10.0, 20.0, -30.0, 40.0, 50.0, 60.0, 5.0, -7.0]);
+    let mut rk = [0.0; 20];
+    t35.vtranp35(&mk, &mut rk, 1).unwrap();
+    // Inputs for every path: success, near and multi-turn old values, unreachable, NaN,
+    // out of the domain, KIN out of range, slot not initialised.
+    let mut cases: Vec<(REALFELD, REALFELD, i8)> = vec![
+        (rk, field(&[10.3, 19.8, -30.2, 40.4, 49.6, 60.5]), 1),
+        (rk, field(&[370.3, 19.8, -30.2, 760.4, 49.6, -299.5]), 1),
+        (field(&[9000.0, 0.0, 0.0, 0.0, 0.0, 0.0]), mk, 1),
+        (field(&[f64::NAN; 6]), mk, 1),
+        (rk, field(&[1e18, 0.0, 0.0, 0.0, 0.0, 0.0]), 1),
+        (rk, mk, 11),
+        (rk, mk, 2),
+    ];
+    cases.push((rk, field(&[100.0, -40.0, 60.0, 0.0, 10.0, 0.0]), 1)); // far start
+    let mut codes = Vec::with_capacity(2 * cases.len());
+    for (a, b, kin) in &cases {
+        let (mut out_v, mut out_r) = (*a, *b);
+        let v = allocation_counter::measure(|| {
+            let r = t35.vtranp35(b, &mut out_v, *kin);
+            std::hint::black_box(&r);
+        });
+        let r = allocation_counter::measure(|| {
+            let r = t35.rtranp35(a, &mut out_r, *kin);
+            std::hint::black_box(&r);
+        });
+        assert_eq!(
+            v.count_total, 0,
+            "VTRANP35 allocated, KIN {kin}, input {b:?}"
+        );
+        assert_eq!(
+            r.count_total, 0,
+            "RTRANP35 allocated, KIN {kin}, input {a:?}"
+        );
+        codes.push((t35.TRANS_ERR, kin));
+    }
+    // The cases above did reach the paths they name.
+    let got: Vec<i16> = codes.iter().map(|c| c.0).collect();
+    assert_eq!(got[..7], [0, 0, 2, 7, 14, 8, 9], "{codes:?}");
+}
+
+#[test]
+fn the_iteration_bound_is_hit_and_reported() {
+    let mut t35 = slot();
+    let mk = field(&[10.0, 20.0, -30.0, 40.0, 50.0, 60.0]);
+    let mut rk = [0.0; 20];
+    t35.vtranp35(&mk, &mut rk, 1).unwrap();
+    let old = field(&[10.5, 19.5, -29.5, 40.5, 49.5, 60.5]);
+    let solve = |t35: &mut T35, max_iter: i16| {
+        let lim = Limits {
+            max_iter,
+            ..Limits::default()
+        };
+        set_limits(&mut t35.TRAFO_GLOBAL[0], &lim).unwrap();
+        let mut out = old;
+        let r = t35.rtranp35(&rk, &mut out, 1);
+        (r, out)
+    };
+    // With the default bound the call converges within it.
+    let (r, out) = solve(&mut t35, DEFAULT_MAX_ITER);
+    let used = r.expect("converges with the default bound");
+    assert!(
+        (1..=2 * DEFAULT_MAX_ITER).contains(&used),
+        "{used} iterations"
+    );
+    for i in 0..6 {
+        assert!(
+            (out[i] - mk[i]).abs() < 1e-9,
+            "axis {i}: {} vs {}",
+            out[i],
+            mk[i]
+        );
+    }
+    // One iteration per start cannot reach 1e-9 mm from old values 0.5° away: the bound is
+    // hit, the call says so (code 6) and leaves MK untouched; it allocates nothing either.
+    let mut hit = None;
+    let info = allocation_counter::measure(|| hit = Some(solve(&mut t35, 1)));
+    let (r, out) = hit.unwrap();
+    assert_eq!(r, Err(TransErr::NotConverged));
+    assert_eq!(out.map(f64::to_bits), old.map(f64::to_bits));
+    assert_eq!(info.count_total, 0);
+    // The smallest bound that converges: every success reports at most 2·MAX_ITER.
+    let k = (1..=DEFAULT_MAX_ITER)
+        .find(|&k| solve(&mut t35, k).0.is_ok())
+        .expect("some bound converges");
+    assert!(k >= 2, "MAX_ITER = 1 was shown above not to converge");
+    let used = solve(&mut t35, k).0.unwrap();
+    assert!(used <= 2 * k, "{used} iterations with MAX_ITER = {k}");
+    assert!(solve(&mut t35, k - 1).0 == Err(TransErr::NotConverged));
+}
