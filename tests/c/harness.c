@@ -231,6 +231,105 @@ static void check_non_finite(void)
     }
 }
 
+/* The robustness matrix (docs/robustness.md): finite but absurd values get code 14 and
+ * leave the output as it was; subnormals and values at the bounds are valid inputs. */
+static void check_domain(void)
+{
+    static const double absurd[] = {1e300, -1e300, 1e18, -1e308, 1.7976931348623157e308,
+                                    1000000.0000000001};
+    size_t i;
+    int j;
+    REALFELD pose, mk, mk0, rk, rk0;
+    fill(&mk, MK0, 6);
+    memset(pose, 0, sizeof pose);
+    VTRANP35(&mk, &pose, 1);
+    check(TRANS_ERR == 0, "VTRAN of MK0: %d", TRANS_ERR);
+    for (i = 0; i < sizeof absurd / sizeof absurd[0]; i++) {
+        for (j = 0; j < 6; j++) {
+            /* VTRAN: an axis beyond 1e6 degrees */
+            fill(&mk, MK0, 6);
+            mk[j] = absurd[i];
+            memset(rk, 0, sizeof rk);
+            memcpy(rk0, rk, sizeof rk);
+            VTRANP35(&mk, &rk, 1);
+            check(TRANS_ERR == RHO3_TRANS_ERR_OUT_OF_DOMAIN && TRAFO_GLOBAL[0].TRANS_ERR == 14,
+                  "VTRAN mk[%d]=%g: %d", j, absurd[i], TRANS_ERR);
+            check(same_bits(rk, rk0), "VTRAN out of domain wrote");
+            /* RTRAN: an old axis beyond the domain (1e18 degrees: no double unwraps onto it) */
+            fill(&mk0, MK0, 6);
+            mk0[j] = absurd[i];
+            memcpy(mk, mk0, sizeof mk);
+            RTRANP35(&pose, &mk, 1);
+            check(TRANS_ERR == RHO3_TRANS_ERR_OUT_OF_DOMAIN, "RTRAN old mk[%d]=%g: %d", j,
+                  absurd[i], TRANS_ERR);
+            check(same_bits(mk, mk0), "RTRAN out of domain wrote");
+            /* RTRAN: a target coordinate beyond 1e5 mm or 1e6 degrees */
+            memcpy(rk, pose, sizeof rk);
+            rk[j] = absurd[i] * (j < 3 ? 0.1 : 1.0);
+            fill(&mk0, MK0, 6);
+            memcpy(mk, mk0, sizeof mk);
+            RTRANP35(&rk, &mk, 1);
+            check(TRANS_ERR == RHO3_TRANS_ERR_OUT_OF_DOMAIN, "RTRAN rk[%d]=%g: %d", j,
+                  rk[j], TRANS_ERR);
+            check(same_bits(mk, mk0), "RTRAN target out of domain wrote");
+        }
+    }
+    /* Inside: subnormals, and multi-turn old values up to the bound. */
+    fill(&mk, MK0, 6);
+    mk[2] = 4.9406564584124654e-324;
+    memset(rk, 0, sizeof rk);
+    rk[3] = -2.2250738585072014e-308;
+    VTRANP35(&mk, &rk, 1);
+    check(TRANS_ERR == 0, "VTRAN with subnormal inputs: %d", TRANS_ERR);
+    fill(&mk, MK0, 6);
+    for (j = 0; j < 6; j++) mk[j] += 360.0 * 2700.0;
+    RTRANP35(&pose, &mk, 1);
+    check(TRANS_ERR == 0 && fabs(mk[0] - (MK0[0] + 972000.0)) < 1e-6,
+          "RTRAN with old values 2700 turns away: %d, %.12g", TRANS_ERR, mk[0]);
+    {
+        /* TRAFO_INIT35: machine data beyond the domain gives 14, the slot is kept */
+        TTRAN t = piap120_tran();
+        t.ACHS_LANG.L.L2 = 1e300;
+        check(TRAFO_INIT35(&t, 1) == RHO3_TRANS_ERR_OUT_OF_DOMAIN, "INIT L2=1e300");
+        t = piap120_tran();
+        t.RK_OFFSET[0] = 2e5;
+        check(TRAFO_INIT35(&t, 1) == RHO3_TRANS_ERR_OUT_OF_DOMAIN, "INIT base x=2e5");
+        check(TRAFO_GLOBAL[0].RTYP == 35 && TRAFO_GLOBAL[0].ARM.L.L2 == 1150.0,
+              "a refused init keeps the slot");
+    }
+}
+
+/* Truncated and garbage TOML through rho3_md_load_toml: code 12 or 10, slot untouched. */
+static void check_broken_toml(void)
+{
+    static const char *const texts[] = {
+        "[robot]\nname = \"PIAP\"\nrtyp = 35\naxes = 6\npm_1 = 1\n[arm]\nl1 = 0.0\nl2 = 11", /* cut */
+        "\x01\x02garbage\xff\xfe\n[[[",
+        "[robot]\nname = \"x\"\nrtyp = 35\naxes = 6\npm_1 = 1\n[arm]\nl1 = 0\nl2 = 1e300\n"
+        "l3 = 0\nl4 = 0\nl5 = 1\nl6 = 0\nl7 = 0\n[coupling]\nf1 = 0\nf2 = 0\nf3 = 0\nf4 = 0\n"
+        "[base]\nxyz_mm = [0,0,0]\noat_deg = [0,0,0]\n[tool]\nxyz_mm = [0,0,0]\n"
+        "oat_deg = [0,0,0]\n",
+        "",
+    };
+    size_t i;
+    char path[] = "target/c-harness/broken.toml";
+    check(rho3_md_load_toml(5, "fixtures/md/piap150.toml") == 0, "load piap150 into KIN 5");
+    for (i = 0; i < sizeof texts / sizeof texts[0]; i++) {
+        FILE *f = fopen(path, "wb");
+        int16_t c;
+        check(f != NULL, "cannot write %s", path);
+        if (!f) return;
+        fputs(texts[i], f);
+        fclose(f);
+        c = rho3_md_load_toml(5, path);
+        check(c == RHO3_TRANS_ERR_MACHINE_DATA_FILE || c == RHO3_TRANS_ERR_INVALID_MACHINE_DATA,
+              "broken TOML %u gives %d", (unsigned)i, c);
+        check(TRAFO_GLOBAL[4].RTYP == 35 && TRAFO_GLOBAL[4].ARM.L.L2 == 1250.0,
+              "broken TOML %u: slot left as it was", (unsigned)i);
+    }
+    remove(path);
+}
+
 static void check_round_trip_and_aliasing(void)
 {
     REALFELD mk, mk0, rk, back, one, expect;
@@ -689,6 +788,8 @@ int main(int argc, char **argv)
     check_not_initialised();
     check_non_finite();
     check_round_trip_and_aliasing();
+    check_domain();
+    check_broken_toml();
     check_trf_cnt();
     check_init_from_c();
     check_md_errors(md_dir);
