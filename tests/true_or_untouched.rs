@@ -8,14 +8,18 @@
 //!   the target pose within that tolerance, and every axis is within ±180° of its old value.
 //!
 //! Fixed seed, no regression files. Two slots: the coupled piap_ext record and piap120.
+//! 30,000 cases with `cargo test --release -p rho3-t35-tests --test true_or_untouched`,
+//! 10,000 in the debug suite.
 
 use proptest::prelude::*;
 use rho3_bench::oracle::{rot_oat_deg, Model};
 use rho3_t35::{REALFELD, T35, TTRAN};
 
+/// `cases` in release builds; a third of them in the debug suite (`cargo test --workspace`),
+/// where each case costs about ten times more.
 fn fixed_seed(cases: u32) -> ProptestConfig {
     ProptestConfig {
-        cases,
+        cases: if cfg!(debug_assertions) { cases / 3 } else { cases },
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x7435_0014),
         failure_persistence: None,
         ..ProptestConfig::default()
