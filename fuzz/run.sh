@@ -50,7 +50,14 @@ case ${1:-} in
             files=(corpus/"$t"/* artifacts/"$t"/*)
             existing=()
             for f in "${files[@]}"; do [ -f "$f" ] && existing+=("$f"); done
-            if [ ${#existing[@]} -gt 0 ]; then "$(bin "$t")" "${existing[@]}"; fi
+            [ ${#existing[@]} -gt 0 ] || continue
+            log=$CARGO_TARGET_DIR/regress_$t.log
+            if ! "$(bin "$t")" "${existing[@]}" >"$log" 2>&1; then
+                tail -60 "$log"
+                echo "fuzz regress: $t failed on a committed input"
+                exit 1
+            fi
+            echo "fuzz regress: $t: ${#existing[@]} committed inputs replayed, no failure"
         done ;;
     *) sed -n '2,14p' "$0"; exit 2 ;;
 esac

@@ -38,11 +38,13 @@ fuzz_target!(|data: &[u8]| {
                 for i in 0..cols {
                     if let Ok(x) = r.f64_at(i) {
                         let f = r.field(i).to_ascii_lowercase();
-                        // NaN only when spelled; ±Inf when spelled or when a decimal exponent
-                        // overflows (1e400 -> inf, as strtod and the Pascal reference's VAL
-                        // read it: the row then fails with TRANS_ERR 7). Found by this target.
+                        // NaN only when spelled; ±Inf when spelled or when the decimal
+                        // overflows, by its exponent (1e400) or its digits (a 310-digit
+                        // integer): -> ±inf, as strtod and the Pascal reference's VAL read it;
+                        // the row then fails with TRANS_ERR 7. Found by this target.
                         assert!(!x.is_nan() || f.contains("nan"), "{f} -> {x}");
-                        assert!(!x.is_infinite() || f.contains("inf") || f.contains('e'), "{f} -> {x}");
+                        let overflow = f.contains('e') || f.bytes().filter(u8::is_ascii_digit).count() > 308;
+                        assert!(!x.is_infinite() || f.contains("inf") || overflow, "{f} -> {x}");
                     }
                 }
             }
