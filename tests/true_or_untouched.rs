@@ -19,7 +19,11 @@ use rho3_t35::{REALFELD, T35, TTRAN};
 /// where each case costs about ten times more.
 fn fixed_seed(cases: u32) -> ProptestConfig {
     ProptestConfig {
-        cases: if cfg!(debug_assertions) { cases / 3 } else { cases },
+        cases: if cfg!(debug_assertions) {
+            cases / 3
+        } else {
+            cases
+        },
         rng_seed: proptest::test_runner::RngSeed::Fixed(0x7435_0014),
         failure_persistence: None,
         ..ProptestConfig::default()

@@ -56,13 +56,24 @@ fn trans_err() -> i16 {
 fn slot(kin: i8) -> Option<TTRAFO_GLOBAL> {
     let k = (kin as usize).wrapping_sub(1);
     // SAFETY: in bounds (k < 10); a copy of plain data; single-threaded.
-    (1..=10).contains(&kin).then(|| unsafe { (*(&raw const ffi::TRAFO_GLOBAL))[k] })
+    (1..=10)
+        .contains(&kin)
+        .then(|| unsafe { (*(&raw const ffi::TRAFO_GLOBAL))[k] })
 }
 
 /// Every field of a slot as bytes (the record has padding, so not `as_bytes` of the whole).
 fn fingerprint(g: &TTRAFO_GLOBAL) -> Vec<u8> {
     let mut v = Vec::new();
-    for x in [g.DUMMY, g.TRANS_ERR, g.GK_ERR, g.NULLPKT_GK_ADR, g.ALTE_RK_ADR, g.AXANZ, g.AIND, g.AIND_M1] {
+    for x in [
+        g.DUMMY,
+        g.TRANS_ERR,
+        g.GK_ERR,
+        g.NULLPKT_GK_ADR,
+        g.ALTE_RK_ADR,
+        g.AXANZ,
+        g.AIND,
+        g.AIND_M1,
+    ] {
         v.extend_from_slice(&x.to_le_bytes());
     }
     v.extend_from_slice(g.SINCOS_EXPORT.as_bytes());
@@ -76,7 +87,13 @@ fn fingerprint(g: &TTRAFO_GLOBAL) -> Vec<u8> {
         v.extend_from_slice(&x.to_le_bytes());
     }
     v.extend_from_slice(g.RKSYS_VEC.as_bytes());
-    v.extend_from_slice(&[g.GK_ERLAUBT as u8, g.RKS_ORI as u8, g.RKS_POS as u8, g.DUM2_BY4 as u8, g.RTYP as u8]);
+    v.extend_from_slice(&[
+        g.GK_ERLAUBT as u8,
+        g.RKS_ORI as u8,
+        g.RKS_POS as u8,
+        g.DUM2_BY4 as u8,
+        g.RTYP as u8,
+    ]);
     v.extend_from_slice(g.VAR.as_bytes());
     v
 }
@@ -126,7 +143,11 @@ fuzz_target!(|data: &[u8]| {
                     assert!(valid_kin);
                     models[k] = Some(Model::new(&t));
                 } else if let (Some(a), Some(bb)) = (before, slot(kin)) {
-                    assert_eq!(fingerprint(&a), fingerprint(&bb), "failed TRAFO_INIT35 changed the slot");
+                    assert_eq!(
+                        fingerprint(&a),
+                        fingerprint(&bb),
+                        "failed TRAFO_INIT35 changed the slot"
+                    );
                 }
             }
             1 | 2 => {

@@ -43,8 +43,12 @@ fuzz_target!(|data: &[u8]| {
                         // integer): -> ±inf, as strtod and the Pascal reference's VAL read it;
                         // the row then fails with TRANS_ERR 7. Found by this target.
                         assert!(!x.is_nan() || f.contains("nan"), "{f} -> {x}");
-                        let overflow = f.contains('e') || f.bytes().filter(u8::is_ascii_digit).count() > 308;
-                        assert!(!x.is_infinite() || f.contains("inf") || overflow, "{f} -> {x}");
+                        let overflow =
+                            f.contains('e') || f.bytes().filter(u8::is_ascii_digit).count() > 308;
+                        assert!(
+                            !x.is_infinite() || f.contains("inf") || overflow,
+                            "{f} -> {x}"
+                        );
                     }
                 }
             }

@@ -17,7 +17,10 @@ fuzz_target!(|data: &[u8]| {
     match rho3_md::parse_str(text, "fuzz.toml") {
         Err(e) => {
             let msg = e.to_string();
-            assert!(msg.starts_with("fuzz.toml"), "message without the file: {msg}");
+            assert!(
+                msg.starts_with("fuzz.toml"),
+                "message without the file: {msg}"
+            );
             assert!(matches!(e.code(), 10 | 12), "code {} for {msg}", e.code());
             if let Err(all) = rho3_md::parse_str_all(text, "fuzz.toml") {
                 assert!(!all.is_empty());
@@ -34,7 +37,11 @@ fuzz_target!(|data: &[u8]| {
                 .unwrap_or_else(|e| panic!("accepted limits refused by the core: {e}"));
             let again = rho3_md::parse_str(&md.to_toml(), "again.toml")
                 .unwrap_or_else(|e| panic!("written machine data does not parse: {e}"));
-            assert_eq!(again.to_ttran().as_bytes(), tran.as_bytes(), "write/read changed the record");
+            assert_eq!(
+                again.to_ttran().as_bytes(),
+                tran.as_bytes(),
+                "write/read changed the record"
+            );
         }
     }
 });

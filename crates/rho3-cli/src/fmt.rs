@@ -112,9 +112,15 @@ mod tests {
         // A decimal beyond the f64 range reads as ±Inf (strtod, and the Pascal reference's
         // VAL), so the row fails with TRANS_ERR 7; below it, as 0. Found by fuzz/csv_reader.
         assert_eq!(parse_f64("1e400"), Some(f64::INFINITY));
-        assert_eq!(parse_f64("-6.1069727567229620e+01302101"), Some(f64::NEG_INFINITY));
+        assert_eq!(
+            parse_f64("-6.1069727567229620e+01302101"),
+            Some(f64::NEG_INFINITY)
+        );
         assert_eq!(parse_f64("1e-400"), Some(0.0));
-        assert_eq!(parse_f64(&format!("-24{}", "4".repeat(320))), Some(f64::NEG_INFINITY));
+        assert_eq!(
+            parse_f64(&format!("-24{}", "4".repeat(320))),
+            Some(f64::NEG_INFINITY)
+        );
         assert!(parse_f64("Nan").unwrap().is_nan());
         assert!(parse_f64("NaN").unwrap().is_nan());
         assert_eq!(parse_f64("+Inf"), Some(f64::INFINITY));
