@@ -39,7 +39,7 @@ const UNKNOWN_TEXT: &CStr = c_text!("unknown TRANS_ERR code");
 pub(crate) const INTERNAL_TEXT: &CStr = c_text!(TransErr::Internal.text());
 
 /// Every code with its text, in numeric order.
-const CODE_TEXTS: [(TransErr, &CStr); 14] = [
+const CODE_TEXTS: [(TransErr, &CStr); 15] = [
     (
         TransErr::DegenerateOrientation,
         c_text!(TransErr::DegenerateOrientation.text()),
@@ -77,6 +77,7 @@ const CODE_TEXTS: [(TransErr, &CStr); 14] = [
         c_text!(TransErr::MachineDataFile.text()),
     ),
     (TransErr::Internal, INTERNAL_TEXT),
+    (TransErr::OutOfDomain, c_text!(TransErr::OutOfDomain.text())),
     (
         TransErr::ConfigNotFound,
         c_text!(TransErr::ConfigNotFound.text()),

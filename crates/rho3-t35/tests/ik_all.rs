@@ -262,7 +262,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
     const N: usize = 40_000;
     let at = |k: usize| -PI + 2.0 * PI * k as f64 / N as f64;
     let mut found: Vec<[f64; 6]> = Vec::new();
-    let mut keep = |q: [f64; 4], found: &mut Vec<[f64; 6]>| {
+    let keep = |q: [f64; 4], found: &mut Vec<[f64; 6]>| {
         if let Some(th) = complete(q) {
             if !found.iter().any(|s| dist(s, &th) < 1e-5) {
                 found.push(th);
