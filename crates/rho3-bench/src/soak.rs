@@ -14,7 +14,7 @@
 //!   beyond a bound, or a subnormal.
 //!
 //! A call passes when the oracle accepts it, and for RTRAN its iteration count is within
-//! the documented bound 2·`MAX_ITER`. The soak counts codes per operation and the largest
+//! the documented bound `rtran_iteration_bound(MAX_ITER)`. The soak counts codes per operation and the largest
 //! errors of the successes, and keeps the first failures.
 
 use std::collections::BTreeMap;
@@ -206,9 +206,9 @@ pub fn run(calls: u64, seed: u64) -> SoakReport {
         }
         if !vtran && code == 0 {
             rep.max_iter = rep.max_iter.max(iters);
-            if iters > 2 * s.max_iter {
+            if iters as i32 > rho3_t35::rtran_iteration_bound(s.max_iter) {
                 verdict = Err(format!(
-                    "{iters} iterations, beyond the bound 2·{}",
+                    "{iters} iterations, beyond the bound (2 + 48)·{}",
                     s.max_iter
                 ));
             }

@@ -183,7 +183,8 @@ mod tests {
             check_oat_result(&[0.0, -1e6 - 0.1, 0.0]),
             Err(TransErr::OutOfDomain)
         );
-        // Through RTRAN: old axis 6 at +1e6°, the solution 170° above it mod 360.
+        // Through RTRAN: old axis 6 at +1e6°, the pose's own solution 5° above it mod 360
+        // (the nearest one: every other axis is exact).
         let mut t35 = crate::T35::default();
         let t = TTRAN::t35(
             [0.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0],
@@ -193,7 +194,7 @@ mod tests {
         );
         t35.trafo_init35(&t, 1).unwrap();
         let mut mk = [0.0; 20];
-        mk[..6].copy_from_slice(&[10.0, 20.0, -30.0, 40.0, 50.0, 1e6 + 170.0 - 360.0 * 2778.0]);
+        mk[..6].copy_from_slice(&[10.0, 20.0, -30.0, 40.0, 50.0, 1e6 + 5.0 - 360.0 * 2778.0]);
         let mut rk = [0.0; 20];
         t35.vtranp35(&mk, &mut rk, 1).unwrap();
         let mut old = mk;
@@ -201,7 +202,7 @@ mod tests {
         let keep = old;
         assert_eq!(t35.rtranp35(&rk, &mut old, 1), Err(TransErr::OutOfDomain));
         assert_eq!(old, keep);
-        old[AX6] = 1e6 - 20.0; // the solution 1e6 − 190° + 360° … now inside
+        old[AX6] = 1e6 - 190.0; // unwrapped near it the solution lies at 1e6 − 355°: inside
         assert!(t35.rtranp35(&rk, &mut old, 1).is_ok());
         assert!(old[AX6] <= ANGLE_MAX_DEG, "{}", old[AX6]);
     }

@@ -452,7 +452,8 @@ pub struct TVAR_34 {
     /// Extension: the most the wrist point can lie from the flange, `L7 + 2·L6` (mm).
     pub R_WRIST: f64,
     /// Extension: iteration bound of the IK per start (outer iterations); an RTRAN call
-    /// makes at most two starts, so at most 2·MAX_ITER.
+    /// makes at most two starts, so at most 2·MAX_ITER; a fallback to every solution adds
+    /// the Newton evaluations of each polished root (`rtran_iteration_bound`).
     pub MAX_ITER: i16,
     /// Extension: outer iterations used by the last RTRAN call.
     pub IK_ITER: i16,

@@ -69,8 +69,8 @@ pub use arctan::ARC_TAN;
 pub use error::{trans_err_text, TransErr, TRANS_OK};
 pub use layout::*;
 pub use trafo::{
-    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_path, set_limits,
-    trafo_init35, trf_cnt_next, vtran, Limits, RtranPath, T35,
+    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_iteration_bound,
+    rtran_path, set_limits, trafo_init35, trf_cnt_next, vtran, Limits, RtranPath, T35,
 };
 
 impl TTRAN {

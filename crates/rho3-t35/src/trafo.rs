@@ -340,6 +340,13 @@ pub fn rtran_cfg(
     record(g, r)
 }
 
+/// The bound on the iterations RTRANP35 reports (and stores in `IK_ITER`) for an iteration
+/// bound `max_iter` per Newton start: the fast path makes at most two starts; a fallback to
+/// every solution polishes at most [`ik::all::MAX_CANDIDATES`] more.
+pub const fn rtran_iteration_bound(max_iter: i16) -> i32 {
+    (2 + ik::all::MAX_CANDIDATES as i32) * max_iter as i32
+}
+
 /// Two machine-axis distances (L∞, rad) within this are a tie, broken by the Euclidean
 /// norm: 1e-9° in radians.
 pub const NEAREST_TIE_RAD: f64 = 1e-9 * DEG_TO_RAD;
