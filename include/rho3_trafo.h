@@ -690,9 +690,15 @@ typedef struct TVAR_34 {
      */
     uint8_t FILL_2[4];
     /**
+     * Extension: zero offsets z1..z6 of the axes (rad), `[zero] offset_deg` of the machine
+     * data: the DH joint variables use `MK_i + z_i` in place of `MK_i` before the coupling,
+     * and RTRAN removes them after the decoupling. Zero after `TRAFO_INIT35`.
+     */
+    double ZERO_OFS[6];
+    /**
      * Filler to the union's size.
      */
-    uint8_t FILL_END[176];
+    uint8_t FILL_END[128];
 } TVAR_34;
 
 /**
@@ -969,11 +975,12 @@ int16_t TRAFO_INIT35(const struct TTRAN *tran, int8_t kin);
 
 /**
  * Loads machine data from the TOML file `path` (the schema of spec §3) and
- * initialises the slot of `kin` with it, `[limits]` included. Returns the code it also stores
+ * initialises the slot of `kin` with it, `[limits]` and `[zero]` (the zero offsets,
+ * `VAR.V34.ZERO_OFS`) included. Returns the code it also stores
  * in `TRANS_ERR`: 0; 8 (`kin`); 11 (`path` NULL); 12 when the file cannot be read or is not
  * machine data in form (not TOML, unknown or missing key, wrong type); 10 when a value breaks
- * a rule (negative length, `pm_1` not ±1, …) or `TRAFO_INIT35` or the limits reject the
- * data. The message of a 12 or 10 from the file, with file, line and key, goes to stderr.
+ * a rule (negative length, `pm_1` not ±1, …) or `TRAFO_INIT35`, the limits or the zero
+ * offsets reject the data. The message of a 12 or 10 from the file, with file, line and key, goes to stderr.
  *
  * On failure the slot is left exactly as it was (a NULL `path` sets its `TRANS_ERR` to 11).
  * Only with the `std` feature.

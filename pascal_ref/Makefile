@@ -122,7 +122,7 @@ clean:
 FFI_BUILD   := $(BUILD)/ffi
 RUST_LIBDIR ?= $(abspath ../target/release)
 FFI_SYMS    := TRAFO_GLOBAL TRANS_ERR TRF_CNT VTRANP35 RTRANP35 TRAFO_INIT35 ARC_TAN \
-               SET_LIMITS35 rho3_md_load_toml rho3_trans_err_text
+               SET_LIMITS35 SET_ZERO35 rho3_md_load_toml rho3_trans_err_text
 FFI_ARGS    ?=
 
 .PHONY: ffi-harness

@@ -188,7 +188,9 @@ CASE RTYP :BYTE OF (*--- RTYP-ABHAENGIGE VARIABLEN-DEF ---*)
       GAMMA :REAL;      (*ELBOW ANGLE OFFSET ATAN2(L4,L5) (RAD)               *)
       R_WRIST :REAL;    (*MAX. DISTANCE WRIST POINT - FLANGE, L7+2*L6 (MM)    *)
       MAX_ITER :INTEGER; (*ITERATION BOUND OF THE IK                          *)
-      IK_ITER :INTEGER); (*ITERATIONS USED BY THE LAST RTRAN                  *)
+      IK_ITER :INTEGER;  (*ITERATIONS USED BY THE LAST RTRAN                  *)
+      ZERO_OFS :ARRAY [1..6] OF REAL); (*ACHS-NULLPUNKTE Z1..Z6 (RAD):     *)
+                         (*G AUS MK+Z VOR DER KOPPLUNG, [zero] offset_deg     *)
 
   80,81,82 :
     (EINHEITS_GR :THOMO_TRAMA); (*GREIFER MIT EINHEITS-*)
@@ -273,6 +275,7 @@ CONST
 CONST
   DEFAULT_MAX_ITER = 30;    (* OUTER ITERATIONS OF THE IK                    *)
   MAX_ITER_LIMIT   = 200;   (* LARGEST MAX_ITER MACHINE DATA MAY SET         *)
+  MAX_ZERO_OFFSET_DEG = 180.0; (* LARGEST ABS. ZERO OFFSET (DEG), consts.rs   *)
   RTYP_T35         = 35;
   AXANZ_MIN        = 6;
 
@@ -297,6 +300,8 @@ TYPE
     EPS_AUSGESTRECKT, EPS_EINGEKLAFFT, EPS_CA :REAL;
     MAX_ITER :INTEGER;
   END;
+  (*T35-REF: project: the axis zero offsets of the machine data, degrees.   *)
+  TZERO35 = ARRAY [1..6] OF REAL;
 
 (*==========================================================================*)
 (* The transformation (seed skeletons, bodies filled with the PIAP          *)
@@ -311,6 +316,11 @@ PROCEDURE TRAFO_INIT35 (CONSTREF TRAN :TTRAN; KIN :BYTE); CDECL;
 (* Returns 0, 8 (KIN), 9 (not initialised) or 10 (invalid); touches neither *)
 (* TRANS_ERR nor, on failure, the slot (trafo.rs "set_limits").            *)
 FUNCTION SET_LIMITS35 (CONSTREF LIM :TLIMITS35; KIN :BYTE) :INTEGER; CDECL;
+(*T35-REF: project: [zero] offset_deg (degrees) into ZERO_OFS (rad) of case  *)
+(* 34. Returns 0, 8, 9 or 10 (an offset not finite or beyond +-180 deg);     *)
+(* touches neither TRANS_ERR nor, on failure, the slot (trafo.rs            *)
+(* "set_zero_offsets").                                                     *)
+FUNCTION SET_ZERO35 (CONSTREF Z :TZERO35; KIN :BYTE) :INTEGER; CDECL;
 
 (*T35-REF: Pascal-only helpers of frame.rs, exported for the golden driver  *)
 (* (tool given as nut, prec, obr) and the point generator. Not C symbols.   *)
@@ -1265,6 +1275,14 @@ BEGIN
     MK5 := MK[5] * DEG_TO_RAD;
     MK6 := MK[6] * DEG_TO_RAD;
 
+    (*T35-REF: NULLPUNKTE: MK+Z STATT MK VOR DER KOPPLUNG (trafo.rs couple) *)
+    MK1 := MK1 + ZERO_OFS[1];
+    MK2 := MK2 + ZERO_OFS[2];
+    MK3 := MK3 + ZERO_OFS[3];
+    MK4 := MK4 + ZERO_OFS[4];
+    MK5 := MK5 + ZERO_OFS[5];
+    MK6 := MK6 + ZERO_OFS[6];
+
     (* GELENKWINKEL UND ENTKOPPLUNG DER ACHSEN *)
     PM := PM_1;
     G1 := PM * MK1;
@@ -1401,12 +1419,13 @@ BEGIN
           GOTO 99;
         END;
 
-    MK1_ALT := MK[1] * DEG_TO_RAD;
-    MK2_ALT := MK[2] * DEG_TO_RAD;
-    MK3_ALT := MK[3] * DEG_TO_RAD;
-    MK4_ALT := MK[4] * DEG_TO_RAD;
-    MK5_ALT := MK[5] * DEG_TO_RAD;
-    MK6_ALT := MK[6] * DEG_TO_RAD;
+    (*T35-REF: DIE ALTEN WERTE MIT DEN NULLPUNKTEN, MK+Z (trafo.rs couple) *)
+    MK1_ALT := MK[1] * DEG_TO_RAD + ZERO_OFS[1];
+    MK2_ALT := MK[2] * DEG_TO_RAD + ZERO_OFS[2];
+    MK3_ALT := MK[3] * DEG_TO_RAD + ZERO_OFS[3];
+    MK4_ALT := MK[4] * DEG_TO_RAD + ZERO_OFS[4];
+    MK5_ALT := MK[5] * DEG_TO_RAD + ZERO_OFS[5];
+    MK6_ALT := MK[6] * DEG_TO_RAD + ZERO_OFS[6];
 
     (* ALTE GELENKWINKEL UND ENTKOPPLUNG DER ACHSEN *)
     PM := PM_1;
@@ -1462,13 +1481,13 @@ BEGIN
     MK5 := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK4, MK5_ALT);
     MK6 := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK4 - KOPPL.F3*MK5, MK6_ALT);
 
-    (* RAD -> WINKEL *)
-    MK[1] := MK1 * RAD_TO_DEG;
-    MK[2] := MK2 * RAD_TO_DEG;
-    MK[3] := MK3 * RAD_TO_DEG;
-    MK[4] := MK4 * RAD_TO_DEG;
-    MK[5] := MK5 * RAD_TO_DEG;
-    MK[6] := MK6 * RAD_TO_DEG;
+    (* NULLPUNKTE ABZIEHEN, RAD -> WINKEL (trafo.rs decouple) *)
+    MK[1] := (MK1 - ZERO_OFS[1]) * RAD_TO_DEG;
+    MK[2] := (MK2 - ZERO_OFS[2]) * RAD_TO_DEG;
+    MK[3] := (MK3 - ZERO_OFS[3]) * RAD_TO_DEG;
+    MK[4] := (MK4 - ZERO_OFS[4]) * RAD_TO_DEG;
+    MK[5] := (MK5 - ZERO_OFS[5]) * RAD_TO_DEG;
+    MK[6] := (MK6 - ZERO_OFS[6]) * RAD_TO_DEG;
 
     FOR I:=7 TO N DO
       MK[I] := RK[I];
@@ -1642,5 +1661,38 @@ BEGIN
   END;
   SET_LIMITS35 := TE_OK;
 END;     (*OF SET_LIMITS35*)
+
+(*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
+FUNCTION SET_ZERO35 (CONSTREF Z :TZERO35; KIN :BYTE) :INTEGER; CDECL; PUBLIC NAME 'SET_ZERO35';
+(*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
+(* T35-REF: project, trafo.rs set_zero_offsets: every offset finite and    *)
+(* within +-MAX_ZERO_OFFSET_DEG, else 10 and the slot untouched.            *)
+VAR I :INTEGER;
+BEGIN
+  IF (KIN < 1) OR (KIN > MAX_KIN)
+  THEN
+    BEGIN
+      SET_ZERO35 := TE_KIN;
+      EXIT;
+    END;
+  WITH TRAFO_GLOBAL[KIN] DO
+  BEGIN
+    IF RTYP <> RTYP_T35
+    THEN
+      BEGIN
+        SET_ZERO35 := TE_NICHT_INIT;
+        EXIT;
+      END;
+    FOR I := 1 TO 6 DO
+      IF NOT (FINITE_R (Z[I]) AND (ABS (Z[I]) <= MAX_ZERO_OFFSET_DEG)) THEN
+        BEGIN
+          SET_ZERO35 := TE_MASCHINENDATEN;
+          EXIT;
+        END;
+    FOR I := 1 TO 6 DO
+      ZERO_OFS[I] := Z[I] * DEG_TO_RAD;
+  END;
+  SET_ZERO35 := TE_OK;
+END;     (*OF SET_ZERO35*)
 
 END.

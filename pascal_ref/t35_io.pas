@@ -3,7 +3,8 @@
 (*                                                                            *)
 (*  - LOAD_MD: reads a machine-data file in the small TOML subset of          *)
 (*    t35-spec.md par. 3 (README.md, "Machine data: the TOML subset"), fills  *)
-(*    a TTRAN, runs TRAFO_INIT35 and SET_LIMITS35 on one KIN. Every error     *)
+(*    a TTRAN, runs TRAFO_INIT35, SET_LIMITS35 and SET_ZERO35 on one KIN.    *)
+(*    Every error                                                             *)
 (*    prints "FILE:LINE: KEY: WHAT" on stderr and ends the program with       *)
 (*    exit code 2.                                                            *)
 (*  - FMT_R / PARSE_R: the CSV number format, [-]D.DDDDDDDDDDDDDDDDE[+-]DDD   *)
@@ -163,9 +164,9 @@ END;
 (*--------------------------------------------------------------------------*)
 
 CONST
-  NKEYS = 29;
+  NKEYS = 30;
   (* section.key, the kind: 'F' float (TOML integer or float), 'I' integer, *)
-  (* 'S' string, 'A' array of 3 floats                                      *)
+  (* 'S' string, 'A' array of 3 floats, 'Z' array of 6 floats               *)
   KEYS :ARRAY [1..NKEYS] OF STRING[24] = (
     'robot.name', 'robot.rtyp', 'robot.axes', 'robot.pm_1',
     'arm.l1', 'arm.l2', 'arm.l3', 'arm.l4', 'arm.l5', 'arm.l6', 'arm.l7', 'arm.l8',
@@ -173,14 +174,16 @@ CONST
     'base.xyz_mm', 'base.oat_deg',
     'tool.xyz_mm', 'tool.oat_deg', 'tool.zxz_deg',
     'limits.tol_pos_mm', 'limits.eps_wrist', 'limits.eps_axis1_mm', 'limits.eps_axis2_mm',
-    'limits.eps_stretched', 'limits.eps_folded', 'limits.eps_ca', 'limits.max_iter');
+    'limits.eps_stretched', 'limits.eps_folded', 'limits.eps_ca', 'limits.max_iter',
+    'zero.offset_deg');
   KINDS :ARRAY [1..NKEYS] OF CHAR = (
     'S', 'I', 'I', 'I',
     'F', 'F', 'F', 'F', 'F', 'F', 'F', 'F',
     'F', 'F', 'F', 'F',
     'A', 'A',
     'A', 'A', 'A',
-    'F', 'F', 'F', 'F', 'F', 'F', 'F', 'I');
+    'F', 'F', 'F', 'F', 'F', 'F', 'F', 'I',
+    'Z');
   (* as crates/rho3-md: every section but [limits] and [joints] is required, *)
   (* and in them every key but arm.l8; the tool needs oat_deg or zxz_deg     *)
   REQUIRED :ARRAY [1..NKEYS] OF BOOLEAN = (
@@ -189,7 +192,8 @@ CONST
     TRUE, TRUE, TRUE, TRUE,
     TRUE, TRUE,
     TRUE, FALSE, FALSE,
-    FALSE, FALSE, FALSE, FALSE, FALSE, FALSE, FALSE, FALSE);
+    FALSE, FALSE, FALSE, FALSE, FALSE, FALSE, FALSE, FALSE,
+    FALSE);
 
 TYPE
   TWERT = RECORD
@@ -198,7 +202,7 @@ TYPE
     F :REAL;
     I :INT64;
     S :ANSISTRING;
-    A :ARRAY [1..3] OF REAL;
+    A :ARRAY [1..6] OF REAL;
   END;
 
 VAR
@@ -283,7 +287,7 @@ END;
 PROCEDURE LOAD_MD (CONST PATH :ANSISTRING; KIN :SHORTINT; VAR INFO :TMD_INFO);
 VAR F :TEXT;
     LINE, SECTION, KEY, FULL, VALUE, PFX :ANSISTRING;
-    LNO, I, K, EQ, CODE :INTEGER;
+    LNO, I, K, EQ, CODE, NA :INTEGER;
     X :REAL;
     IS_INT, SKIP :BOOLEAN;
     IV :INT64;
@@ -292,6 +296,7 @@ VAR F :TEXT;
     NSEEN :INTEGER;
     TRAN :TTRAN;
     LIM :TLIMITS35;
+    ZERO :TZERO35;
     R :TDREH_MATRIX;
     OO, AA, TT :REAL;
     SING :BOOLEAN;
@@ -371,7 +376,7 @@ BEGIN
         SKIP := (SECTION = 'joints') OR (COPY (SECTION, 1, 7) = 'joints.');
         IF NOT SKIP AND NOT ((SECTION = 'robot') OR (SECTION = 'arm')
              OR (SECTION = 'coupling') OR (SECTION = 'base') OR (SECTION = 'tool')
-             OR (SECTION = 'limits')) THEN
+             OR (SECTION = 'limits') OR (SECTION = 'zero')) THEN
           ERR ('unknown section');
         CONTINUE;
       END;
@@ -406,12 +411,14 @@ BEGIN
                 ERR ('expected a number, got "' + VALUE + '"');
               WERTE[K].F := X;
             END;
-      'A' : BEGIN
+      'A', 'Z' :
+            BEGIN
+              IF KINDS[K] = 'A' THEN NA := 3 ELSE NA := 6;
               IF (LENGTH (VALUE) < 2) OR (VALUE[1] <> '[') OR (VALUE[LENGTH (VALUE)] <> ']') THEN
-                ERR ('expected an array [x, y, z]');
+                ERR ('expected an array of ' + INTTOSTR (NA) + ' numbers');
               PARTS := SPLIT_CSV (COPY (VALUE, 2, LENGTH (VALUE) - 2));
-              IF LENGTH (PARTS) <> 3 THEN ERR ('expected 3 numbers');
-              FOR I := 0 TO 2 DO
+              IF LENGTH (PARTS) <> NA THEN ERR ('expected ' + INTTOSTR (NA) + ' numbers');
+              FOR I := 0 TO NA - 1 DO
                 BEGIN
                   IF NOT TOML_NUMBER (TRIM (PARTS[I]), X, IS_INT, IV) THEN
                     ERR ('expected a number, got "' + TRIM (PARTS[I]) + '"');
@@ -503,6 +510,13 @@ BEGIN
   CODE := SET_LIMITS35 (LIM, KIN);
   IF CODE <> 0 THEN
     FAIL (PATH + ': [limits] rejected, code ' + INTTOSTR (CODE));
+
+  (* [zero] offset_deg, default all 0 *)
+  FOR I := 1 TO 6 DO
+    ZERO[I] := AV ('zero.offset_deg', I);
+  CODE := SET_ZERO35 (ZERO, KIN);
+  IF CODE <> 0 THEN
+    FAIL (PATH + ': [zero] rejected, code ' + INTTOSTR (CODE));
 
   INFO.NAME := WERTE[IDX ('robot.name')].S;
   INFO.AXES := TRAN.RESERV2_BYTE;

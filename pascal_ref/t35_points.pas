@@ -265,7 +265,8 @@ BEGIN
   FOR I := 7 TO N DO A[I] := UNI (-2000.0, 2000.0);
 END;
 
-(* MK (degrees) of the DH joint variables G (rad): the decoupling            *)
+(* MK (degrees) of the DH joint variables G (rad): the decoupling, then the *)
+(* zero offsets removed (trafo.rs decouple)                                 *)
 PROCEDURE MK_OF_G (CONST G :ARRAY OF REAL; VAR MK :REALFELD);
 VAR PM, M2, M4, M5 :REAL;
 BEGIN
@@ -275,12 +276,12 @@ BEGIN
     M2 := PM*G[1];
     M4 := PM*G[3];
     M5 := PM*G[4] - KOPPL.F1*M4;
-    MK[1] := PM*G[0] * RAD_TO_DEG;
-    MK[2] := M2 * RAD_TO_DEG;
-    MK[3] := (PM*G[2] - KOPPL.F4*M2) * RAD_TO_DEG;
-    MK[4] := M4 * RAD_TO_DEG;
-    MK[5] := M5 * RAD_TO_DEG;
-    MK[6] := (PM*G[5] - KOPPL.F2*M4 - KOPPL.F3*M5) * RAD_TO_DEG;
+    MK[1] := (PM*G[0] - ZERO_OFS[1]) * RAD_TO_DEG;
+    MK[2] := (M2 - ZERO_OFS[2]) * RAD_TO_DEG;
+    MK[3] := (PM*G[2] - KOPPL.F4*M2 - ZERO_OFS[3]) * RAD_TO_DEG;
+    MK[4] := (M4 - ZERO_OFS[4]) * RAD_TO_DEG;
+    MK[5] := (M5 - ZERO_OFS[5]) * RAD_TO_DEG;
+    MK[6] := (PM*G[5] - KOPPL.F2*M4 - KOPPL.F3*M5 - ZERO_OFS[6]) * RAD_TO_DEG;
   END;
 END;
 
@@ -501,8 +502,9 @@ BEGIN
     MK_OF_G (G, MK);
     IF I MOD 3 = 0 THEN
       BEGIN                     (* MK4 = MK5 = 0: G5 = 0 exactly with coupling *)
-        MK[4] := 0.0;
-        MK[5] := 0.0;
+        (* (with zero offsets MK = -Z: G5 = 0 up to rounding)                *)
+        MK[4] := 0.0 - TRAFO_GLOBAL[1].ZERO_OFS[4] * RAD_TO_DEG;
+        MK[5] := 0.0 - TRAFO_GLOBAL[1].ZERO_OFS[5] * RAD_TO_DEG;
       END;
     RAND_EXT (MK);
     BOTH ('w5z', MK, RAND_AMP);

@@ -2,8 +2,8 @@
 //! `make -C pascal_ref golden` from pascal_ref/t35_arctan_check.pas): 107 cases around
 //! `EPS_ARC`, signed zeros and all four quadrants.
 
-use rho3_t35_tests::repo_root;
 use rho3_t35::ARC_TAN;
+use rho3_t35_tests::repo_root;
 
 /// Free Pascal evaluates `ARCTAN(Z/N) ± PI_` in x87 extended precision and rounds once; Rust
 /// rounds the arctangent and the sum separately: at most 2 ulp apart (rad).

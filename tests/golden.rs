@@ -2,8 +2,8 @@
 //! `make -C pascal_ref golden`) run through the Rust core.
 //!
 //! For every golden file `<md>_<mode>.csv` the machine data `fixtures/md/<md>.toml` is loaded
-//! into KIN 1 (`TTRAN::t35` and its fields, `trafo_init35`, `set_limits`), and every row of
-//! `fixtures/points/<md>_<mode>.csv` is run through `T35::vtranp35` / `T35::rtranp35`:
+//! into KIN 1 (`TTRAN::t35` and its fields, `trafo_init35`, `set_limits`, `set_zero_offsets`),
+//! and every row of `fixtures/points/<md>_<mode>.csv` is run through `T35::vtranp35` / `T35::rtranp35`:
 //!
 //! - `trans_err` must be identical;
 //! - on failure the output must equal the incoming array, in the golden file and in Rust;
@@ -18,12 +18,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
+use rho3_t35::frame::{oat_from_rot, rot_zxz};
+use rho3_t35::{set_limits, set_zero_offsets, Limits, REALFELD, T35, TTRAN};
 use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
 use rho3_t35_tests::md::{self, Md, ToolOri};
 use rho3_t35_tests::repo_root;
-use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
-use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{set_limits, Limits, REALFELD, T35, TTRAN};
 
 /// Largest deviation allowed between the Pascal reference and the core (mm or degrees).
 const TOL: f64 = 1e-9;
@@ -72,6 +72,7 @@ fn install(m: &Md) -> T35 {
     let mut t35 = T35::default();
     t35.trafo_init35(&t, 1).expect("trafo_init35");
     set_limits(&mut t35.TRAFO_GLOBAL[0], &lim).expect("set_limits");
+    set_zero_offsets(&mut t35.TRAFO_GLOBAL[0], &m.zero_deg).expect("set_zero_offsets");
     t35
 }
 

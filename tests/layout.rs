@@ -9,8 +9,8 @@
 
 use std::path::Path;
 
-use rho3_t35_tests::repo_root;
 use rho3_t35::layout::{layout_entries, variant_entries, FTRAFO_GLOBAL};
+use rho3_t35_tests::repo_root;
 
 /// The lines the Pascal dump must have, in order.
 fn expected() -> Vec<(String, usize, usize)> {

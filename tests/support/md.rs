@@ -2,8 +2,9 @@
 //! (`pascal_ref/t35_io.pas`, `pascal_ref/README.md` "Machine data: the TOML subset").
 //!
 //! It accepts exactly what the Pascal reader accepts: `[section]` lines, `key = number`,
-//! `key = "string"` (no escapes), `key = [n, n, n]`, `#` comments and blank lines; the
-//! sections and keys of spec §3 with `[limits]` and an ignored `[joints]`. It is kept
+//! `key = "string"` (no escapes), `key = [n, n, n]` (six numbers for `zero.offset_deg`), `#`
+//! comments and blank lines; the sections and keys of spec §3 with `[limits]`, `[zero]` and
+//! an ignored `[joints]`. It is kept
 //! independent of `rho3-md` on purpose, so that the golden test checks the core against the
 //! Pascal reference and nothing else.
 
@@ -47,20 +48,23 @@ pub struct Md {
     pub limits: [Option<f64>; 7],
     /// `limits.max_iter`.
     pub max_iter: Option<i64>,
+    /// `zero.offset_deg` (degrees); all 0 when absent.
+    pub zero_deg: [f64; 6],
 }
 
 #[derive(Clone, Debug)]
 enum Val {
     Num(f64, Option<i64>),
     Str(String),
-    Arr([f64; 3]),
+    Arr(Vec<f64>),
 }
 
 const SECTIONS: &[&str] = &[
-    "robot", "arm", "coupling", "base", "tool", "limits", "joints",
+    "robot", "arm", "coupling", "base", "tool", "limits", "joints", "zero",
 ];
 
-/// (key path, kind, required); kinds: `S` string, `I` integer, `F` number, `A` 3 numbers.
+/// (key path, kind, required); kinds: `S` string, `I` integer, `F` number, `A` 3 numbers,
+/// `Z` 6 numbers.
 const KEYS: &[(&str, char, bool)] = &[
     ("robot.name", 'S', true),
     ("robot.rtyp", 'I', true),
@@ -91,6 +95,7 @@ const KEYS: &[(&str, char, bool)] = &[
     ("limits.eps_folded", 'F', false),
     ("limits.eps_ca", 'F', false),
     ("limits.max_iter", 'I', false),
+    ("zero.offset_deg", 'Z', false),
 ];
 
 fn is_int(s: &str) -> bool {
@@ -240,10 +245,11 @@ pub fn parse(file: &str, text: &str) -> Result<Md, String> {
                     .and_then(|x| x.strip_suffix(']'))
                     .ok_or_else(|| err(key, "expected an array"))?;
                 let parts: Vec<&str> = inner.split(',').map(str::trim).collect();
-                if parts.len() != 3 {
-                    return Err(err(key, "expected 3 numbers"));
+                let n = if kind == 'Z' { 6 } else { 3 };
+                if parts.len() != n {
+                    return Err(err(key, &format!("expected {n} numbers")));
                 }
-                let mut a = [0.0; 3];
+                let mut a = vec![0.0; n];
                 for (i, p) in parts.iter().enumerate() {
                     a[i] = number(p).ok_or_else(|| err(key, "expected a number"))?.0;
                 }
@@ -266,8 +272,12 @@ pub fn parse(file: &str, text: &str) -> Result<Md, String> {
         _ => None,
     };
     let arr = |k: &str| match vals.get(k) {
-        Some(Val::Arr(a)) => Some(*a),
+        Some(Val::Arr(a)) if a.len() == 3 => Some([a[0], a[1], a[2]]),
         _ => None,
+    };
+    let zero_deg = match vals.get("zero.offset_deg") {
+        Some(Val::Arr(a)) if a.len() == 6 => [a[0], a[1], a[2], a[3], a[4], a[5]],
+        _ => [0.0; 6],
     };
     let tool_ori = match (arr("tool.oat_deg"), arr("tool.zxz_deg")) {
         (Some(_), Some(_)) => return Err(format!("{file}: tool: oat_deg and zxz_deg both given")),
@@ -308,5 +318,6 @@ pub fn parse(file: &str, text: &str) -> Result<Md, String> {
         tool_ori,
         limits: lim_keys.map(num),
         max_iter: int("limits.max_iter"),
+        zero_deg,
     })
 }

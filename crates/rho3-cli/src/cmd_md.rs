@@ -104,7 +104,7 @@ fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
 
     let _ = writeln!(
         s,
-        "\nslot after TRAFO_INIT35 and the limits (TTRAFO_GLOBAL, RTYP {}, AXANZ {})",
+        "\nslot after TRAFO_INIT35, the limits and the zero offsets (TTRAFO_GLOBAL, RTYP {}, AXANZ {})",
         g.RTYP, g.AXANZ
     );
     frame(&mut s, "RKSYS", "robot foot in the RKS", &g.RKSYS);
@@ -139,6 +139,14 @@ fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
     }
     let _ = writeln!(s, "  {:<24} {:>24}", "PM_1", v.PM_1);
     let _ = writeln!(s, "  {:<24} {:>24}", "MAX_ITER", v.MAX_ITER);
+    let _ = writeln!(
+        s,
+        "\nzero offsets ([zero] offset_deg, deg; ZERO_OFS in rad)"
+    );
+    row(&mut s, "offset_deg 1..3", &md.zero.offset_deg[..3]);
+    row(&mut s, "offset_deg 4..6", &md.zero.offset_deg[3..]);
+    row(&mut s, "ZERO_OFS 1..3 (rad)", &v.ZERO_OFS[..3]);
+    row(&mut s, "ZERO_OFS 4..6 (rad)", &v.ZERO_OFS[3..]);
     if let Some(j) = &md.joints {
         let _ = writeln!(s, "\njoints (deg, reporting only)");
         row(&mut s, "min_deg 1..3", &j.min_deg[..3]);

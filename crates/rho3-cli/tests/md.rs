@@ -9,7 +9,7 @@ const INVALID: &[(&str, &str)] = &[
     ("unknown_key.toml", "20:1: arm.l9: unknown key (allowed: l1, l2, l3, l4, l5, l6, l7, l8)"),
     (
         "unknown_section.toml",
-        "33:2: gripper: unknown section (allowed: robot, arm, coupling, base, tool, limits, joints)",
+        "33:2: gripper: unknown section (allowed: robot, arm, coupling, base, tool, limits, joints, zero)",
     ),
     ("wrong_type.toml", "15:6: arm.l3: must be a number (mm), got string \"350\""),
     ("nan.toml", "17:6: arm.l5: must be a finite length >= 0 mm, got nan"),

@@ -321,11 +321,12 @@ pub unsafe extern "C" fn TRAFO_INIT35(tran: *const TTRAN, kin: i8) -> i16 {
 }
 
 /// Loads machine data from the TOML file `path` (the schema of spec §3) and
-/// initialises the slot of `kin` with it, `[limits]` included. Returns the code it also stores
+/// initialises the slot of `kin` with it, `[limits]` and `[zero]` (the zero offsets,
+/// `VAR.V34.ZERO_OFS`) included. Returns the code it also stores
 /// in `TRANS_ERR`: 0; 8 (`kin`); 11 (`path` NULL); 12 when the file cannot be read or is not
 /// machine data in form (not TOML, unknown or missing key, wrong type); 10 when a value breaks
-/// a rule (negative length, `pm_1` not ±1, …) or `TRAFO_INIT35` or the limits reject the
-/// data. The message of a 12 or 10 from the file, with file, line and key, goes to stderr.
+/// a rule (negative length, `pm_1` not ±1, …) or `TRAFO_INIT35`, the limits or the zero
+/// offsets reject the data. The message of a 12 or 10 from the file, with file, line and key, goes to stderr.
 ///
 /// On failure the slot is left exactly as it was (a NULL `path` sets its `TRANS_ERR` to 11).
 /// Only with the `std` feature.

@@ -273,10 +273,7 @@ fn arc_tan_is_the_seeds() {
         (1.0, 0.0),
         (-1.0, 1e-7),
     ] {
-        assert_eq!(
-            ARC_TAN(z, n).to_bits(),
-            rho3_t35::ARC_TAN(z, n).to_bits()
-        );
+        assert_eq!(ARC_TAN(z, n).to_bits(), rho3_t35::ARC_TAN(z, n).to_bits());
     }
 }
 

@@ -7,8 +7,8 @@
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 
-use rho3_trafo::{RTRANP35, TRAFO_GLOBAL, TRANS_ERR, TRF_CNT, VTRANP35};
 use rho3_t35::{REALFELD, T35, TTRAFO_GLOBAL};
+use rho3_trafo::{RTRANP35, TRAFO_GLOBAL, TRANS_ERR, TRF_CNT, VTRANP35};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

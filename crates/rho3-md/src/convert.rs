@@ -6,12 +6,13 @@ use std::fmt::Write as _;
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
 use rho3_t35::{
-    kin_index, set_limits, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN,
+    kin_index, set_limits, set_zero_offsets, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL,
+    TTRAN,
 };
 
 use crate::error::{Loc, MdError};
 use crate::schema::{
-    Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation,
+    Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, Zero,
 };
 
 /// Z-X-Z tool angles `[nut, prec, obr]` (degrees, `Rz(nut)·Rx(prec)·Rz(obr)`) as O, A, T
@@ -128,6 +129,7 @@ impl MachineData {
             },
             limits: LimitsSection::default(),
             joints: None,
+            zero: Zero::default(),
         };
         md.validate_as("TTRAN")?;
         Ok(md)
@@ -148,11 +150,13 @@ impl MachineData {
     }
 
     /// Initialises one slot: `TRAFO_INIT35` with [`MachineData::to_ttran`], then `set_limits`
-    /// with [`MachineData::limits`]. The slot is written only when both succeed.
+    /// with [`MachineData::limits`] and `set_zero_offsets` with `[zero]`. The slot is written
+    /// only when all three succeed.
     pub fn init_slot(&self, slot: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
         let mut s = TTRAFO_GLOBAL::zeroed();
         trafo_init35(&self.to_ttran(), &mut s)?;
         set_limits(&mut s, &self.limits())?;
+        set_zero_offsets(&mut s, &self.zero.offset_deg)?;
         *slot = s;
         Ok(())
     }
@@ -171,7 +175,8 @@ impl MachineData {
     /// The machine data as TOML, in the subset the Pascal reference reads: `[section]` lines,
     /// `key = number`, `key = "string"`, one-line arrays of numbers, `#` comment lines.
     /// `l8` is written only when non-zero, `[limits]` only with the keys given, `[joints]` only
-    /// when present. Reading the text back gives the same data.
+    /// when present, `[zero]` only when an offset is non-zero. Reading the text back gives the
+    /// same data.
     pub fn to_toml(&self) -> String {
         let mut s = String::new();
         let r = &self.robot;
@@ -223,6 +228,10 @@ impl MachineData {
             let _ = writeln!(s, "\n[joints]");
             let _ = writeln!(s, "min_deg = {}", arr(min_deg));
             let _ = writeln!(s, "max_deg = {}", arr(max_deg));
+        }
+        if !self.zero.is_zero() {
+            let _ = writeln!(s, "\n# axis zero offsets, degrees (ZERO_OFS)\n[zero]");
+            let _ = writeln!(s, "offset_deg = {}", arr(&self.zero.offset_deg));
         }
         s
     }
@@ -363,10 +372,12 @@ mod tests {
         });
         md.tool.orientation = ToolOrientation::Zxz([10.0, 20.0, 30.0]);
         md.robot.name = "a \"quoted\" name".into();
+        md.zero.offset_deg = [0.5, -0.25, 0.0, 1.0, -2.0, 0.125];
         let mut t35 = T35::default();
         md.install(&mut t35, 3).unwrap();
         let v = t35.TRAFO_GLOBAL[2].VAR.v34();
         assert_eq!((v.MAX_ITER, v.TOL_POS), (12, 1e-7));
+        assert_eq!(v.ZERO_OFS[4], -2.0 * DEG_TO_RAD);
         assert_eq!(md.install(&mut t35, 11), Err(TransErr::KinOutOfRange));
         let text = md.to_toml();
         let back = crate::parse_str(&text, "w.toml").unwrap();

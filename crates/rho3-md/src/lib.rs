@@ -4,9 +4,10 @@
 //!
 //! Reads, validates and writes the machine data of the PIAP 120/150 kg robot's
 //! transformation T35 (spec §3): the arm lengths, coupling factors, sign, number of axes,
-//! base and tool frames, optional IK limits and optional joint ranges. It converts them into
+//! base and tool frames, optional IK limits, optional joint ranges and optional axis zero
+//! offsets. It converts them into
 //! the Bosch `TTRAN` record of [`rho3_t35`] and back, and installs them into a
-//! kinematics slot (`TRAFO_INIT35` plus the limits).
+//! kinematics slot (`TRAFO_INIT35` plus the limits and the zero offsets).
 //!
 //! ## Conventions
 //! - Lengths in mm, angles in degrees (radians only inside the core).
@@ -59,7 +60,8 @@ use std::path::Path;
 pub use convert::zxz_to_oat_deg;
 pub use error::{Loc, MdError};
 pub use schema::{
-    Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, SECTIONS,
+    Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, Zero,
+    SECTIONS,
 };
 
 use rho3_t35::T35;

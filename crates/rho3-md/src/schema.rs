@@ -12,7 +12,7 @@ use crate::tree::{Node, Source};
 
 /// The top-level sections, in schema order.
 pub const SECTIONS: &[&str] = &[
-    "robot", "arm", "coupling", "base", "tool", "limits", "joints",
+    "robot", "arm", "coupling", "base", "tool", "limits", "joints", "zero",
 ];
 const ROBOT_KEYS: &[&str] = &["name", "rtyp", "axes", "pm_1"];
 const ARM_KEYS: &[&str] = &["l1", "l2", "l3", "l4", "l5", "l6", "l7", "l8"];
@@ -30,6 +30,7 @@ const LIMITS_KEYS: &[&str] = &[
     "max_iter",
 ];
 const JOINTS_KEYS: &[&str] = &["min_deg", "max_deg"];
+const ZERO_KEYS: &[&str] = &["offset_deg"];
 
 /// The machine data of one T35 kinematics: the sections of the TOML file.
 ///
@@ -51,6 +52,24 @@ pub struct MachineData {
     pub limits: LimitsSection,
     /// `[joints]` (optional): joint ranges, for reporting only.
     pub joints: Option<Joints>,
+    /// `[zero]` (optional): the axis zero offsets, case 34 of the slot (`ZERO_OFS`).
+    pub zero: Zero,
+}
+
+/// `[zero]`: the zero offsets z1..z6 of axes 1..6 (degrees). The DH joint variables use
+/// `MK_i + z_i` in place of `MK_i` before the coupling; RTRAN removes them after the
+/// decoupling. A calibration (`rho3 calibrate`) identifies them. Default: all 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Zero {
+    /// `offset_deg = [z1, ..., z6]` (degrees).
+    pub offset_deg: [f64; 6],
+}
+
+impl Zero {
+    /// `true` when every offset is 0 (the section may then be left out).
+    pub fn is_zero(&self) -> bool {
+        self.offset_deg.iter().all(|&z| z == 0.0)
+    }
 }
 
 /// `[robot]`. The integers are kept as TOML has them (`i64`) so that an out-of-range value
@@ -518,6 +537,10 @@ pub(crate) fn read(src: &Source<'_>, root: &Table) -> Result<(MachineData, Spans
         )
     });
 
+    let zero = r
+        .section(root, "zero", ZERO_KEYS, false)
+        .map(|s| r.arr_key::<6>(&s, "zero", "offset_deg", DEG6, true));
+
     if !r.errors.is_empty() {
         let mut e = r.errors;
         e.sort_by_key(MdError::offset);
@@ -561,6 +584,10 @@ pub(crate) fn read(src: &Source<'_>, root: &Table) -> Result<(MachineData, Spans
             },
             limits: limits.unwrap_or_default(),
             joints,
+            zero: match zero {
+                Some(z) => Zero { offset_deg: z? },
+                None => Zero::default(),
+            },
         })
     };
     match build() {
@@ -655,6 +682,29 @@ mod tests {
         assert!(e[2].starts_with("t.toml:20:2: bass: unknown section"));
         let e = read_str(&format!("joints = 5\n{GOOD}")).unwrap_err();
         assert_eq!(e, ["t.toml:1:10: joints: must be a table, got integer 5"]);
+    }
+
+    #[test]
+    fn zero_offsets_are_optional_six_angles() {
+        assert!(read_str(GOOD).unwrap().zero.is_zero());
+        let md = read_str(&format!(
+            "{GOOD}[zero]\noffset_deg = [0.5, -1, 0, 0, 0, 2.25]\n"
+        ))
+        .unwrap();
+        assert_eq!(md.zero.offset_deg, [0.5, -1.0, 0.0, 0.0, 0.0, 2.25]);
+        let e = read_str(&format!("{GOOD}[zero]\noffset_deg = [0.5, -1]\n")).unwrap_err();
+        assert_eq!(
+            e,
+            ["t.toml:26:14: zero.offset_deg: must be an array of 6 numbers (degrees), got an array of 2 elements"]
+        );
+        let e = read_str(&format!("{GOOD}[zero]\noffsets = 1\n")).unwrap_err();
+        assert_eq!(
+            e,
+            [
+                "t.toml:25:2: zero.offset_deg: required key is missing",
+                "t.toml:26:1: zero.offsets: unknown key (allowed: offset_deg)",
+            ]
+        );
     }
 
     #[test]

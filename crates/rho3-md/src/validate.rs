@@ -1,10 +1,11 @@
 //! The rules on machine-data values (spec §3): finite numbers, non-negative lengths with
-//! L2 > 0, `pm_1` ±1, axes 6..20, `rtyp` 35, L8 = 0, and the `[limits]` and `[joints]` ranges.
+//! L2 > 0, `pm_1` ±1, axes 6..20, `rtyp` 35, L8 = 0, and the `[limits]`, `[joints]` and
+//! `[zero]` ranges.
 //!
 //! They are the rules `TRAFO_INIT35` and `set_limits` apply (code 10), stated per key, so that
 //! data that passes here is never rejected by the core.
 
-use rho3_t35::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, RTYP_T35};
+use rho3_t35::consts::{AXANZ_MAX, AXANZ_MIN, MAX_ITER_LIMIT, MAX_ZERO_OFFSET_DEG, RTYP_T35};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{MachineData, ToolOrientation};
@@ -178,6 +179,14 @@ pub(crate) fn validate(md: &MachineData, loc_of: &dyn Fn(&str) -> Loc) -> Vec<Md
             }
         }
     }
+    for (i, &z) in md.zero.offset_deg.iter().enumerate() {
+        c.num(
+            &format!("zero.offset_deg[{i}]"),
+            z,
+            z.is_finite() && z.abs() <= MAX_ZERO_OFFSET_DEG,
+            "must be a finite angle within +-180 degrees",
+        );
+    }
     c.errors
 }
 
@@ -253,6 +262,17 @@ mod tests {
                 "m: limits.eps_ca: must be a finite number > 0, got 0",
                 "m: limits.max_iter: must be an integer in 1..200 (MAX_ITER), got 0",
                 "m: joints.max_deg[2]: must be >= joints.min_deg[2] = -10, got -20",
+            ]
+        );
+
+        let mut md = good.clone();
+        md.zero.offset_deg[1] = f64::NAN;
+        md.zero.offset_deg[5] = -200.0;
+        assert_eq!(
+            msgs(&md),
+            [
+                "m: zero.offset_deg[1]: must be a finite angle within +-180 degrees, got nan",
+                "m: zero.offset_deg[5]: must be a finite angle within +-180 degrees, got -200",
             ]
         );
     }

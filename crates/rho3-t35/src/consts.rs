@@ -70,6 +70,10 @@ pub const DEFAULT_MAX_ITER: i16 = 30;
 /// Largest iteration bound machine data may set (outer iterations).
 pub const MAX_ITER_LIMIT: i16 = 200;
 
+/// Largest axis zero offset machine data may set (degrees, `[zero] offset_deg`): a zero
+/// offset corrects a calibration error, not a turn of the axis.
+pub const MAX_ZERO_OFFSET_DEG: f64 = 180.0;
+
 /// Index of axis 1 in `MK` / of X in `RK` (0-based; Pascal `MK[1]`).
 pub const AX1: usize = 0;
 /// Index of axis 2 / of Y.

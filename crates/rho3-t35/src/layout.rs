@@ -458,8 +458,12 @@ pub struct TVAR_34 {
     pub IK_ITER: i16,
     /// Free Pascal's padding.
     pub FILL_2: [u8; 4],
+    /// Extension: zero offsets z1..z6 of the axes (rad), `[zero] offset_deg` of the machine
+    /// data: the DH joint variables use `MK_i + z_i` in place of `MK_i` before the coupling,
+    /// and RTRAN removes them after the decoupling. Zero after `TRAFO_INIT35`.
+    pub ZERO_OFS: [f64; 6],
     /// Filler to the union's size.
-    pub FILL_END: [u8; 176],
+    pub FILL_END: [u8; 128],
 }
 
 /// Cases 80..82 of the `RTYP` part: gripper with a unit matrix as orientation.
@@ -634,6 +638,7 @@ pin_layout!(TVAR_34, 312, {
     L56 = 0, L2Q = 8, L3Q = 16, L2_MAL_2 = 24, PM_1 = 32, EPS_LHW = 40, EPS_RELI = 48,
     EPS_EINGEKLAFFT = 56, EPS_AUSGESTRECKT = 64, TOL_POS = 72, EPS_WRIST = 80, EPS_AXIS1 = 88,
     EPS_AXIS2 = 96, EPS_CA = 104, GAMMA = 112, R_WRIST = 120, MAX_ITER = 128, IK_ITER = 130,
+    ZERO_OFS = 136,
 });
 pin_layout!(TVAR_80, 312, { EINHEITS_GR = 0 });
 pin_layout!(TVAR_91, 312, { MK_RK_DEF = 0 });
@@ -735,7 +740,7 @@ pub fn layout_entries() -> &'static [LayoutEntry] {
 }
 
 /// The variant-case fields of `TTRAFO_GLOBAL`, offsets within `TTRAFO_GLOBAL`.
-pub fn variant_entries() -> [LayoutEntry; 31] {
+pub fn variant_entries() -> [LayoutEntry; 32] {
     const VAR: usize = core::mem::offset_of!(TTRAFO_GLOBAL, VAR);
     macro_rules! v {
         ($name:literal, $t:ty, $f:ident, $ft:ty) => {
@@ -802,6 +807,7 @@ pub fn variant_entries() -> [LayoutEntry; 31] {
         v!("TTRAFO_GLOBAL.R_WRIST", TVAR_34, R_WRIST, f64),
         v!("TTRAFO_GLOBAL.MAX_ITER", TVAR_34, MAX_ITER, i16),
         v!("TTRAFO_GLOBAL.IK_ITER", TVAR_34, IK_ITER, i16),
+        v!("TTRAFO_GLOBAL.ZERO_OFS", TVAR_34, ZERO_OFS, [f64; 6]),
         v!(
             "TTRAFO_GLOBAL.EINHEITS_GR",
             TVAR_80,

@@ -53,7 +53,9 @@ pub mod trafo;
 pub use arctan::ARC_TAN;
 pub use error::{trans_err_text, TransErr, TRANS_OK};
 pub use layout::*;
-pub use trafo::{kin_index, rtran, set_limits, trafo_init35, trf_cnt_next, vtran, Limits, T35};
+pub use trafo::{
+    kin_index, rtran, set_limits, set_zero_offsets, trafo_init35, trf_cnt_next, vtran, Limits, T35,
+};
 
 impl TTRAN {
     /// An all-zero record.

@@ -8,7 +8,7 @@ use crate::frame::{oat_from_rot, rot_oat, unwrap_near, Frame};
 use crate::ik::{self, IkParams};
 use crate::layout::*;
 
-/// Sign and coupling factors of the slot, for the coupling in both directions.
+/// Sign, coupling factors and zero offsets of the slot, for the coupling in both directions.
 #[derive(Clone, Copy, Debug)]
 struct Coupling {
     pm: f64,
@@ -16,47 +16,60 @@ struct Coupling {
     f2: f64,
     f3: f64,
     f4: f64,
+    /// Zero offsets z1..z6 (rad), `ZERO_OFS` of case 34.
+    z: [f64; 6],
 }
 
 impl Coupling {
     fn of(g: &TTRAFO_GLOBAL) -> Coupling {
         let f = g.KOPPL.f();
+        let v = g.VAR.v34();
         Coupling {
-            pm: g.VAR.v34().PM_1 as f64,
+            pm: v.PM_1 as f64,
             f1: f.F1,
             f2: f.F2,
             f3: f.F3,
             f4: f.F4,
+            z: v.ZERO_OFS,
         }
     }
 
-    /// Measuring-system values MK1..6 (rad) to DH joint variables G1..G6 (rad).
+    /// Measuring-system values MK1..6 (rad) to DH joint variables G1..G6 (rad): the zero
+    /// offsets are added to MK first (`MK_i + z_i` in place of `MK_i`), then the coupling.
     fn couple(&self, mk: &[f64; 6]) -> [f64; 6] {
         let pm = self.pm;
+        let m: [f64; 6] = core::array::from_fn(|i| mk[i] + self.z[i]);
         [
-            pm * mk[0],
-            pm * mk[1],
-            pm * (mk[2] + self.f4 * mk[1]),
-            pm * mk[3],
-            pm * (mk[4] + self.f1 * mk[3]),
-            pm * (mk[5] + self.f2 * mk[3] + self.f3 * mk[4]),
+            pm * m[0],
+            pm * m[1],
+            pm * (m[2] + self.f4 * m[1]),
+            pm * m[3],
+            pm * (m[4] + self.f1 * m[3]),
+            pm * (m[5] + self.f2 * m[3] + self.f3 * m[4]),
         ]
     }
 
     /// The skeleton's `ENTKOPPLUNG`: G1..G6 (rad, unwrapped) to MK1..6 (rad), with the
-    /// coupled MK3, MK5, MK6 brought near their old values.
+    /// coupled MK3, MK5, MK6 brought near their old values, then the zero offsets removed.
     ///
     /// Deviation: MK6 is formed after MK5 has been unwrapped. The skeleton forms it before,
     /// which moves G6 by F3·360° whenever MK5 wraps.
     fn decouple(&self, g: &[f64; 6], mk_old: &[f64; 6]) -> [f64; 6] {
-        let pm = self.pm;
+        let (pm, z) = (self.pm, &self.z);
         let mk1 = pm * g[0];
         let mk2 = pm * g[1];
-        let mk3 = unwrap_near(pm * g[2] - self.f4 * mk2, mk_old[2]);
+        let mk3 = unwrap_near(pm * g[2] - self.f4 * mk2, mk_old[2] + z[2]);
         let mk4 = pm * g[3];
-        let mk5 = unwrap_near(pm * g[4] - self.f1 * mk4, mk_old[4]);
-        let mk6 = unwrap_near(pm * g[5] - self.f2 * mk4 - self.f3 * mk5, mk_old[5]);
-        [mk1, mk2, mk3, mk4, mk5, mk6]
+        let mk5 = unwrap_near(pm * g[4] - self.f1 * mk4, mk_old[4] + z[4]);
+        let mk6 = unwrap_near(pm * g[5] - self.f2 * mk4 - self.f3 * mk5, mk_old[5] + z[5]);
+        [
+            mk1 - z[0],
+            mk2 - z[1],
+            mk3 - z[2],
+            mk4 - z[3],
+            mk5 - z[4],
+            mk6 - z[5],
+        ]
     }
 }
 
@@ -373,6 +386,21 @@ pub fn set_limits(g: &mut TTRAFO_GLOBAL, lim: &Limits) -> Result<(), TransErr> {
     v.EPS_EINGEKLAFFT = lim.eps_folded;
     v.EPS_CA = lim.eps_ca;
     v.MAX_ITER = lim.max_iter;
+    Ok(())
+}
+
+/// Writes the axis zero offsets `z_deg` (degrees, `[zero] offset_deg`) into case 34 of an
+/// initialised slot, as `ZERO_OFS` in radians. Every offset must be finite and within
+/// ±[`MAX_ZERO_OFFSET_DEG`]; otherwise code 10 and the slot is untouched.
+pub fn set_zero_offsets(g: &mut TTRAFO_GLOBAL, z_deg: &[f64; 6]) -> Result<(), TransErr> {
+    check_initialised(g)?;
+    if z_deg
+        .iter()
+        .any(|z| !(z.is_finite() && z.abs() <= MAX_ZERO_OFFSET_DEG))
+    {
+        return Err(TransErr::InvalidMachineData);
+    }
+    g.VAR.v34_mut().ZERO_OFS = core::array::from_fn(|i| z_deg[i] * DEG_TO_RAD);
     Ok(())
 }
 
