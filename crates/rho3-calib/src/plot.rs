@@ -1,0 +1,300 @@
+//! Figures as SVG text (plotters' SVG backend; no font files needed): the calibration plot
+//! of `rho3 calibrate --plot` and the line charts of the documentation.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// One curve of a panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
+    /// Legend text.
+    pub label: String,
+    /// Points (x, y).
+    pub points: Vec<(f64, f64)>,
+    /// Colour index into the palette (0 red, 1 blue, 2 green, 3 orange, 4 grey).
+    pub colour: usize,
+    /// Draw markers at the points as well as the line.
+    pub markers: bool,
+    /// Draw only the markers, no line.
+    pub markers_only: bool,
+}
+
+/// One chart.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    /// Title above the chart.
+    pub title: String,
+    /// x axis label.
+    pub x_label: String,
+    /// y axis label.
+    pub y_label: String,
+    /// Logarithmic x axis.
+    pub log_x: bool,
+    /// Logarithmic y axis.
+    pub log_y: bool,
+    /// The curves.
+    pub curves: Vec<Curve>,
+    /// Vertical lines at these x, with a label each (e.g. where the validation set starts).
+    pub vlines: Vec<(f64, String)>,
+}
+
+const PALETTE: [RGBColor; 5] = [
+    RGBColor(200, 40, 40),
+    RGBColor(30, 90, 200),
+    RGBColor(20, 150, 60),
+    RGBColor(230, 130, 0),
+    RGBColor(110, 110, 110),
+];
+
+/// Font size of titles and labels (px).
+const FONT_TITLE: u32 = 20;
+const FONT_LABEL: u32 = 16;
+
+fn range(vals: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let v: Vec<f64> = vals
+        .filter(|x| x.is_finite() && (!log || *x > 0.0))
+        .collect();
+    let lo = v.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    if !lo.is_finite() {
+        return if log { (1e-3, 1.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        let (lo, hi) = (lo / 1.5, hi * 1.5);
+        if hi / lo < 10.0 {
+            (lo / 3.0, hi * 3.0)
+        } else {
+            (lo, hi)
+        }
+    } else {
+        let pad = ((hi - lo) * 0.05).max(1e-9);
+        (lo - pad, hi + pad)
+    }
+}
+
+fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<(), String> {
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
+    let (x0, x1) = range(
+        p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.0)),
+        p.log_x,
+    );
+    let (y0, y1) = range(
+        p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.1)),
+        p.log_y,
+    );
+    let mut b = ChartBuilder::on(area);
+    b.caption(&p.title, ("sans-serif", FONT_TITLE))
+        .margin(12)
+        .x_label_area_size(48)
+        .y_label_area_size(72);
+    macro_rules! body {
+        ($chart:expr) => {{
+            let mut chart = $chart;
+            chart
+                .configure_mesh()
+                .x_desc(p.x_label.as_str())
+                .y_desc(p.y_label.as_str())
+                .label_style(("sans-serif", FONT_LABEL))
+                .axis_desc_style(("sans-serif", FONT_LABEL))
+                .light_line_style(RGBColor(235, 235, 235))
+                .draw()
+                .map_err(e)?;
+            for (x, label) in &p.vlines {
+                let style = ShapeStyle::from(&PALETTE[4]).stroke_width(1);
+                chart
+                    .draw_series(LineSeries::new(vec![(*x, y0), (*x, y1)], style))
+                    .map_err(e)?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!(" {label}"),
+                        (*x, y1),
+                        ("sans-serif", FONT_LABEL).into_font().color(&PALETTE[4]),
+                    )))
+                    .map_err(e)?;
+            }
+            for c in &p.curves {
+                let col = PALETTE[c.colour % PALETTE.len()];
+                let pts: Vec<(f64, f64)> = c
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|q| (!p.log_x || q.0 > 0.0) && (!p.log_y || q.1 > 0.0))
+                    .collect();
+                let legend_col = col;
+                if c.markers_only {
+                    chart
+                        .draw_series(pts.iter().map(|&q| Circle::new(q, 3, col.filled())))
+                        .map_err(e)?
+                        .label(c.label.as_str())
+                        .legend(move |(x, y)| Circle::new((x + 10, y), 4, legend_col.filled()));
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(
+                            pts.clone(),
+                            ShapeStyle::from(&col).stroke_width(2),
+                        ))
+                        .map_err(e)?
+                        .label(c.label.as_str())
+                        .legend(move |(x, y)| {
+                            PathElement::new(
+                                vec![(x, y), (x + 20, y)],
+                                ShapeStyle::from(&legend_col).stroke_width(3),
+                            )
+                        });
+                    if c.markers {
+                        chart
+                            .draw_series(pts.iter().map(|&q| Circle::new(q, 3, col.filled())))
+                            .map_err(e)?;
+                    }
+                }
+            }
+            chart
+                .configure_series_labels()
+                .label_font(("sans-serif", FONT_LABEL))
+                .background_style(WHITE.mix(0.9))
+                .border_style(BLACK)
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(e)?;
+        }};
+    }
+    match (p.log_x, p.log_y) {
+        (false, false) => body!(b.build_cartesian_2d(x0..x1, y0..y1).map_err(e)?),
+        (true, false) => body!(b
+            .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
+            .map_err(e)?),
+        (false, true) => body!(b
+            .build_cartesian_2d(x0..x1, (y0..y1).log_scale())
+            .map_err(e)?),
+        (true, true) => body!(b
+            .build_cartesian_2d((x0..x1).log_scale(), (y0..y1).log_scale())
+            .map_err(e)?),
+    }
+    Ok(())
+}
+
+/// The panels side by side, `width` × `height` pixels each, as SVG text.
+pub fn svg(panels: &[Panel], width: u32, height: u32) -> Result<String, String> {
+    let mut out = String::new();
+    {
+        let n = panels.len().max(1) as u32;
+        let root = SVGBackend::with_string(&mut out, (width * n, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|x| x.to_string())?;
+        let areas = root.split_evenly((1, n as usize));
+        for (a, p) in areas.iter().zip(panels) {
+            draw(a, p)?;
+        }
+        root.present().map_err(|x| x.to_string())?;
+    }
+    Ok(out)
+}
+
+/// The empirical CDF of `errors`: (error, share of poses with at most that error).
+pub fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
+    let mut e: Vec<f64> = errors.to_vec();
+    e.sort_by(f64::total_cmp);
+    let n = e.len() as f64;
+    e.iter()
+        .enumerate()
+        .map(|(i, &x)| (x, (i + 1) as f64 / n))
+        .collect()
+}
+
+/// A series of the calibration figure: label, fit-set errors, validation errors (mm).
+pub type ErrorSeries = (String, Vec<f64>, Option<Vec<f64>>);
+
+/// The calibration figure: the error of every pose before and after (fit set, then the
+/// validation set after a marker line), and the CDF of the validation errors (of the fit set
+/// when there is no validation set). `series` are (label, fit errors, validation errors).
+pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, String> {
+    let nfit = series.first().map_or(0, |s| s.1.len());
+    let has_val = series.iter().any(|s| s.2.is_some());
+    let per_pose = Panel {
+        title: "Position error per pose".into(),
+        x_label: if has_val {
+            "pose (fit set, then validation set)".into()
+        } else {
+            "pose (fit set)".into()
+        },
+        y_label: "position error (mm)".into(),
+        log_x: false,
+        log_y: true,
+        curves: series
+            .iter()
+            .enumerate()
+            .map(|(k, (label, fit, val))| Curve {
+                label: label.clone(),
+                points: fit
+                    .iter()
+                    .chain(val.iter().flatten())
+                    .enumerate()
+                    .map(|(i, &e)| ((i + 1) as f64, e))
+                    .collect(),
+                colour: k,
+                markers: false,
+                markers_only: true,
+            })
+            .collect(),
+        vlines: if has_val {
+            vec![(nfit as f64 + 0.5, "validation".into())]
+        } else {
+            Vec::new()
+        },
+    };
+    let cdf_panel = Panel {
+        title: if has_val {
+            "Validation errors: cumulative distribution".into()
+        } else {
+            "Fit-set errors: cumulative distribution".into()
+        },
+        x_label: "position error (mm)".into(),
+        y_label: "share of poses".into(),
+        log_x: true,
+        log_y: false,
+        curves: series
+            .iter()
+            .enumerate()
+            .map(|(k, (label, fit, val))| Curve {
+                label: label.clone(),
+                points: cdf(val.as_ref().unwrap_or(fit)),
+                colour: k,
+                markers: false,
+                markers_only: false,
+            })
+            .collect(),
+        vlines: Vec::new(),
+    };
+    svg(&[per_pose, cdf_panel], 620, 460)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn figure_is_svg_with_the_labels() {
+        let s = calibration_figure(&[
+            ("nominal".into(), vec![2.0, 3.0, 1.5], Some(vec![2.5, 1.0])),
+            (
+                "T35 model".into(),
+                vec![0.02, 0.03, 0.01],
+                Some(vec![0.025, 0.04]),
+            ),
+        ])
+        .unwrap();
+        assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
+        for t in [
+            "Position error per pose",
+            "nominal",
+            "T35 model",
+            "validation",
+            "share of poses",
+        ] {
+            assert!(s.contains(t), "{t}");
+        }
+        assert_eq!(
+            cdf(&[3.0, 1.0, 2.0]),
+            [(1.0, 1.0 / 3.0), (2.0, 2.0 / 3.0), (3.0, 1.0)]
+        );
+    }
+}
