@@ -176,6 +176,12 @@ pub fn reference_poses() -> Vec<[f64; 6]> {
 
 /// The identifiability of `model` on the reference poses (what a good pose set identifies).
 pub fn structural(model: &Model) -> Identifiability {
+    ident::analyse(model, &reference_jacobian(model))
+}
+
+/// The Jacobian of `model` (all parameters) on the reference poses, full poses as the model's
+/// options say.
+pub fn reference_jacobian(model: &Model) -> DMatrix<f64> {
     let meas: Vec<Measurement> = reference_poses()
         .iter()
         .enumerate()
@@ -191,7 +197,7 @@ pub fn structural(model: &Model) -> Identifiability {
         })
         .collect();
     let (_, j) = model.residuals(&meas, true);
-    ident::analyse(model, &j.expect("jacobian"))
+    j.expect("jacobian")
 }
 
 struct Problem<'a> {

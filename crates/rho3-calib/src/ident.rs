@@ -154,6 +154,14 @@ pub fn analyse(model: &Model, j: &DMatrix<f64>) -> Identifiability {
     }
 }
 
+/// The condition number of the unit-scaled columns `cols` of `j`.
+pub fn cond_of(j: &DMatrix<f64>, cols: &[usize]) -> f64 {
+    let a = DMatrix::from_fn(j.nrows(), cols.len(), |r, c| {
+        j[(r, cols[c])] / j.column(cols[c]).norm()
+    });
+    condition(&a).0
+}
+
 /// The condition number of `a` and its singular values (largest first).
 pub fn condition(a: &DMatrix<f64>) -> (f64, Vec<f64>) {
     if a.ncols() == 0 {
