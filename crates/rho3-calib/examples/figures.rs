@@ -17,7 +17,7 @@ use rho3_calib::fit::{self, calibrate, Stats};
 use rho3_calib::ident;
 use rho3_calib::meas::Measurement;
 use rho3_calib::model::{Model, ModelKind, ModelOpts, Nominal};
-use rho3_calib::plot::{self, Curve, Panel};
+use rho3_calib::plot::{self, Curve, Legend, Panel};
 use rho3_calib::poses::{self, CandidateOpts};
 use rho3_calib::sim::{self, Errors};
 
@@ -71,14 +71,21 @@ fn pose_count(dir: &std::path::Path) {
         let rsets: Vec<Vec<usize>> = (0..RUNS as u64)
             .map(|s| poses::random(cand.len(), n, 900 + s))
             .collect();
-        let o1r = rsets.iter().map(|s| poses::observability(&b, s).o1).sum::<f64>() / RUNS as f64;
+        let o1r = rsets
+            .iter()
+            .map(|s| poses::observability(&b, s).o1)
+            .sum::<f64>()
+            / RUNS as f64;
         let rposes: Vec<Vec<[f64; 6]>> = rsets
             .iter()
             .map(|s| s.iter().map(|&i| cand[i]).collect())
             .collect();
         let vo = mean_val(&model, &truth, &vec![set; RUNS], &val);
         let vr = mean_val(&model, &truth, &rposes, &val);
-        println!("{n:5}  {vo:12.5}  {vr:9.5}  {:6.4}  {o1r:9.4}", sel.index.o1);
+        println!(
+            "{n:5}  {vo:12.5}  {vr:9.5}  {:6.4}  {o1r:9.4}",
+            sel.index.o1
+        );
         opt.push((n as f64, vo));
         rnd.push((n as f64, vr));
     }
@@ -105,6 +112,9 @@ fn pose_count(dir: &std::path::Path) {
             },
         ],
         vlines: Vec::new(),
+        legend: Legend::UpperRight,
+        room: (3.0, 1.0),
+        x_integer: true,
     };
     let svg = plot::svg(&[p], 760, 480).expect("svg");
     std::fs::write(dir.join("calib_pose_count.svg"), svg).expect("write");
@@ -116,8 +126,11 @@ fn dh_condition(dir: &std::path::Path) {
     let alphas: Vec<f64> = (0..=12).map(|k| 10f64.powf(1.0 - 0.5 * k as f64)).collect();
     let mut curves = Vec::new();
     println!("alpha2_deg  kappa_hayati  kappa_dh");
-    let mut rows = vec![Vec::new(), Vec::new()];
-    for (c, kind) in [ModelKind::Complete, ModelKind::CompleteDh].into_iter().enumerate() {
+    let mut rows = [Vec::new(), Vec::new()];
+    for (c, kind) in [ModelKind::Complete, ModelKind::CompleteDh]
+        .into_iter()
+        .enumerate()
+    {
         let mut m = Model::new(ModelOpts::new(kind), &nom);
         m.set("alpha2", 5.0);
         let cols = fit::structural(&m).free;
@@ -138,7 +151,10 @@ fn dh_condition(dir: &std::path::Path) {
         });
     }
     for i in 0..alphas.len() {
-        println!("{:10.2e}  {:12.1}  {:8.3e}", alphas[i], rows[0][i].1, rows[1][i].1);
+        println!(
+            "{:10.2e}  {:12.1}  {:8.3e}",
+            alphas[i], rows[0][i].1, rows[1][i].1
+        );
     }
     let p = Panel {
         title: "Complete model: conditioning near parallel axes 2 and 3".into(),
@@ -148,13 +164,20 @@ fn dh_condition(dir: &std::path::Path) {
         log_y: true,
         curves,
         vlines: Vec::new(),
+        legend: Legend::UpperRight,
+        room: (1.0, 1.0),
+        x_integer: false,
     };
     let svg = plot::svg(&[p], 760, 480).expect("svg");
     std::fs::write(dir.join("calib_dh_condition.svg"), svg).expect("write");
 }
 
 fn main() {
-    let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "docs/figures".into()));
+    let dir = PathBuf::from(
+        std::env::args()
+            .nth(1)
+            .unwrap_or_else(|| "docs/figures".into()),
+    );
     std::fs::create_dir_all(&dir).expect("output directory");
     dh_condition(&dir);
     pose_count(&dir);

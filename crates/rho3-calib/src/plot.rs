@@ -36,6 +36,24 @@ pub struct Panel {
     pub curves: Vec<Curve>,
     /// Vertical lines at these x, with a label each (e.g. where the validation set starts).
     pub vlines: Vec<(f64, String)>,
+    /// Where the legend goes.
+    pub legend: Legend,
+    /// Extra room (factor on a log axis, share of the range on a linear one) above the data
+    /// (`.0`, for a legend at the top) and right of it (`.1`, for a legend at the right).
+    pub room: (f64, f64),
+    /// Integer tick labels on the x axis.
+    pub x_integer: bool,
+}
+
+/// A corner of the chart for the legend.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Legend {
+    /// Upper left.
+    UpperLeft,
+    /// Upper right.
+    UpperRight,
+    /// Lower right.
+    LowerRight,
 }
 
 const PALETTE: [RGBColor; 5] = [
@@ -82,6 +100,17 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
         p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.1)),
         p.log_y,
     );
+    let grow = |lo: f64, hi: f64, f: f64, log: bool| {
+        if log {
+            hi * f.max(1.0)
+        } else {
+            hi + (hi - lo) * f.max(0.0)
+        }
+    };
+    let (x1, y1) = (
+        grow(x0, x1, p.room.1, p.log_x),
+        grow(y0, y1, p.room.0, p.log_y),
+    );
     let mut b = ChartBuilder::on(area);
     b.caption(&p.title, ("sans-serif", FONT_TITLE))
         .margin(12)
@@ -90,8 +119,17 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
     macro_rules! body {
         ($chart:expr) => {{
             let mut chart = $chart;
+            let xfmt = |x: &f64| {
+                if p.x_integer {
+                    format!("{x:.0}")
+                } else {
+                    tick(*x)
+                }
+            };
             chart
                 .configure_mesh()
+                .x_label_formatter(&xfmt)
+                .y_label_formatter(&|y: &f64| tick(*y))
                 .x_desc(p.x_label.as_str())
                 .y_desc(p.y_label.as_str())
                 .label_style(("sans-serif", FONT_LABEL))
@@ -107,7 +145,14 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
                 chart
                     .draw_series(std::iter::once(Text::new(
                         format!(" {label}"),
-                        (*x, y1),
+                        (
+                            *x,
+                            if p.log_y {
+                                y1 / 1.6
+                            } else {
+                                y1 - 0.04 * (y1 - y0)
+                            },
+                        ),
                         ("sans-serif", FONT_LABEL).into_font().color(&PALETTE[4]),
                     )))
                     .map_err(e)?;
@@ -153,7 +198,11 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
                 .label_font(("sans-serif", FONT_LABEL))
                 .background_style(WHITE.mix(0.9))
                 .border_style(BLACK)
-                .position(SeriesLabelPosition::UpperRight)
+                .position(match p.legend {
+                    Legend::UpperLeft => SeriesLabelPosition::UpperLeft,
+                    Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                    Legend::LowerRight => SeriesLabelPosition::LowerRight,
+                })
                 .draw()
                 .map_err(e)?;
         }};
@@ -171,6 +220,21 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
             .map_err(e)?),
     }
     Ok(())
+}
+
+/// A tick label: plain decimals without trailing zeros (0.001, 0.5, 20, 1e6 for large).
+fn tick(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && !(1e-4..1e5).contains(&a) {
+        return format!("{x:.0e}");
+    }
+    let s = format!("{x:.6}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
 }
 
 /// The panels side by side, `width` × `height` pixels each, as SVG text.
@@ -240,6 +304,9 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, String> {
         } else {
             Vec::new()
         },
+        legend: Legend::UpperRight,
+        room: (12.0, 0.0),
+        x_integer: true,
     };
     let cdf_panel = Panel {
         title: if has_val {
@@ -263,6 +330,9 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, String> {
             })
             .collect(),
         vlines: Vec::new(),
+        legend: Legend::LowerRight,
+        room: (0.0, 25.0),
+        x_integer: false,
     };
     svg(&[per_pose, cdf_panel], 620, 460)
 }

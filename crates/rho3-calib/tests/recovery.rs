@@ -9,7 +9,7 @@ use rho3_calib::fit::calibrate;
 use rho3_calib::model::{oat_deg_of, Group, Model, ModelKind};
 use rho3_calib::output;
 use rho3_calib::sim;
-use rho3_t35::{T35, REALFELD};
+use rho3_t35::{REALFELD, T35};
 
 /// Recovery tolerance (mm and degrees), the issue's.
 const TOL: f64 = 1e-6;
@@ -35,7 +35,12 @@ fn compare(est: &Model, truth: &Model, fixed: &[String]) {
         );
     }
     let (a, b) = (est.registration(), truth.registration());
-    assert!((a.p - b.p).norm() < TOL_REG, "registration origin {} vs {}", a.p, b.p);
+    assert!(
+        (a.p - b.p).norm() < TOL_REG,
+        "registration origin {} vs {}",
+        a.p,
+        b.p
+    );
     assert!((a.r - b.r).norm() < TOL_REG, "registration rotation");
     if est.opts.full_pose {
         let d = (est.tool_r() - truth.tool_r()).norm();
@@ -60,10 +65,18 @@ fn run(kind: ModelKind, full: bool, errors: &sim::Errors) {
         _ => truth_c.clone(),
     };
     compare(&r.model, &truth, &fixed);
-    assert!(r.after.rms < 1e-7, "{kind:?} full {full}: fit RMS {}", r.after.rms);
+    assert!(
+        r.after.rms < 1e-7,
+        "{kind:?} full {full}: fit RMS {}",
+        r.after.rms
+    );
     let val = sim::measure(&truth_c, &common::poses(50, 4), 0.0, 0.0, 2);
     let v = rho3_calib::fit::Stats::model(&r.model, &val);
-    assert!(v.max < 1e-6, "{kind:?} full {full}: validation max {} mm", v.max);
+    assert!(
+        v.max < 1e-6,
+        "{kind:?} full {full}: validation max {} mm",
+        v.max
+    );
     println!(
         "{kind:?} full {full}: {} free, fixed {fixed:?}, before {:.3} mm RMS, after {:.1e}, {} iterations",
         r.ident.free.len(),
@@ -118,7 +131,10 @@ fn redundant_errors_are_absorbed_exactly() {
     assert_eq!(r.model.get("L7"), model.get("L7"), "L7 fixed at nominal");
     assert_eq!(r.model.get("L1"), model.get("L1"), "L1 fixed at nominal");
     let tz = model.get("tool.z") + e.tool.dxyz_mm[2] - 0.7;
-    assert!((r.model.get("tool.z") - tz).abs() < TOL, "tool.z takes L7's error");
+    assert!(
+        (r.model.get("tool.z") - tz).abs() < TOL,
+        "tool.z takes L7's error"
+    );
     let val = sim::measure(&truth, &common::poses(40, 7), 0.0, 0.0, 2);
     let v = rho3_calib::fit::Stats::model(&r.model, &val);
     assert!(v.max < 1e-6, "validation max {} mm", v.max);
@@ -161,5 +177,8 @@ fn calibrated_machine_data_runs_in_the_core() {
         assert!(o.iter().all(|x| x.abs() < 1e-5), "orientation {o:?}");
     }
     // Rounded to 1e-6 mm / 1e-7 deg in the file: a few µm at most over 2 m.
-    assert!(worst < 5e-6, "core with the calibrated machine data: {worst} mm");
+    assert!(
+        worst < 5e-6,
+        "core with the calibrated machine data: {worst} mm"
+    );
 }

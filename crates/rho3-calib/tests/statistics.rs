@@ -69,7 +69,10 @@ fn z_scores_monte_carlo() {
         (ModelKind::Complete, common::complete_errors()),
     ] {
         let (share, n) = z_scores(kind, &e, 300);
-        println!("{kind:?}: {:.2} % of {n} z-scores within 2 sigma", 100.0 * share);
+        println!(
+            "{kind:?}: {:.2} % of {n} z-scores within 2 sigma",
+            100.0 * share
+        );
         assert!((0.935..=0.965).contains(&share), "{kind:?}: {share}");
     }
 }
@@ -82,8 +85,16 @@ fn complete_model_reaches_the_noise_floor_where_t35_cannot() {
     let meas = sim::measure(&truth, &common::poses(60, 12), NOISE_MM, 0.0, 5);
     let val_clean = sim::measure(&truth, &common::poses(100, 13), 0.0, 0.0, 6);
     let t35 = calibrate(&common::model(ModelKind::T35, false), &meas, &mut |_, _| {}).unwrap();
-    let full = calibrate(&common::model(ModelKind::Complete, false), &meas, &mut |_, _| {}).unwrap();
-    let (vt, vc) = (Stats::model(&t35.model, &val_clean), Stats::model(&full.model, &val_clean));
+    let full = calibrate(
+        &common::model(ModelKind::Complete, false),
+        &meas,
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let (vt, vc) = (
+        Stats::model(&t35.model, &val_clean),
+        Stats::model(&full.model, &val_clean),
+    );
     println!(
         "before {:.3} mm; fit sigma: T35 {:.4}, complete {:.4} mm; model error on 100 \
          validation poses: T35 {:.4}, complete {:.4} mm RMS",
@@ -99,7 +110,11 @@ fn complete_model_reaches_the_noise_floor_where_t35_cannot() {
 
 /// Mean model error (mm RMS on clean validation poses) of T35 calibrations on `sets` of
 /// poses, each with its own noise.
-fn mean_val(sets: &[Vec<[f64; 6]>], truth: &rho3_calib::model::Model, val: &[rho3_calib::meas::Measurement]) -> f64 {
+fn mean_val(
+    sets: &[Vec<[f64; 6]>],
+    truth: &rho3_calib::model::Model,
+    val: &[rho3_calib::meas::Measurement],
+) -> f64 {
     let model = common::model(ModelKind::T35, false);
     let mut sum = 0.0;
     for (i, s) in sets.iter().enumerate() {
@@ -130,18 +145,32 @@ fn validation_error_falls_with_pose_count_and_optimised_beats_random() {
         let opt: Vec<[f64; 6]> = sel.chosen.iter().map(|&i| cand[i]).collect();
         let opt_sets = vec![opt; RUNS];
         let rnd_sets: Vec<Vec<[f64; 6]>> = (0..RUNS as u64)
-            .map(|s| poses::random(cand.len(), n, 100 + s).iter().map(|&i| cand[i]).collect())
+            .map(|s| {
+                poses::random(cand.len(), n, 100 + s)
+                    .iter()
+                    .map(|&i| cand[i])
+                    .collect()
+            })
             .collect();
-        let (vo, vr) = (mean_val(&opt_sets, &truth, &val), mean_val(&rnd_sets, &truth, &val));
+        let (vo, vr) = (
+            mean_val(&opt_sets, &truth, &val),
+            mean_val(&rnd_sets, &truth, &val),
+        );
         let ro: f64 = rnd_sets
             .iter()
             .map(|s| {
-                let idx: Vec<usize> = s.iter().map(|p| cand.iter().position(|c| c == p).unwrap()).collect();
+                let idx: Vec<usize> = s
+                    .iter()
+                    .map(|p| cand.iter().position(|c| c == p).unwrap())
+                    .collect();
                 poses::observability(&b, &idx).o1
             })
             .sum::<f64>()
             / RUNS as f64;
-        println!("{n} poses: optimised {vo:.4} mm (O1 {:.4}), random {vr:.4} mm (O1 {ro:.4})", sel.index.o1);
+        println!(
+            "{n} poses: optimised {vo:.4} mm (O1 {:.4}), random {vr:.4} mm (O1 {ro:.4})",
+            sel.index.o1
+        );
         assert!(vo < vr, "{n} poses: optimised {vo} vs random {vr}");
         assert!(sel.index.o1 > ro);
         assert!(vo < last_opt, "{n} poses: {vo} not below {last_opt}");

@@ -2,9 +2,11 @@
 //!
 //! Commands: `vtran`, `rtran` (point files through the transformation), `md check`,
 //! `md show` (machine data), `diff` (numeric diff of result files), `layout` (the record
-//! layout), `demo` (a first look). Exit status: 0 success (for `diff`: equal), 1 `diff`
+//! layout), `calibrate` (kinematic calibration, its pose selection and simulation), `demo`
+//! (a first look). Exit status: 0 success (for `diff`: equal), 1 `diff`
 //! found differences, 2 an error. Reference: docs/cli.md.
 
+mod cmd_calib;
 mod cmd_md;
 mod cmd_trafo;
 mod csvio;
@@ -37,6 +39,8 @@ pub enum CliError {
     },
     /// Options that do not fit together or name nothing.
     Usage(String),
+    /// A calibration input is bad or cannot calibrate.
+    Calib(rho3_calib::CalibError),
 }
 
 impl CliError {
@@ -56,6 +60,7 @@ impl sfmt::Display for CliError {
             CliError::Csv(e) => write!(f, "{e}"),
             CliError::Io { file, source } => write!(f, "{file}: {source}"),
             CliError::Usage(m) => write!(f, "{m}"),
+            CliError::Calib(e) => write!(f, "{e}"),
         }
     }
 }
@@ -111,8 +116,142 @@ enum Cmd {
     /// The record layout this binary was built with: `NAME OFFSET SIZE` per line, the form
     /// of `make -C pascal_ref layout` (pascal_ref/build/layout.txt).
     Layout,
+    /// Kinematic calibration from measured positions (or full poses): identifies L1..L7, the
+    /// axis zero offsets and the tool, writes them into a copy of the machine data.
+    ///
+    /// `rho3 calibrate --md NOMINAL.toml MEAS.csv -o CALIBRATED.toml` fits the T35 model and
+    /// the complete model and prints both against the nominal robot. MEAS.csv:
+    /// `id,mk1..mk6,x,y,z[,o,a,t]` (deg, mm in the measuring device's frame). Subcommands:
+    /// `poses` chooses poses to measure, `simulate` measures a perturbed robot.
+    /// Reference: docs/calibration.md.
+    Calibrate(CalibrateCmd),
     /// A first look: VTRAN then RTRAN on a few joint vectors with the embedded piap120.
     Demo,
+}
+
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct CalibrateCmd {
+    #[command(subcommand)]
+    sub: Option<CalibSub>,
+    #[command(flatten)]
+    run: CalibrateArgs,
+}
+
+/// Which model's result goes into the machine data.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+enum ModelArg {
+    /// L1..L7, zero offsets, tool (what TTRAN and the machine data hold).
+    T35,
+    /// Four DH errors a joint (Hayati at axes 2/3); only its T35 part is written.
+    Complete,
+}
+
+impl ModelArg {
+    fn kind(self) -> rho3_calib::model::ModelKind {
+        match self {
+            ModelArg::T35 => rho3_calib::model::ModelKind::T35,
+            ModelArg::Complete => rho3_calib::model::ModelKind::Complete,
+        }
+    }
+}
+
+#[derive(Args, Debug)]
+struct CalibrateArgs {
+    /// Nominal machine data (TOML).
+    #[arg(long, value_name = "NOMINAL.toml", required = true)]
+    md: Option<PathBuf>,
+    /// Measurements: id,mk1..mk6,x,y,z[,o,a,t].
+    #[arg(value_name = "MEAS.csv", required = true)]
+    meas: Option<PathBuf>,
+    /// The calibrated machine data: the nominal file with l1..l7, [zero] and the tool replaced,
+    /// comments and every other key kept.
+    #[arg(short, long, value_name = "CALIBRATED.toml", required = true)]
+    output: Option<PathBuf>,
+    /// Also write the registration (robot foot in the device frame) as xyz_mm / oat_deg.
+    #[arg(long, value_name = "REG.toml")]
+    registration: Option<PathBuf>,
+    /// Validation measurements (same format), not used for the fit.
+    #[arg(long, value_name = "VAL.csv")]
+    validate: Option<PathBuf>,
+    /// The model whose result is written.
+    #[arg(long, value_enum, default_value_t = ModelArg::T35)]
+    model: ModelArg,
+    /// Estimate the coupling factors F1..F4 too (T35 model).
+    #[arg(long)]
+    couplings: bool,
+    /// Write a Markdown report: estimates with standard deviations, fixed parameters and why,
+    /// correlations, condition number.
+    #[arg(long, value_name = "REPORT.md")]
+    report: Option<PathBuf>,
+    /// Write an SVG plot: error per pose before and after, CDF of the validation errors.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+    /// No summary on stdout.
+    #[arg(short, long)]
+    quiet: bool,
+}
+
+#[derive(Subcommand, Debug)]
+enum CalibSub {
+    /// Choose poses to measure: random reachable candidates, then greedy addition and
+    /// exchange on the observability index O1; prints O1..O4, writes id,mk1..mk6.
+    Poses {
+        /// Nominal machine data (its [joints] ranges bound the candidates).
+        #[arg(long, value_name = "NOMINAL.toml")]
+        md: PathBuf,
+        /// Poses to choose.
+        #[arg(short = 'n', long = "poses", value_name = "N", default_value_t = rho3_calib::poses::DEFAULT_POSES)]
+        n: usize,
+        /// The pose file to write.
+        #[arg(short, long, value_name = "POSES.csv")]
+        output: PathBuf,
+        /// Random reachable candidates to choose from.
+        #[arg(long, value_name = "N", default_value_t = rho3_calib::poses::DEFAULT_CANDIDATES)]
+        candidates: usize,
+        /// Random seed of the candidates.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Only poses with the TCP at least this high in the robot-foot frame (mm).
+        #[arg(long, value_name = "MM")]
+        min_z_mm: Option<f64>,
+        /// The model whose parameters the poses should identify.
+        #[arg(long, value_enum, default_value_t = ModelArg::T35)]
+        model: ModelArg,
+        /// Full poses (position and orientation) will be measured.
+        #[arg(long)]
+        full_pose: bool,
+        /// Choose the poses at random instead (a validation set, or the baseline).
+        #[arg(long)]
+        random: bool,
+    },
+    /// Measurements of a perturbed robot with Gaussian noise, for planning and tests.
+    Simulate {
+        /// Nominal machine data.
+        #[arg(long, value_name = "NOMINAL.toml")]
+        md: PathBuf,
+        /// The robot's errors and the registration (docs/calibration.md, "Simulation").
+        #[arg(long, value_name = "ERRORS.toml")]
+        errors: PathBuf,
+        /// Noise per coordinate (mm, standard deviation).
+        #[arg(long, value_name = "MM", default_value_t = 0.015)]
+        noise_mm: f64,
+        /// Orientation noise per axis (deg), with --full-pose.
+        #[arg(long, value_name = "DEG", default_value_t = 0.0)]
+        noise_deg: f64,
+        /// Write full poses (o,a,t too).
+        #[arg(long)]
+        full_pose: bool,
+        /// Random seed of the noise.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Poses: id,mk1..mk6 (further columns ignored).
+        #[arg(value_name = "POSES.csv")]
+        poses: PathBuf,
+        /// The measurement file to write.
+        #[arg(short, long, value_name = "MEAS.csv")]
+        output: PathBuf,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -249,6 +388,77 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             })
         }
         Cmd::Layout => print(&cmd_md::layout()).map(|()| ExitCode::SUCCESS),
+        Cmd::Calibrate(c) => {
+            let out = match c.sub {
+                None => {
+                    let a = c.run;
+                    let (Some(md), Some(meas), Some(output)) = (a.md, a.meas, a.output) else {
+                        return Err(CliError::Usage(
+                            "calibrate needs --md NOMINAL.toml MEAS.csv -o CALIBRATED.toml".into(),
+                        ));
+                    };
+                    let quiet = a.quiet;
+                    let s = cmd_calib::calibrate(&cmd_calib::CalibrateOpts {
+                        md,
+                        meas,
+                        output,
+                        registration: a.registration,
+                        validate: a.validate,
+                        model: a.model.kind(),
+                        couplings: a.couplings,
+                        report: a.report,
+                        plot: a.plot,
+                        quiet,
+                    })?;
+                    if quiet {
+                        String::new()
+                    } else {
+                        s
+                    }
+                }
+                Some(CalibSub::Poses {
+                    md,
+                    n,
+                    output,
+                    candidates,
+                    seed,
+                    min_z_mm,
+                    model,
+                    full_pose,
+                    random,
+                }) => cmd_calib::poses(&cmd_calib::PosesOpts {
+                    md,
+                    n,
+                    output,
+                    candidates,
+                    seed,
+                    min_z_mm,
+                    model: model.kind(),
+                    full_pose,
+                    random,
+                })?,
+                Some(CalibSub::Simulate {
+                    md,
+                    errors,
+                    noise_mm,
+                    noise_deg,
+                    full_pose,
+                    seed,
+                    poses,
+                    output,
+                }) => cmd_calib::simulate(&cmd_calib::SimulateOpts {
+                    md,
+                    errors,
+                    noise_mm,
+                    noise_deg,
+                    full_pose,
+                    seed,
+                    poses,
+                    output,
+                })?,
+            };
+            print(&out).map(|()| ExitCode::SUCCESS)
+        }
         Cmd::Demo => print(&cmd_trafo::demo()?).map(|()| ExitCode::SUCCESS),
     }
 }

@@ -1,0 +1,354 @@
+//! `rho3 calibrate`, `calibrate poses`, `calibrate simulate`: the whole workflow on a
+//! simulated robot, and every kind of bad input ending in a clear message and exit 2 with
+//! nothing written.
+
+mod common;
+
+use std::path::Path;
+
+use common::{rho3, stderr, stdout};
+
+fn run_ok(args: &[&str]) -> String {
+    let o = rho3().args(args).output().unwrap();
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    stdout(&o)
+}
+
+/// Poses, validation poses, and their simulated measurements in `dir`.
+fn simulate(dir: &Path) {
+    let d = |f: &str| dir.join(f).display().to_string();
+    run_ok(&[
+        "calibrate",
+        "poses",
+        "--md",
+        "fixtures/md/piap150.toml",
+        "-n",
+        "40",
+        "--candidates",
+        "600",
+        "-o",
+        &d("poses.csv"),
+    ]);
+    run_ok(&[
+        "calibrate",
+        "poses",
+        "--md",
+        "fixtures/md/piap150.toml",
+        "-n",
+        "50",
+        "--candidates",
+        "600",
+        "--random",
+        "--seed",
+        "9",
+        "-o",
+        &d("val_poses.csv"),
+    ]);
+    for (p, m, seed) in [
+        ("poses.csv", "meas.csv", "1"),
+        ("val_poses.csv", "val.csv", "2"),
+    ] {
+        let out = run_ok(&[
+            "calibrate",
+            "simulate",
+            "--md",
+            "fixtures/md/piap150.toml",
+            "--errors",
+            "fixtures/calib/errors.toml",
+            "--noise-mm",
+            "0.015",
+            "--seed",
+            seed,
+            &d(p),
+            "-o",
+            &d(m),
+        ]);
+        assert!(out.contains("the nominal robot is off by"), "{out}");
+    }
+}
+
+/// The RMS of a summary line's columns.
+fn line(summary: &str, label: &str) -> Vec<f64> {
+    let l = summary
+        .lines()
+        .find(|l| l.starts_with(label))
+        .unwrap_or_else(|| panic!("no `{label}` line in\n{summary}"));
+    l[label.len()..]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn calibrate_workflow_writes_machine_data_the_core_accepts() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    let out = run_ok(&[
+        "calibrate",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal.toml"),
+        "--registration",
+        &d("reg.toml"),
+        "--validate",
+        &d("val.csv"),
+        "--report",
+        &d("report.md"),
+        "--plot",
+        &d("plot.svg"),
+    ]);
+    let (nom, t35, full) = (
+        line(&out, "nominal"),
+        line(&out, "T35 model"),
+        line(&out, "complete model"),
+    );
+    assert_eq!(nom.len(), 4, "{out}");
+    assert!(nom[2] > 1.0, "nominal validation RMS {} mm", nom[2]);
+    assert!(
+        t35[2] < 0.2 * nom[2],
+        "T35 validation {} vs nominal {}",
+        t35[2],
+        nom[2]
+    );
+    assert!(
+        full[2] < 0.05 && full[2] < t35[2],
+        "complete validation {} mm",
+        full[2]
+    );
+    assert!(out.contains("fixed L1: same effect as reg.z"), "{out}");
+    // The calibrated file: valid, with [zero], the nominal comments and keys kept.
+    let check = run_ok(&["md", "check", &d("cal.toml")]);
+    assert!(check.contains(": ok ("), "{check}");
+    let cal = std::fs::read_to_string(d("cal.toml")).unwrap();
+    let nominal = std::fs::read_to_string("../../fixtures/md/piap150.toml").unwrap();
+    for l in nominal
+        .lines()
+        .filter(|l| l.starts_with('#') || l.contains('#'))
+    {
+        assert!(
+            cal.contains(l.split('#').nth(1).unwrap()),
+            "comment `{l}` lost"
+        );
+    }
+    for key in ["name = \"PIAP 150 kg\"", "[coupling]", "[base]", "pm_1 = 1"] {
+        assert!(cal.contains(key), "{key} lost");
+    }
+    assert!(cal.contains("[zero]\noffset_deg = ["), "{cal}");
+    assert!(cal.starts_with("# calibrated by rho3 calibrate (T35 model)"));
+    let show = run_ok(&["md", "show", &d("cal.toml")]);
+    assert!(show.contains("zero offsets ([zero] offset_deg"), "{show}");
+    let reg = std::fs::read_to_string(d("reg.toml")).unwrap();
+    let reg: toml::Table = toml::from_str(&reg).unwrap();
+    let xyz: Vec<f64> = reg["xyz_mm"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_float().unwrap())
+        .collect();
+    assert!(
+        (xyz[0] - 3000.0).abs() < 0.5 && (xyz[2] + 200.0).abs() < 0.5,
+        "{xyz:?}"
+    );
+    assert!(reg.contains_key("oat_deg"));
+    let report = std::fs::read_to_string(d("report.md")).unwrap();
+    for s in [
+        "## Identifiability",
+        "## Estimates",
+        "Strongest correlations",
+        "O1 = ",
+        "| L2 | mm |",
+    ] {
+        assert!(report.contains(s), "report lacks `{s}`");
+    }
+    let svg = std::fs::read_to_string(d("plot.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("Validation errors"));
+    // The complete model writes only its T35 part, and says so.
+    let out = run_ok(&[
+        "calibrate",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal2.toml"),
+        "--model",
+        "complete",
+        "--validate",
+        &d("val.csv"),
+    ]);
+    assert!(out.contains("complete -> T35 data"), "{out}");
+    run_ok(&["md", "check", &d("cal2.toml")]);
+}
+
+/// Runs `calibrate` on a measurement file and expects exit 2, the message, and no output.
+fn bad(meas_text: &str, want: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let m = dir.path().join("m.csv");
+    std::fs::write(&m, meas_text).unwrap();
+    let out = dir.path().join("cal.toml");
+    let o = rho3()
+        .args(["calibrate", "--md", "fixtures/md/piap150.toml"])
+        .arg(&m)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains(want), "expected `{want}` in\n{e}");
+    assert!(!out.exists(), "output written on failure");
+    assert!(
+        std::fs::read_dir(dir.path()).unwrap().count() == 1,
+        "temporary file left behind"
+    );
+}
+
+#[test]
+fn bad_input_gives_a_clear_message_and_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let good = std::fs::read_to_string(dir.path().join("meas.csv")).unwrap();
+    let lines: Vec<&str> = good.lines().collect();
+    // Too few poses for the free parameters.
+    bad(
+        &lines[..5].join("\n"),
+        "too few poses: 4 poses give 12 residuals for 18 free parameters; measure at least 7 poses",
+    );
+    // A NaN.
+    let mut l = lines.clone();
+    let nan = l[3].rsplit_once(',').unwrap().0.to_string() + ",NaN";
+    l[3] = &nan;
+    bad(
+        &l.join("\n"),
+        "m.csv:4: column z: not a finite number: `NaN`",
+    );
+    // A duplicate id.
+    let dup = lines[2].replacen(
+        lines[2].split(',').next().unwrap(),
+        lines[1].split(',').next().unwrap(),
+        1,
+    );
+    let mut l = lines.clone();
+    l[2] = &dup;
+    bad(
+        &l.join("\n"),
+        "m.csv:3: duplicate id `c001` (first on line 2)",
+    );
+    // Measurements in metres.
+    let metres: Vec<String> = lines
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            if i == 0 {
+                return l.to_string();
+            }
+            let f: Vec<String> = l
+                .split(',')
+                .enumerate()
+                .map(|(k, x)| {
+                    if k >= 7 {
+                        (x.parse::<f64>().unwrap() / 1000.0).to_string()
+                    } else {
+                        x.to_string()
+                    }
+                })
+                .collect();
+            f.join(",")
+        })
+        .collect();
+    bad(
+        &metres.join("\n"),
+        "measured distances are 0.0010 times the nominal ones: wrong units?",
+    );
+    // A missing column.
+    bad(
+        "id,mk1,mk2,mk3,mk4,mk5,mk6,x,y\na,1,2,3,4,5,6,7,8\n",
+        "m.csv:1: header: expected",
+    );
+    // Poses that move axis 1 only cannot identify the arm.
+    let mut one_axis = String::from("id,mk1,mk2,mk3,mk4,mk5,mk6\n");
+    for i in 0..30 {
+        one_axis.push_str(&format!("p{i},{},10,20,30,40,50\n", i * 5));
+    }
+    let p = dir.path().join("one_axis.csv");
+    std::fs::write(&p, one_axis).unwrap();
+    let m = dir.path().join("one_axis_meas.csv").display().to_string();
+    run_ok(&[
+        "calibrate",
+        "simulate",
+        "--md",
+        "fixtures/md/piap150.toml",
+        "--errors",
+        "fixtures/calib/errors.toml",
+        &p.display().to_string(),
+        "-o",
+        &m,
+    ]);
+    bad(
+        &std::fs::read_to_string(&m).unwrap(),
+        "the poses do not identify",
+    );
+}
+
+#[test]
+fn simulate_and_poses_reject_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let e = dir.path().join("e.toml");
+    std::fs::write(&e, "[arm]\ndl = [1]\n").unwrap();
+    let p = dir.path().join("p.csv");
+    std::fs::write(&p, "id,mk1,mk2,mk3,mk4,mk5,mk6\na,0,0,0,0,45,0\n").unwrap();
+    let o = rho3()
+        .args([
+            "calibrate",
+            "simulate",
+            "--md",
+            "fixtures/md/piap150.toml",
+            "--errors",
+        ])
+        .arg(&e)
+        .arg(&p)
+        .arg("-o")
+        .arg(dir.path().join("m.csv"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown field `dl`"), "{}", stderr(&o));
+    assert!(!dir.path().join("m.csv").exists());
+    let o = rho3()
+        .args([
+            "calibrate",
+            "poses",
+            "--md",
+            "fixtures/md/piap150.toml",
+            "-n",
+            "5",
+            "--candidates",
+            "50",
+            "-o",
+        ])
+        .arg(dir.path().join("x.csv"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("5 poses give 15 residuals for 18 parameters"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn md_show_prints_the_zero_offsets() {
+    let out = run_ok(&["md", "show", "fixtures/md/piap_zero.toml"]);
+    assert!(out.contains("offset_deg 1..3"), "{out}");
+    assert!(
+        out.contains("3.4999999999999998E-001") && out.contains("-2.5000000000000000E+000"),
+        "{out}"
+    );
+    assert!(
+        out.contains("ZERO_OFS 4..6 (rad)      -4.3633231299858237E-002"),
+        "{out}"
+    );
+}
