@@ -2,6 +2,8 @@
 //! degrees), for both models, positions and full poses; the redundant ones are absorbed
 //! exactly; the calibrated machine data runs in the T35 core and reproduces the measurements.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use nalgebra::Vector3;
