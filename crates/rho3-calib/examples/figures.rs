@@ -93,8 +93,8 @@ fn pose_count(dir: &std::path::Path) {
         title: "T35 calibration, 15 µm noise: model error on 200 poses".into(),
         x_label: "poses measured".into(),
         y_label: "validation RMS (mm)".into(),
-        log_x: true,
-        log_y: true,
+        log_x: false,
+        log_y: false,
         curves: vec![
             Curve {
                 label: "optimised (O1, greedy + exchange)".into(),
@@ -113,8 +113,9 @@ fn pose_count(dir: &std::path::Path) {
         ],
         vlines: Vec::new(),
         legend: Legend::UpperRight,
-        room: (3.0, 1.0),
+        room: (0.15, 0.0),
         x_integer: true,
+        y_zero: true,
     };
     let svg = plot::svg(&[p], 760, 480).expect("svg");
     std::fs::write(dir.join("calib_pose_count.svg"), svg).expect("write");
@@ -167,6 +168,7 @@ fn dh_condition(dir: &std::path::Path) {
         legend: Legend::UpperRight,
         room: (1.0, 1.0),
         x_integer: false,
+        y_zero: false,
     };
     let svg = plot::svg(&[p], 760, 480).expect("svg");
     std::fs::write(dir.join("calib_dh_condition.svg"), svg).expect("write");

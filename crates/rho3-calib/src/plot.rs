@@ -43,6 +43,8 @@ pub struct Panel {
     pub room: (f64, f64),
     /// Integer tick labels on the x axis.
     pub x_integer: bool,
+    /// A linear y axis starts at 0.
+    pub y_zero: bool,
 }
 
 /// A corner of the chart for the legend.
@@ -100,6 +102,7 @@ fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, p: &Panel) -> Result<
         p.curves.iter().flat_map(|c| c.points.iter().map(|q| q.1)),
         p.log_y,
     );
+    let y0 = if p.y_zero && !p.log_y { 0.0 } else { y0 };
     let grow = |lo: f64, hi: f64, f: f64, log: bool| {
         if log {
             hi * f.max(1.0)
@@ -307,6 +310,7 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, String> {
         legend: Legend::UpperRight,
         room: (12.0, 0.0),
         x_integer: true,
+        y_zero: false,
     };
     let cdf_panel = Panel {
         title: if has_val {
@@ -333,6 +337,7 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, String> {
         legend: Legend::LowerRight,
         room: (0.0, 25.0),
         x_integer: false,
+        y_zero: false,
     };
     svg(&[per_pose, cdf_panel], 620, 460)
 }
