@@ -182,20 +182,7 @@ pub fn structural(model: &Model) -> Identifiability {
 /// The Jacobian of `model` (all parameters) on the reference poses, full poses as the model's
 /// options say.
 pub fn reference_jacobian(model: &Model) -> DMatrix<f64> {
-    let meas: Vec<Measurement> = reference_poses()
-        .iter()
-        .enumerate()
-        .map(|(i, mk)| {
-            let p = model.predict(mk);
-            Measurement {
-                id: format!("ref{i}"),
-                line: 0,
-                mk: *mk,
-                p: p.p,
-                r: Some(p.r),
-            }
-        })
-        .collect();
+    let meas = crate::sim::measure(model, &reference_poses(), 0.0, 0.0, 0);
     let (_, j) = model.residuals(&meas, true);
     j.expect("jacobian")
 }

@@ -21,7 +21,6 @@ use rho3_t35::{REALFELD, T35};
 
 use crate::error::CalibError;
 use crate::ident;
-use crate::meas::Measurement;
 use crate::model::Model;
 
 /// Default number of candidates.
@@ -171,19 +170,8 @@ pub struct Blocks {
 
 /// The blocks of `model` (at its current values) at `poses`.
 pub fn blocks(model: &Model, poses: &[[f64; 6]]) -> Blocks {
-    let meas: Vec<Measurement> = poses
-        .iter()
-        .map(|mk| {
-            let p = model.predict(mk);
-            Measurement {
-                id: String::new(),
-                line: 0,
-                mk: *mk,
-                p: p.p,
-                r: Some(p.r),
-            }
-        })
-        .collect();
+    // The model's own points: the Jacobian at zero residual.
+    let meas = crate::sim::measure(model, poses, 0.0, 0.0, 0);
     let (_, j) = model.residuals(&meas, true);
     let j = j.expect("jacobian");
     let id = ident::analyse(model, &j);
