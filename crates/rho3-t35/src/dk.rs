@@ -98,6 +98,58 @@ impl ArmSinCos {
     }
 }
 
+/// Largest |angle| for which [`small_sincos`] is exact to rounding (rad).
+pub const SMALL_ANGLE_MAX_RAD: f64 = 0.25;
+
+/// sin and cos of `x` with |x| ≤ [`SMALL_ANGLE_MAX_RAD`] by their Taylor polynomials
+/// (through x¹³ and x¹⁴: the remainder is below 1e-20 there), without libm's range reduction.
+#[inline(always)]
+pub fn small_sincos(x: f64) -> (f64, f64) {
+    let z = x * x;
+    let s = x
+        * (1.0
+            + z * (-1.0 / 6.0
+                + z * (1.0 / 120.0
+                    + z * (-1.0 / 5040.0
+                        + z * (1.0 / 362880.0
+                            + z * (-1.0 / 39916800.0 + z * (1.0 / 6227020800.0)))))));
+    let c = 1.0
+        + z * (-0.5
+            + z * (1.0 / 24.0
+                + z * (-1.0 / 720.0
+                    + z * (1.0 / 40320.0
+                        + z * (-1.0 / 3628800.0
+                            + z * (1.0 / 479001600.0 + z * (-1.0 / 87178291200.0)))))));
+    (s, c)
+}
+
+impl ArmSinCos {
+    /// The sines and cosines after turning θ1, θ2, θ3 by `d` (rad), by angle addition: no
+    /// libm call when every turn is within [`SMALL_ANGLE_MAX_RAD`] (a Newton step), else
+    /// `None`.
+    #[inline]
+    pub fn turned(&self, d: &[f64; 3]) -> Option<ArmSinCos> {
+        let d23 = d[1] + d[2];
+        if !(libm::fabs(d[0]) <= SMALL_ANGLE_MAX_RAD
+            && libm::fabs(d[1]) <= SMALL_ANGLE_MAX_RAD
+            && libm::fabs(d23) <= SMALL_ANGLE_MAX_RAD)
+        {
+            return None;
+        }
+        let (sd1, cd1) = small_sincos(d[0]);
+        let (sd2, cd2) = small_sincos(d[1]);
+        let (sd23, cd23) = small_sincos(d23);
+        Some(ArmSinCos {
+            s1: self.s1 * cd1 + self.c1 * sd1,
+            c1: self.c1 * cd1 - self.s1 * sd1,
+            s2: self.s2 * cd2 + self.c2 * sd2,
+            c2: self.c2 * cd2 - self.s2 * sd2,
+            s23: self.s23 * cd23 + self.c23 * sd23,
+            c23: self.c23 * cd23 - self.s23 * sd23,
+        })
+    }
+}
+
 /// `R0_3`, the orientation of frame 3, columns x3, y3, z3.
 #[inline]
 pub fn r03(a: &ArmSinCos) -> Mat3 {
@@ -178,6 +230,24 @@ pub(crate) mod tests {
             L7: 80.0,
             L8: 0.0,
         })
+    }
+
+    #[test]
+    fn small_sincos_and_turned_match_libm() {
+        let mut x = -SMALL_ANGLE_MAX_RAD;
+        while x <= SMALL_ANGLE_MAX_RAD {
+            let (s, c) = small_sincos(x);
+            assert!((s - x.sin()).abs() <= 2e-16 && (c - x.cos()).abs() <= 2e-16, "{x}");
+            x += 0.0137;
+        }
+        let a = ArmSinCos::new(0.3, -1.2, 2.0);
+        let d = [0.1, -0.05, 0.2];
+        let b = a.turned(&d).unwrap();
+        let w = ArmSinCos::new(0.4, -1.25, 2.2);
+        for (got, want) in [(b.s1, w.s1), (b.c1, w.c1), (b.s2, w.s2), (b.c2, w.c2), (b.s23, w.s23), (b.c23, w.c23)] {
+            assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+        }
+        assert!(a.turned(&[0.3, 0.0, 0.0]).is_none());
     }
 
     /// `Rz(θ) · Tz(d) · Tx(a) · Rx(α)`, straight from the definition.

@@ -181,7 +181,7 @@ fn no_solution_outside_the_set() {
 /// The independent method: for θ1 on a fine grid the arm plane is fixed, θ5 follows from
 /// `Q = O5 + L6·tan(θ5/2)·z6` lying in it, axis 4 from `z3·z6 = cos θ5` (two ways), and the
 /// lower arm must then have length L2. Roots of that residual in θ1: sign changes on
-/// 40,000 points, cells where the residual comes within a few local slopes of zero scanned
+/// 16,000 points, cells where the residual comes within 16 local slopes of zero scanned
 /// again on 256 sub-points (close pairs), cells cut by a branch junction searched from the
 /// junction; each root refined by bisection, completed to six angles and kept when it
 /// reproduces the pose.
@@ -259,7 +259,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
         let dp = (0..3).fold(0.0f64, |m, k| m.max((g.p[k] - f.p[k]).abs()));
         (dp < 1e-4).then_some(th)
     };
-    const N: usize = 40_000;
+    const N: usize = 16_000;
     let at = |k: usize| -PI + 2.0 * PI * k as f64 / N as f64;
     let mut found: Vec<[f64; 6]> = Vec::new();
     let keep = |q: [f64; 4], found: &mut Vec<[f64; 6]>| {
@@ -296,7 +296,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
                     let local = slope(k)
                         .max(if k > 0 { slope(k - 1) } else { 0.0 })
                         .max(if k + 1 < N { slope(k + 1) } else { 0.0 });
-                    if ga.abs().min(gb.abs()) < 4.0 * local {
+                    if ga.abs().min(gb.abs()) < 16.0 * local {
                         const SUB: usize = 256;
                         let sub = |j: usize| lo + (hi - lo) * j as f64 / SUB as f64;
                         let mut prev = res(sub(0), pm);

@@ -32,7 +32,7 @@ use core::f64::consts::PI;
 use super::bernstein::{self, Kind, NCOEF, NODES};
 use super::newton::{IkParams, IkSolution, Problem, FD_STEP_RAD};
 use super::univariate::{h_value, Target};
-use crate::dk::{Arm, ArmSinCos};
+use crate::dk::{small_sincos, Arm, SMALL_ANGLE_MAX_RAD};
 use crate::frame::{normalise, Frame, Mat3};
 
 /// `|ż3| ≤ A_Z3·|Δq|` (dimensionless): √3.
@@ -43,93 +43,72 @@ const B_Z3: f64 = 5.0;
 /// error `2·FD_NOISE_MM/FD_STEP_RAD`: 1e-10 mm is above the rounding of positions of a few
 /// metres (≈ 1e-12 mm).
 const FD_NOISE_MM: f64 = 1e-10;
+/// Relative rounding allowed in an analytic Jacobian entry (dimensionless): a few dozen
+/// roundings on terms of the size of the largest entry.
+const JAC_ROUNDING: f64 = 1e-13;
 /// Safety factor on the Kantorovich radius (dimensionless).
 const RADIUS_SAFETY: f64 = 0.9;
 
-/// The eigenvalues of a symmetric 3×3 matrix, ascending (the trigonometric solution of the
-/// characteristic cubic), each within `64·EPSILON·‖A‖_F` of the truth.
-pub(crate) fn sym3_eigen(a: &Mat3) -> [f64; 3] {
-    let p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
-    let q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
-    let p2 = (a[0][0] - q) * (a[0][0] - q)
-        + (a[1][1] - q) * (a[1][1] - q)
-        + (a[2][2] - q) * (a[2][2] - q)
-        + 2.0 * p1;
-    let p = libm::sqrt(p2 / 6.0);
-    if !(p > 0.0) {
-        return [q, q, q];
-    }
-    let b: Mat3 = core::array::from_fn(|i| {
-        core::array::from_fn(|k| (a[i][k] - if i == k { q } else { 0.0 }) / p)
-    });
-    let det_b = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1])
-        - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0])
-        + b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
-    let r = (0.5 * det_b).clamp(-1.0, 1.0);
-    let phi = libm::acos(r) / 3.0;
-    let hi = q + 2.0 * p * libm::cos(phi);
-    let lo = q + 2.0 * p * libm::cos(phi + 2.0 * PI / 3.0);
-    [lo, 3.0 * q - hi - lo, hi]
-}
-
-/// Smallest singular value of a 3×3 matrix, from below: the smallest eigenvalue of `JᵀJ`
-/// less its rounding bound, and never below `|det J| / ‖adj J‖_F` (which holds since
-/// `1/σ_min = ‖J⁻¹‖₂ ≤ ‖J⁻¹‖_F`).
-pub(crate) fn sigma_min_lower(j: &Mat3) -> f64 {
-    let a = crate::frame::mat_tmul(j, j);
-    let fro = libm::sqrt(a.iter().flatten().map(|x| x * x).sum::<f64>());
-    let lam = sym3_eigen(&a)[0] - 64.0 * f64::EPSILON * fro;
-    let by_eigen = if lam > 0.0 { libm::sqrt(lam) } else { 0.0 };
-    by_eigen.max(sigma_min_adj(j))
-}
-
-/// `|det J| / ‖adj J‖_F`.
-fn sigma_min_adj(j: &Mat3) -> f64 {
-    let c =
-        |r0: usize, r1: usize, c0: usize, c1: usize| j[r0][c0] * j[r1][c1] - j[r0][c1] * j[r1][c0];
-    let cof = [
-        [c(1, 2, 1, 2), -c(1, 2, 0, 2), c(1, 2, 0, 1)],
-        [-c(0, 2, 1, 2), c(0, 2, 0, 2), -c(0, 2, 0, 1)],
-        [c(0, 1, 1, 2), -c(0, 1, 0, 2), c(0, 1, 0, 1)],
-    ];
-    let det = j[0][0] * cof[0][0] + j[0][1] * cof[0][1] + j[0][2] * cof[0][2];
-    let adj2: f64 = cof.iter().flatten().map(|x| x * x).sum();
-    if !(adj2 > 0.0) {
-        return 0.0;
-    }
-    libm::fabs(det) / libm::sqrt(adj2)
-}
-
-/// A bound on `‖F''‖` (mm/rad²) over the ball of radius `r` (rad) around the arm angles
-/// `q` with wrist angle `t5` (rad), or `None` when the ball reaches θ5 = 0 or ±180°.
-pub(crate) fn hessian_bound(arm: &Arm, q: &[f64; 3], t5: f64, r: f64) -> Option<f64> {
-    let a5 = libm::fabs(normalise(t5));
+/// A bound on `‖F''‖` (mm/rad²) over the ball of radius `r` (rad) around arm angles whose
+/// wrist point lies `rho` (mm) from axis 1 and whose wrist has `(sin θ5, cos θ5)` = `sc5`;
+/// `None` when the ball reaches θ5 = 0 or ±180° (or is too wide for the small-angle
+/// formulas). No libm call: the range of θ5 follows by angle addition.
+pub(crate) fn hessian_bound(arm: &Arm, rho: f64, sc5: (f64, f64), r: f64) -> Option<f64> {
     let dt5 = A_Z3 * r;
-    let (lo, hi) = (a5 - dt5, a5 + dt5);
-    if !(lo > 0.0 && hi < PI) {
+    if !(dt5 <= SMALL_ANGLE_MAX_RAD) {
         return None;
     }
-    // sin is concave and |cos| convex on (0, π): their extremes are at the ends.
-    let s = libm::sin(lo).min(libm::sin(hi));
-    let c = libm::fabs(libm::cos(lo)).max(libm::fabs(libm::cos(hi)));
-    let tau = libm::tan(0.5 * hi);
+    let (sd, cd) = small_sincos(dt5);
+    let (sa, c5) = (libm::fabs(sc5.0), sc5.1);
+    // θ5 ranges over |θ5*| ± dt5 within (0, π): sin is concave and |cos| has its maximum at
+    // an end there, tan(θ5/2) grows.
+    let (s_lo, s_hi) = (sa * cd - c5 * sd, sa * cd + c5 * sd);
+    if !(s_lo > 0.0 && s_hi > 0.0) {
+        return None;
+    }
+    let (c_lo, c_hi) = (c5 * cd + sa * sd, c5 * cd - sa * sd);
+    let s = s_lo.min(s_hi);
+    let c = libm::fabs(c_lo).max(libm::fabs(c_hi));
+    let tau = s_hi / (1.0 + c_hi);
     let q1 = libm::sqrt(1.0 + tau * tau);
     let a2 = A_Z3 * A_Z3;
     let m_u = arm.l6 * (q1 * (a2 * c / s + B_Z3 + tau * a2) + (1.0 + tau * tau) * a2 + tau * B_Z3);
     // W(q) = ρ·e_r + z·e_z: |W''| ≤ ρ·Δ1² + 2|Δ1|(L2|Δ2| + L56|Δ2+Δ3|) + L2Δ2² + L56(Δ2+Δ3)²,
-    // a quadratic form bounded by its matrix's largest row sum.
-    let sc = ArmSinCos::new(q[0], q[1], q[2]);
-    let rho = libm::fabs(arm.l3 - arm.l2 * sc.s2 - arm.l4 * sc.s23 + arm.l5 * sc.c23)
-        + (arm.l2 + core::f64::consts::SQRT_2 * arm.l56) * r;
+    // a quadratic form with a nonnegative matrix: its largest eigenvalue is at most
+    // max_i (Mx)_i / x_i for any positive x (Collatz–Wielandt); two power steps make x close.
+    let rho = rho + (arm.l2 + core::f64::consts::SQRT_2 * arm.l56) * r;
     let (l2, l56) = (arm.l2, arm.l56);
     let form = [
         [rho, l2 + l56, l56],
         [l2 + l56, l2 + l56, l56],
         [l56, l56, l56],
     ];
-    let norm = 2.0 * (rho + 3.0 * l2 + 5.0 * l56);
-    let m_w = sym3_eigen(&form)[2] + 64.0 * f64::EPSILON * norm;
+    let mut x = [1.0, 1.0, 0.5];
+    for _ in 0..2 {
+        x = crate::frame::mat_vec(&form, &x);
+    }
+    let mx = crate::frame::mat_vec(&form, &x);
+    let m_w = (mx[0] / x[0]).max(mx[1] / x[1]).max(mx[2] / x[2]) * (1.0 + 64.0 * f64::EPSILON);
     Some(m_w + m_u)
+}
+
+/// Whether the smallest eigenvalue of the symmetric 3×3 `a` exceeds `mu`: the LDLᵀ pivots of
+/// `a − mu·I` are positive, each by more than its rounding.
+pub(crate) fn lambda_min_exceeds(a: &Mat3, mu: f64) -> bool {
+    let margin = 64.0 * f64::EPSILON * (a[0][0] + a[1][1] + a[2][2]);
+    let b = |i: usize, k: usize| a[i][k] - if i == k { mu } else { 0.0 };
+    let d1 = b(0, 0);
+    if !(d1 > margin) {
+        return false;
+    }
+    let (l21, l31) = (b(1, 0) / d1, b(2, 0) / d1);
+    let d2 = b(1, 1) - l21 * l21 * d1;
+    if !(d2 > margin) {
+        return false;
+    }
+    let l32 = (b(2, 1) - l31 * l21 * d1) / d2;
+    let d3 = b(2, 2) - l31 * l31 * d1 - l32 * l32 * d2;
+    d3 > margin
 }
 
 /// Which test, if any, proved a solution the only one in its box.
@@ -264,49 +243,50 @@ pub fn unique_in_box(
     let q = [sol.theta[0], sol.theta[1], sol.theta[2]];
     // The ball must reach past the box by the Jacobian's distance too (where it was formed).
     let flip = if t5 >= 0.0 { 1.0 } else { -1.0 };
-    let (jac, dist) = if sol.jac_dist.is_finite() && sol.jac_flip == flip {
-        (sol.jac, sol.jac_dist)
+    let (jac, dist, analytic) = if sol.jac_dist.is_finite() && sol.jac_flip == flip {
+        (sol.jac, sol.jac_dist, sol.jac_analytic)
     } else {
         let pr = Problem::new(arm, par, target, old, Some(flip));
-        (pr.jacobian_at(&q), 0.0)
+        let (j, analytic) = pr.jacobian_at(&q);
+        (j, 0.0, analytic)
     };
     let reach = r.max(dist + FD_STEP_RAD);
-    let Some(m) = hessian_bound(arm, &q, t5, reach) else {
+    let Some(m) = hessian_bound(arm, sol.rho, sol.sc5, reach) else {
         return false;
     };
-    // |J(q*) − J_fd| ≤ M·(dist + h_fd/2) + 2·noise/h_fd per column, √3 columns.
-    let fd_err = A_Z3 * (m * (dist + 0.5 * FD_STEP_RAD) + 2.0 * FD_NOISE_MM / FD_STEP_RAD);
-    let sigma = sigma_min_lower(&jac) - fd_err;
-    if !(sigma > 0.0) {
-        return false;
-    }
-    let radius = RADIUS_SAFETY * (2.0 * sigma / m) - 2.0 * sol.error / sigma;
-    r < radius
+    // |J(q*) − J| ≤ M·dist, plus for a difference Jacobian M·h_fd/2 + 2·noise/h_fd, per
+    // column, √3 columns; an analytic one carries rounding only (FD_NOISE_MM per mm/rad
+    // of its entries is far above it).
+    let fd_err = if analytic {
+        A_Z3 * (m * dist + JAC_ROUNDING * jac.iter().flatten().fold(0.0f64, |x, y| x.max(y.abs())))
+    } else {
+        A_Z3 * (m * (dist + 0.5 * FD_STEP_RAD) + 2.0 * FD_NOISE_MM / FD_STEP_RAD)
+    };
+    // r < RADIUS_SAFETY·2σ/M − 2|F(q*)|/σ holds exactly when σ exceeds the positive root of
+    // 2·RADIUS_SAFETY·σ² − r·M·σ − 2·|F(q*)|·M: test σ_min(J)² against it, without the
+    // eigenvalues.
+    let k = 2.0 * RADIUS_SAFETY;
+    let need = (r * m + libm::sqrt(r * r * m * m + 8.0 * k * sol.error * m)) / (2.0 * k);
+    let mu = (need + fd_err) * (need + fd_err);
+    lambda_min_exceeds(&crate::frame::mat_tmul(&jac, &jac), mu)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::dk::tests::piap120;
-    use crate::dk::{flange_from_wrist, r03, wrist_point};
+    use crate::dk::{flange_from_wrist, r03, wrist_point, ArmSinCos};
     use crate::frame::mat_vec;
 
     #[test]
-    fn sigma_lower_bound_holds() {
+    fn lambda_min_test_is_sharp() {
         let j = [[3.0, 1.0, 0.5], [0.2, 2.0, 0.1], [0.3, 0.4, 1.0]];
-        let s = sigma_min_lower(&j);
         // The smallest singular value of this matrix is 0.907330508351088 (numpy).
-        assert!(s > 0.9073305083 && s <= 0.907330508351089, "{s}");
-        assert!(sigma_min_adj(&j) <= s);
-        let e = sym3_eigen(&[[2.0, 1.0, 0.0], [1.0, 2.0, 0.0], [0.0, 0.0, 5.0]]);
-        assert!(
-            (e[0] - 1.0).abs() < 1e-14 && (e[1] - 3.0).abs() < 1e-14 && (e[2] - 5.0).abs() < 1e-14,
-            "{e:?}"
-        );
-        assert_eq!(
-            sigma_min_lower(&[[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]]),
-            0.0
-        );
+        let a = crate::frame::mat_tmul(&j, &j);
+        assert!(lambda_min_exceeds(&a, 0.9073 * 0.9073));
+        assert!(!lambda_min_exceeds(&a, 0.9074 * 0.9074));
+        let singular = [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]];
+        assert!(!lambda_min_exceeds(&crate::frame::mat_tmul(&singular, &singular), 0.0));
     }
 
     /// The residual with the wrist held on its flip, straight from the DK pieces.
@@ -345,7 +325,9 @@ mod tests {
             let (f, _) = crate::dk::dk(&arm, &th);
             let flip = if th[4] >= 0.0 { 1.0 } else { -1.0 };
             let r = 0.02;
-            let Some(m) = hessian_bound(&arm, &[th[0], th[1], th[2]], th[4], r) else {
+            let sc = ArmSinCos::new(th[0], th[1], th[2]);
+            let rho = libm::fabs(arm.l3 - arm.l2 * sc.s2 - arm.l4 * sc.s23 + arm.l5 * sc.c23);
+            let Some(m) = hessian_bound(&arm, rho, libm::sincos(th[4]), r) else {
                 continue;
             };
             let d = [rnd(), rnd(), rnd()];

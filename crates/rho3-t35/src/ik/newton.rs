@@ -63,6 +63,12 @@ pub struct IkSolution {
     pub jac_dist: f64,
     /// The wrist flip (sign of sin θ5) `jac` was formed with.
     pub jac_flip: f64,
+    /// `jac` is the analytic Jacobian (else a difference one, in the singular band).
+    pub jac_analytic: bool,
+    /// sin θ5 and cos θ5 of the solution's wrist.
+    pub sc5: (f64, f64),
+    /// |ρ| of the solution: the wrist point's horizontal distance from axis 1 (mm).
+    pub rho: f64,
 }
 
 /// Forward-difference step of the Jacobian: 2⁻²³ rad.
@@ -134,6 +140,15 @@ fn sub(a: &Vec3, b: &Vec3) -> Vec3 {
 #[inline]
 fn add(a: &Vec3, b: &Vec3) -> Vec3 {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+#[inline]
+fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 #[inline]
@@ -272,8 +287,18 @@ impl Problem<'_> {
     /// The residual after turning joint `axis` (0..3) by [`FD_STEP_RAD`] from `e`.
     #[inline(always)] // hot path: out of line it costs 13 % more instructions (callgrind)
     fn eval_turned(&self, e: &Eval, a: &ArmSinCos, axis: usize) -> Vec3 {
+        let (k, o) = self.joint_axis(a, axis);
+        let rot = rot_axis(&k, FD_SIN, FD_COS);
+        let w = add(&o, &mat_vec(&rot, &sub(&e.w, &o)));
+        let wr = self.wrist(&mat_mul(&rot, &e.r03), Some(e.wr.sign));
+        sub(&add(&w, &wr.u), &self.target.p)
+    }
+
+    /// The axis (unit direction, a point on it) of arm joint `axis` (0..3) at `a`.
+    #[inline(always)]
+    fn joint_axis(&self, a: &ArmSinCos, axis: usize) -> (Vec3, Vec3) {
         let arm = self.arm;
-        let (k, o) = match axis {
+        match axis {
             0 => ([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]),
             1 => ([a.c1, a.s1, 0.0], [-arm.l3 * a.s1, arm.l3 * a.c1, arm.l1]),
             _ => (
@@ -284,16 +309,47 @@ impl Problem<'_> {
                     arm.l1 + arm.l2 * a.c2,
                 ],
             ),
-        };
-        let rot = rot_axis(&k, FD_SIN, FD_COS);
-        let w = add(&o, &mat_vec(&rot, &sub(&e.w, &o)));
-        let wr = self.wrist(&mat_mul(&rot, &e.r03), Some(e.wr.sign));
-        sub(&add(&w, &wr.u), &self.target.p)
+        }
     }
 
-    /// The Newton step for θ1..θ3 at `e`: damped least squares on the difference Jacobian.
-    #[inline(always)] // hot path: out of line it costs 13 % more instructions (callgrind)
-    fn step(&self, e: &Eval, a: &ArmSinCos) -> ([f64; 3], Mat3) {
+    /// The Jacobian of the residual in θ1..θ3 (mm/rad) at `e`, analytically: with the
+    /// wrist re-solved for the fixed target orientation, the flange sits at
+    /// `u = −L6·τ·(z3 + z6) + L7·z6` from W (τ = tan(θ5/2), cos θ5 = z3·z6), so turning arm
+    /// joint i about its axis `k` through `o` moves it by
+    /// `k × (W − o) − L6·(τ̇·(z3 + z6) + τ·k × z3)`, `τ̇ = −(1 + τ²)/(2·sin θ5)·(k × z3)·z6`.
+    /// `None` in the singular band, where θ4 is held and the difference Jacobian is used.
+    #[inline(always)] // hot path
+    fn jacobian_analytic(&self, e: &Eval, a: &ArmSinCos) -> Option<Mat3> {
+        let wr = &e.wr;
+        if wr.singular {
+            return None;
+        }
+        let z3 = [e.r03[0][2], e.r03[1][2], e.r03[2][2]];
+        let r = &self.target.r;
+        let z6 = [r[0][2], r[1][2], r[2][2]];
+        let tau = if wr.c5 >= 0.0 {
+            wr.s5 / (1.0 + wr.c5)
+        } else {
+            (1.0 - wr.c5) / wr.s5
+        };
+        let g = (1.0 + tau * tau) / (2.0 * wr.s5);
+        let zs = add(&z3, &z6);
+        let l6 = self.arm.l6;
+        let mut j = [[0.0; 3]; 3];
+        for c in 0..3 {
+            let (k, o) = self.joint_axis(a, c);
+            let kz = cross(&k, &z3);
+            let dtau = -g * (kz[0] * z6[0] + kz[1] * z6[1] + kz[2] * z6[2]);
+            let kw = cross(&k, &sub(&e.w, &o));
+            for (row, jr) in j.iter_mut().enumerate() {
+                jr[c] = kw[row] - l6 * (dtau * zs[row] + tau * kz[row]);
+            }
+        }
+        Some(j)
+    }
+
+    /// The forward-difference Jacobian of the residual at `e` (mm/rad).
+    fn jacobian_fd(&self, e: &Eval, a: &ArmSinCos) -> Mat3 {
         let mut j = [[0.0; 3]; 3];
         for c in 0..3 {
             let fc = self.eval_turned(e, a, c);
@@ -301,27 +357,35 @@ impl Problem<'_> {
                 row[c] = (fc[r] - e.f[r]) / FD_STEP_RAD;
             }
         }
+        j
+    }
+
+    /// The Newton step for θ1..θ3 at `e`: damped least squares on the Jacobian (analytic,
+    /// or by differences in the singular band).
+    #[inline(always)] // hot path: out of line it costs 13 % more instructions (callgrind)
+    fn step(&self, e: &Eval, a: &ArmSinCos) -> ([f64; 3], Mat3, bool) {
+        let (j, analytic) = match self.jacobian_analytic(e, a) {
+            Some(j) => (j, true),
+            None => (self.jacobian_fd(e, a), false),
+        };
         let mut d = solve_dls(&j, &[-e.f[0], -e.f[1], -e.f[2]]);
         let big = libm::fabs(d[0]).max(libm::fabs(d[1])).max(libm::fabs(d[2]));
         if big > MAX_STEP_RAD {
             let s = MAX_STEP_RAD / big;
             d = [d[0] * s, d[1] * s, d[2] * s];
         }
-        (d, j)
+        (d, j, analytic)
     }
 
-    /// The forward-difference Jacobian of the position residual at arm angles `q` (rad).
-    pub(crate) fn jacobian_at(&self, q: &[f64; 3]) -> Mat3 {
+    /// The Jacobian of the position residual at arm angles `q` (rad), as Newton forms it,
+    /// and whether it is the analytic one.
+    pub(crate) fn jacobian_at(&self, q: &[f64; 3]) -> (Mat3, bool) {
         let a = ArmSinCos::new(q[0], q[1], q[2]);
         let e = self.eval(&a);
-        let mut j = [[0.0; 3]; 3];
-        for c in 0..3 {
-            let fc = self.eval_turned(&e, &a, c);
-            for (r, row) in j.iter_mut().enumerate() {
-                row[c] = (fc[r] - e.f[r]) / FD_STEP_RAD;
-            }
+        match self.jacobian_analytic(&e, &a) {
+            Some(j) => (j, true),
+            None => (self.jacobian_fd(&e, &a), false),
         }
-        j
     }
 
     /// θ1..θ6 (rad) of a converged evaluation with arm angles `q`.
@@ -527,6 +591,7 @@ impl Problem<'_> {
     ) -> Result<IkSolution, TransErr> {
         let (arm, par) = (self.arm, self.par);
         let (mut jac, mut jac_dist, mut jac_flip) = ([[0.0; 3]; 3], f64::INFINITY, 0.0);
+        let mut jac_analytic = false;
         for it in 1..=max_iter {
             let err = norm(&e.f);
             if err <= par.tol_pos {
@@ -541,15 +606,22 @@ impl Problem<'_> {
                     jac,
                     jac_dist,
                     jac_flip,
+                    jac_analytic,
+                    sc5: (e.wr.s5, e.wr.c5),
+                    rho: libm::fabs(-e.w[0] * a.s1 + e.w[1] * a.c1),
                 });
             }
             if !err.is_finite() || it == max_iter {
                 break;
             }
-            let (d, j) = self.step(&e, &a);
-            (jac, jac_dist, jac_flip) = (j, norm(&d), e.wr.sign);
+            let (d, j, analytic) = self.step(&e, &a);
+            (jac, jac_dist, jac_flip, jac_analytic) = (j, norm(&d), e.wr.sign, analytic);
             q = [q[0] + d[0], q[1] + d[1], q[2] + d[2]];
-            a = ArmSinCos::new(q[0], q[1], q[2]);
+            // Steps are at most MAX_STEP_RAD per angle: the sines and cosines follow by
+            // angle addition, without libm.
+            a = a
+                .turned(&d)
+                .unwrap_or_else(|| ArmSinCos::new(q[0], q[1], q[2]));
             e = self.eval(&a);
         }
         Err(self.classify_failure(&e, &a))
@@ -610,6 +682,44 @@ mod tests {
             p: [5000.0, 0.0, 0.0],
         };
         assert_eq!(solve(&a, &par(), &f, &[0.0; 6]), Err(TransErr::OutOfReach));
+    }
+
+    /// The analytic Jacobian equals the difference Jacobian to its truncation error.
+    #[test]
+    fn analytic_jacobian_equals_differences() {
+        let a = arm();
+        let p = par();
+        let cases = [
+            [0.4, 0.3, 0.2, 1.0, 0.8, -0.6],
+            [-2.0, -1.1, 2.4, 3.0, -2.9, 0.3],
+            [1.0, 0.5, -0.7, -1.2, 3.1, 2.0],
+            [0.1, -0.2, 0.3, 0.4, 0.05, 0.6],
+            [2.5, 1.2, -1.4, -2.2, -1.9, -2.4],
+        ];
+        for (i, th) in cases.iter().enumerate() {
+            let (f, _) = dk(&a, th);
+            // Away from the solution too, where the residual is not zero.
+            for dq in [0.0, 0.05] {
+                let q = [th[0] + dq, th[1] - dq, th[2] + dq];
+                let flip = if th[4] >= 0.0 { 1.0 } else { -1.0 };
+                let pr = Problem::new(&a, &p, &f, th, Some(flip));
+                let sc = ArmSinCos::new(q[0], q[1], q[2]);
+                let e = pr.eval(&sc);
+                let ja = pr.jacobian_analytic(&e, &sc).unwrap();
+                let jf = pr.jacobian_fd(&e, &sc);
+                for r in 0..3 {
+                    for c in 0..3 {
+                        let tol = 1e-5 * (1.0 + jf[r][c].abs()) * (1.0 + 1.0 / th[4].sin().powi(2));
+                        assert!(
+                            (ja[r][c] - jf[r][c]).abs() < tol,
+                            "case {i} dq {dq} J[{r}][{c}]: analytic {} vs differences {}",
+                            ja[r][c],
+                            jf[r][c]
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]
