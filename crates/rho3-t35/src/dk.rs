@@ -237,14 +237,24 @@ pub(crate) mod tests {
         let mut x = -SMALL_ANGLE_MAX_RAD;
         while x <= SMALL_ANGLE_MAX_RAD {
             let (s, c) = small_sincos(x);
-            assert!((s - x.sin()).abs() <= 2e-16 && (c - x.cos()).abs() <= 2e-16, "{x}");
+            assert!(
+                (s - x.sin()).abs() <= 2e-16 && (c - x.cos()).abs() <= 2e-16,
+                "{x}"
+            );
             x += 0.0137;
         }
         let a = ArmSinCos::new(0.3, -1.2, 2.0);
         let d = [0.1, -0.05, 0.2];
         let b = a.turned(&d).unwrap();
         let w = ArmSinCos::new(0.4, -1.25, 2.2);
-        for (got, want) in [(b.s1, w.s1), (b.c1, w.c1), (b.s2, w.s2), (b.c2, w.c2), (b.s23, w.s23), (b.c23, w.c23)] {
+        for (got, want) in [
+            (b.s1, w.s1),
+            (b.c1, w.c1),
+            (b.s2, w.s2),
+            (b.c2, w.c2),
+            (b.s23, w.s23),
+            (b.c23, w.c23),
+        ] {
             assert!((got - want).abs() < 1e-15, "{got} vs {want}");
         }
         assert!(a.turned(&[0.3, 0.0, 0.0]).is_none());

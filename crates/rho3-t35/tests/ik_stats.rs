@@ -52,7 +52,9 @@ fn run(noise: f64, n: usize) -> Stats {
                     + (g.p[1] - f.p[1]).powi(2)
                     + (g.p[2] - f.p[2]).powi(2))
                 .sqrt();
-                assert!(e <= 1e-9, "pose error {e} mm for {th:?}");
+                // The IK's stop (1e-9 mm in its own arithmetic) plus the rounding of
+                // re-evaluating the result through the DK (as in roundtrip.rs).
+                assert!(e <= 1e-9 + 1e-12, "pose error {e} mm for {th:?}");
                 let d_sol: f64 = (0..6).map(|i| (s.theta[i] - old[i]).abs()).sum();
                 let d_th: f64 = (0..6).map(|i| (th[i] - old[i]).abs()).sum();
                 let dj = (0..6)

@@ -35,10 +35,8 @@ use super::univariate::{h_value, Target};
 use crate::dk::{small_sincos, Arm, SMALL_ANGLE_MAX_RAD};
 use crate::frame::{normalise, Frame, Mat3};
 
-/// `|ż3| ≤ A_Z3·|Δq|` (dimensionless): √3.
+/// `|ż3| ≤ A_Z3·|Δq|` in the plain norm (dimensionless): √3.
 const A_Z3: f64 = 1.7320508075688772;
-/// `|z̈3| ≤ B_Z3·|Δq|²` (dimensionless).
-const B_Z3: f64 = 5.0;
 /// Rounding noise allowed in one residual evaluation (mm), for the difference Jacobian's
 /// error `2·FD_NOISE_MM/FD_STEP_RAD`: 1e-10 mm is above the rounding of positions of a few
 /// metres (≈ 1e-12 mm).
@@ -49,12 +47,18 @@ const JAC_ROUNDING: f64 = 1e-13;
 /// Safety factor on the Kantorovich radius (dimensionless).
 const RADIUS_SAFETY: f64 = 0.9;
 
-/// A bound on `‖F''‖` (mm/rad²) over the ball of radius `r` (rad) around arm angles whose
-/// wrist point lies `rho` (mm) from axis 1 and whose wrist has `(sin θ5, cos θ5)` = `sc5`;
-/// `None` when the ball reaches θ5 = 0 or ±180° (or is too wide for the small-angle
-/// formulas). No libm call: the range of θ5 follows by angle addition.
-pub(crate) fn hessian_bound(arm: &Arm, rho: f64, sc5: (f64, f64), r: f64) -> Option<f64> {
-    let dt5 = A_Z3 * r;
+/// A bound on `‖F''‖` (mm/rad²) in the norm `|D·Δq|`, `D = diag(w, 1, 1)`, over the ball of
+/// radius `r` in that norm around arm angles whose wrist point lies `rho` (mm) from axis 1
+/// and whose wrist has `(sin θ5, cos θ5)` = `sc5`; `None` when the ball reaches θ5 = 0 or
+/// ±180° (or is too wide for the small-angle formulas). No libm call: the range of θ5
+/// follows by angle addition. With `w < 1` axis 1 counts less, which suits poses with W
+/// near axis 1 (small ρ), where the residual changes little with θ1.
+pub(crate) fn hessian_bound(arm: &Arm, rho: f64, sc5: (f64, f64), r: f64, w: f64) -> Option<f64> {
+    // |ż3| ≤ |Δ1| + |Δ2+Δ3| ≤ a·|DΔ| and |z̈3| ≤ (5/4)(|Δ1| + |Δ2+Δ3|)² ≤ b·|DΔ|².
+    let a2 = 1.0 / (w * w) + 2.0;
+    let a = libm::sqrt(a2);
+    let b = 1.25 * a2;
+    let dt5 = a * r;
     if !(dt5 <= SMALL_ANGLE_MAX_RAD) {
         return None;
     }
@@ -71,17 +75,16 @@ pub(crate) fn hessian_bound(arm: &Arm, rho: f64, sc5: (f64, f64), r: f64) -> Opt
     let c = libm::fabs(c_lo).max(libm::fabs(c_hi));
     let tau = s_hi / (1.0 + c_hi);
     let q1 = libm::sqrt(1.0 + tau * tau);
-    let a2 = A_Z3 * A_Z3;
-    let m_u = arm.l6 * (q1 * (a2 * c / s + B_Z3 + tau * a2) + (1.0 + tau * tau) * a2 + tau * B_Z3);
+    let m_u = arm.l6 * (q1 * (a2 * c / s + b + tau * a2) + (1.0 + tau * tau) * a2 + tau * b);
     // W(q) = ρ·e_r + z·e_z: |W''| ≤ ρ·Δ1² + 2|Δ1|(L2|Δ2| + L56|Δ2+Δ3|) + L2Δ2² + L56(Δ2+Δ3)²,
     // a quadratic form with a nonnegative matrix: its largest eigenvalue is at most
     // max_i (Mx)_i / x_i for any positive x (Collatz–Wielandt); two power steps make x close.
     let rho = rho + (arm.l2 + core::f64::consts::SQRT_2 * arm.l56) * r;
     let (l2, l56) = (arm.l2, arm.l56);
     let form = [
-        [rho, l2 + l56, l56],
-        [l2 + l56, l2 + l56, l56],
-        [l56, l56, l56],
+        [rho / (w * w), (l2 + l56) / w, l56 / w],
+        [(l2 + l56) / w, l2 + l56, l56],
+        [l56 / w, l56, l56],
     ];
     let mut x = [1.0, 1.0, 0.5];
     for _ in 0..2 {
@@ -239,7 +242,6 @@ pub fn unique_in_box(
     if !(a5.min(PI - a5) > h[4]) {
         return false;
     }
-    let r = libm::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
     let q = [sol.theta[0], sol.theta[1], sol.theta[2]];
     // The ball must reach past the box by the Jacobian's distance too (where it was formed).
     let flip = if t5 >= 0.0 { 1.0 } else { -1.0 };
@@ -250,26 +252,36 @@ pub fn unique_in_box(
         let (j, analytic) = pr.jacobian_at(&q);
         (j, 0.0, analytic)
     };
-    let reach = r.max(dist + FD_STEP_RAD);
-    let Some(m) = hessian_bound(arm, sol.rho, sol.sc5, reach) else {
-        return false;
-    };
-    // |J(q*) − J| ≤ M·dist, plus for a difference Jacobian M·h_fd/2 + 2·noise/h_fd, per
-    // column, √3 columns; an analytic one carries rounding only (FD_NOISE_MM per mm/rad
-    // of its entries is far above it).
-    let fd_err = if analytic {
-        A_Z3 * (m * dist + JAC_ROUNDING * jac.iter().flatten().fold(0.0f64, |x, y| x.max(y.abs())))
-    } else {
-        A_Z3 * (m * (dist + 0.5 * FD_STEP_RAD) + 2.0 * FD_NOISE_MM / FD_STEP_RAD)
-    };
-    // r < RADIUS_SAFETY·2σ/M − 2|F(q*)|/σ holds exactly when σ exceeds the positive root of
-    // 2·RADIUS_SAFETY·σ² − r·M·σ − 2·|F(q*)|·M: test σ_min(J)² against it, without the
-    // eigenvalues.
-    let k = 2.0 * RADIUS_SAFETY;
-    let need = (r * m + libm::sqrt(r * r * m * m + 8.0 * k * sol.error * m)) / (2.0 * k);
-    let mu = (need + fd_err) * (need + fd_err);
-    lambda_min_exceeds(&crate::frame::mat_tmul(&jac, &jac), mu)
+    let jmax = jac.iter().flatten().fold(0.0f64, |x, y| x.max(y.abs()));
+    CERT_WEIGHTS.iter().any(|&w| {
+        // In the norm |DΔq|, D = diag(w, 1, 1): the box's radius, the Jacobian J·D⁻¹.
+        let r = libm::sqrt(w * w * h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        let reach = r.max(dist + FD_STEP_RAD);
+        let Some(m) = hessian_bound(arm, sol.rho, sol.sc5, reach, w) else {
+            return false;
+        };
+        // |J(q*) − J| ≤ M·dist, plus for a difference Jacobian M·h_fd/2 + 2·noise/h_fd, per
+        // column (divided by w in the first), √3 columns; an analytic one carries rounding
+        // only.
+        let per_col = if analytic {
+            m * dist + JAC_ROUNDING * jmax
+        } else {
+            m * (dist + 0.5 * FD_STEP_RAD) + 2.0 * FD_NOISE_MM / FD_STEP_RAD
+        };
+        let fd_err = A_Z3 * per_col / w;
+        // r < RADIUS_SAFETY·2σ/M − 2|F(q*)|/σ holds exactly when σ exceeds the positive root
+        // of 2·RADIUS_SAFETY·σ² − r·M·σ − 2·|F(q*)|·M: test σ_min(J·D⁻¹)² against it,
+        // without the eigenvalues.
+        let k = 2.0 * RADIUS_SAFETY;
+        let need = (r * m + libm::sqrt(r * r * m * m + 8.0 * k * sol.error * m)) / (2.0 * k);
+        let mu = (need + fd_err) * (need + fd_err);
+        let js: Mat3 = core::array::from_fn(|i| [jac[i][0] / w, jac[i][1], jac[i][2]]);
+        lambda_min_exceeds(&crate::frame::mat_tmul(&js, &js), mu)
+    })
 }
+
+/// The weights of axis 1 tried by [`unique_in_box`], first the plain norm.
+const CERT_WEIGHTS: [f64; 3] = [1.0, 0.3, 0.1];
 
 #[cfg(test)]
 mod tests {
@@ -286,7 +298,10 @@ mod tests {
         assert!(lambda_min_exceeds(&a, 0.9073 * 0.9073));
         assert!(!lambda_min_exceeds(&a, 0.9074 * 0.9074));
         let singular = [[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0]];
-        assert!(!lambda_min_exceeds(&crate::frame::mat_tmul(&singular, &singular), 0.0));
+        assert!(!lambda_min_exceeds(
+            &crate::frame::mat_tmul(&singular, &singular),
+            0.0
+        ));
     }
 
     /// The residual with the wrist held on its flip, straight from the DK pieces.
@@ -327,7 +342,7 @@ mod tests {
             let r = 0.02;
             let sc = ArmSinCos::new(th[0], th[1], th[2]);
             let rho = libm::fabs(arm.l3 - arm.l2 * sc.s2 - arm.l4 * sc.s23 + arm.l5 * sc.c23);
-            let Some(m) = hessian_bound(&arm, rho, libm::sincos(th[4]), r) else {
+            let Some(m) = hessian_bound(&arm, rho, libm::sincos(th[4]), r, 1.0) else {
                 continue;
             };
             let d = [rnd(), rnd(), rnd()];
