@@ -418,3 +418,148 @@ fn counts_agree_with_a_scan_over_theta1() {
          the flange axis within 0.6° of the plane of axis 1 and O5, or of vertical, skipped)"
     );
 }
+
+/// Poses with 2, 8 and 12 solutions (found by a seeded search, pinned here), counted by
+/// solve_all and by the independent θ1 scan, every solution exact.
+#[test]
+fn pinned_poses_with_2_8_and_12_solutions() {
+    let a = arm();
+    let pinned: [(usize, [f64; 6]); 3] = [
+        (
+            2,
+            [
+                2.4397153418265702,
+                -2.813655236089143,
+                1.1026369093667032,
+                -1.7920043263929613,
+                -2.5394335435846873,
+                0.6002738976169408,
+            ],
+        ),
+        (
+            8,
+            [
+                -0.8835517469320191,
+                -0.19675803054152174,
+                -1.7172520499995867,
+                -1.3878968149088382,
+                0.9308883611129879,
+                -0.4737597390156534,
+            ],
+        ),
+        (
+            12,
+            [
+                -0.3072485217816401,
+                -0.6729010988974053,
+                -2.926214661551994,
+                -3.099894259494211,
+                -0.528281289489978,
+                -1.6054180438872832,
+            ],
+        ),
+    ];
+    for (n, th) in pinned {
+        let (f, _) = dk(&a, &th);
+        let s = all(&a, &f);
+        assert_eq!(
+            s.len(),
+            n,
+            "{th:?}: {:?}",
+            s.as_slice().iter().map(|x| x.theta).collect::<Vec<_>>()
+        );
+        assert!(!s.uncertain);
+        assert_eq!(count_by_theta1_scan(&a, &f), n, "θ1 scan of {th:?}");
+        assert!(contains(&s, &th, 1e-9));
+        for x in s.as_slice() {
+            assert!(pose_err(&a, &x.theta, &f).0 <= 1e-9 + 1e-12);
+        }
+        // The labels tell every solution apart.
+        for (i, x) in s.as_slice().iter().enumerate() {
+            for y in &s.as_slice()[..i] {
+                assert_ne!(
+                    x.config, y.config,
+                    "{th:?}: two solutions labelled {}",
+                    x.config
+                );
+            }
+        }
+    }
+}
+
+/// On the way into each singular set (10⁻² .. 10⁻⁷ from it) the count stays even, Newton from
+/// 100 random starts finds nothing outside the set, and the generating vector stays found; on the set itself two solutions
+/// merge into one and none other is lost, and θ5 = 0 keeps θ4 at its old value.
+#[test]
+fn counts_are_consistent_into_the_singular_sets() {
+    let a = arm();
+    let base = [0.7, 0.4, 0.9, 1.1, 0.8, -0.5];
+    let family = |kind: usize, eps: f64| -> [f64; 6] {
+        let mut th = base;
+        match kind {
+            0 => th[4] = eps,                                              // wrist: θ5 → 0
+            1 => th[2] = PI / 2.0 - a.gamma - eps,                         // stretched arm
+            _ => th[1] = theta2_for_rho(&a, th[2], 1000.0 * eps).unwrap(), // W → axis 1
+        }
+        th
+    };
+    for kind in 0..3 {
+        let mut counts = Vec::new();
+        for k in 2..=7 {
+            let eps = 10f64.powi(-k);
+            let th = family(kind, eps);
+            let (f, _) = dk(&a, &th);
+            let s = all(&a, &f);
+            assert!(
+                s.len() % 2 == 0,
+                "kind {kind} eps {eps}: odd count {}",
+                s.len()
+            );
+            let tol = if kind == 0 { 1e-9 / eps } else { 1e-7 };
+            assert!(
+                s.as_slice()
+                    .iter()
+                    .any(|x| (0..6).all(|i| ang_dist(x.theta[i], th[i]) <= tol)
+                        || (kind == 0
+                            && (0..6)
+                                .filter(|&i| i != 3 && i != 5)
+                                .all(|i| ang_dist(x.theta[i], th[i]) <= 1e-7)
+                            && ang_dist(x.theta[3] + x.theta[5], th[3] + th[5]) <= 1e-7)),
+                "kind {kind} eps {eps}: generating vector lost"
+            );
+            // Nothing outside the set: Newton from 100 random starts.
+            let mut rng = Lcg(kind as u64 * 100 + k as u64);
+            for _ in 0..100 {
+                let old: [f64; 6] = core::array::from_fn(|_| rng.range(-PI, PI));
+                if let Ok(x) = solve(&a, &par(), &f, &old) {
+                    assert!(
+                        s.as_slice().iter().any(|y| [0, 1, 2, 4]
+                            .iter()
+                            .all(|&i| ang_dist(x.theta[i], y.theta[i]) <= 1e-6)),
+                        "kind {kind} eps {eps}: Newton found {:?} outside the set",
+                        x.theta
+                    );
+                }
+            }
+            counts.push(s.len());
+        }
+        // On the set: the pair merges, nothing else goes.
+        let th = family(kind, 0.0);
+        let (f, _) = dk(&a, &th);
+        let old = [0.0, 0.0, 0.0, 0.3, 0.0, 0.0];
+        let s = solve_all(&a, &par(), &f, &old, 1.0).unwrap();
+        let n = *counts.last().unwrap();
+        assert!(
+            s.len() == n || s.len() == n - 1,
+            "kind {kind}: {} solutions on the set, {n} next to it",
+            s.len()
+        );
+        if kind == 0 {
+            // θ5 = 0 exactly: the merged solution keeps θ4 old.
+            assert!(s
+                .as_slice()
+                .iter()
+                .any(|x| x.theta[4].abs() < 1e-9 && (x.theta[3] - 0.3).abs() < 1e-12));
+        }
+    }
+}

@@ -33,7 +33,8 @@ use crate::frame::{ang_dist, normalise, Frame};
 /// Most solutions a pose of this arm can have is 12 (the degree of H); the capacity is 16,
 /// the bound of a general 6R arm.
 pub const MAX_SOLUTIONS: usize = 16;
-/// Two solutions closer than this in every joint (rad, modulo 2π) are one (merged).
+/// Two solutions whose θ1, θ2, θ3 and θ5 all agree within this (rad, modulo 2π) are one
+/// (merged).
 pub const MERGE_TOL_RAD: f64 = 1e-7;
 /// How often an undecided interval is resampled on a finer chart of its own.
 pub const LOCAL_LEVELS: u8 = 3;
@@ -126,11 +127,15 @@ impl Solutions {
         self.len == 0
     }
 
-    /// Adds `s` unless it is within [`MERGE_TOL_RAD`] of one already there (then the one
-    /// with the smaller residual stays).
+    /// Adds `s` unless one already there has the same arm angles θ1..θ3 and θ5 within
+    /// [`MERGE_TOL_RAD`] (then the one with the smaller residual stays). Those determine θ4
+    /// and θ6 through the orientation, which near θ5 = 0 fixes them only to about
+    /// 1e-9/|sin θ5| rad each (their sum better), so they are not compared.
     fn insert(&mut self, s: Solution) {
         for have in &mut self.list[..self.len] {
-            let d = (0..6).fold(0.0f64, |m, i| m.max(ang_dist(have.theta[i], s.theta[i])));
+            let d = [0, 1, 2, 4]
+                .iter()
+                .fold(0.0f64, |m, &i| m.max(ang_dist(have.theta[i], s.theta[i])));
             if d <= MERGE_TOL_RAD {
                 if s.residual < have.residual {
                     *have = s;
