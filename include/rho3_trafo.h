@@ -125,6 +125,12 @@
 #define RHO3_TRANS_ERR_INTERNAL 13
 
 /**
+ * `TRANS_ERR` 15, RTRAN in a given configuration: the pose has solutions, but none in the
+ * requested configuration.
+ */
+#define RHO3_TRANS_ERR_CONFIG_NOT_FOUND 15
+
+/**
  * `REALFELD = ARRAY [1..MAX_ACHS] OF REAL`: machine axes (MK) or space coordinates (RK).
  */
 typedef double REALFELD[MAX_ACHS];

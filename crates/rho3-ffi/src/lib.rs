@@ -157,9 +157,12 @@ pub const RHO3_TRANS_ERR_NULL_POINTER: i16 = 11;
 pub const RHO3_TRANS_ERR_MACHINE_DATA_FILE: i16 = 12;
 /// `TRANS_ERR` 13: an internal failure (a panic) was caught at the C boundary; please report.
 pub const RHO3_TRANS_ERR_INTERNAL: i16 = 13;
+/// `TRANS_ERR` 15, RTRAN in a given configuration: the pose has solutions, but none in the
+/// requested configuration.
+pub const RHO3_TRANS_ERR_CONFIG_NOT_FOUND: i16 = 15;
 
 /// Every named code with its core counterpart, in numeric order (checked at compile time).
-const NAMED_CODES: [(i16, TransErr); 13] = [
+const NAMED_CODES: [(i16, TransErr); 14] = [
     (
         RHO3_TRANS_ERR_DEGENERATE_ORIENTATION,
         TransErr::DegenerateOrientation,
@@ -182,13 +185,15 @@ const NAMED_CODES: [(i16, TransErr); 13] = [
     (RHO3_TRANS_ERR_NULL_POINTER, TransErr::NullPointer),
     (RHO3_TRANS_ERR_MACHINE_DATA_FILE, TransErr::MachineDataFile),
     (RHO3_TRANS_ERR_INTERNAL, TransErr::Internal),
+    (RHO3_TRANS_ERR_CONFIG_NOT_FOUND, TransErr::ConfigNotFound),
 ];
 
 const _: () = {
     let mut i = 0;
     while i < NAMED_CODES.len() {
         assert!(NAMED_CODES[i].0 == NAMED_CODES[i].1.code());
-        assert!(NAMED_CODES[i].0 == i as i16 + 1);
+        // Ascending; not contiguous: a number is never reused, one may be allocated later.
+        assert!(i == 0 || NAMED_CODES[i].0 > NAMED_CODES[i - 1].0);
         assert!(TransErr::ALL[i].code() == NAMED_CODES[i].1.code());
         i += 1;
     }

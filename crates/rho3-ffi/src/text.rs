@@ -55,11 +55,15 @@ const CODE_TEXTS: [&CStr; 13] = [
     INTERNAL_TEXT,
 ];
 
+/// The text of code 15.
+const CONFIG_NOT_FOUND_TEXT: &CStr = c_text!(TransErr::ConfigNotFound.text());
+
 /// The static text of any `TRANS_ERR` value.
 pub(crate) fn trans_err_c_text(code: i16) -> &'static CStr {
     match code {
         0 => OK_TEXT,
         1..=13 => CODE_TEXTS[(code - 1) as usize],
+        15 => CONFIG_NOT_FOUND_TEXT,
         _ => UNKNOWN_TEXT,
     }
 }

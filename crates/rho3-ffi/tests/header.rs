@@ -92,6 +92,7 @@ fn header_has_every_export_and_code() {
         .filter_map(|l| l.strip_prefix("#define RHO3_TRANS_ERR_"))
         .map(|l| l.split_whitespace().nth(1).unwrap().parse::<i16>().unwrap())
         .collect();
-    assert_eq!(codes, (1..=13).collect::<Vec<_>>());
+    let want: Vec<i16> = rho3_t35::TransErr::ALL.iter().map(|e| e.code()).collect();
+    assert_eq!(codes, want);
     assert!(Path::new(&header_path()).exists());
 }
