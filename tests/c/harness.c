@@ -455,8 +455,11 @@ struct golden_stats {
     double maxdev[MAX_ACHS];
 };
 
-/* Share of RTRAN rows whose iteration count must equal the golden file's (as tests/golden.rs). */
-#define ITER_AGREEMENT 0.999
+/* Share of RTRAN rows whose iteration count must equal the golden file's (as tests/golden.rs):
+ * the counts are informational; after a fallback to every solution they add the Newton
+ * evaluations of every polished root, which the x87 and libm roundings move by 1 on about 1 %
+ * of the far-start rows. */
+#define ITER_AGREEMENT 0.98
 
 /* One golden file pair. vtran: 1 for VTRANP35 (input MK, output RK), 0 for RTRANP35. */
 static int run_golden(const char *points, const char *golden, int vtran, const char *label)
