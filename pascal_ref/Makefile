@@ -8,7 +8,8 @@
 #   make -C pascal_ref points     regenerate ../fixtures/points/ (t35_points)
 #   make -C pascal_ref golden     points, layout, then ../fixtures/golden/: every
 #                                 md of ../fixtures/md/*.toml in both directions
-#                                 through t35_golden (deterministic: CI diffs it)
+#                                 and every solution (all) through t35_golden
+#                                 (deterministic: CI diffs it)
 #   make -C pascal_ref clean      remove build/
 #
 # FPC ?= fpc selects the compiler: make -C pascal_ref FPC=/opt/fpc/bin/fpc
@@ -50,7 +51,13 @@ all: $(BUILD)/t35.ppu $(BUILD)/t35_io.ppu $(PROGRAMS)
 $(BUILD):
 	mkdir -p $(BUILD)
 
-$(BUILD)/t35.ppu: t35.pas | $(BUILD)
+# Unit T35 and the units of every solution and the nearest one, which it uses in
+# its implementation (T35_NEAR -> T35_ALL -> T35_BERN, each using T35): one
+# compilation builds all four. t35_bernstein.inc is generated with the Rust
+# constants by ../crates/rho3-t35/src/ik/bernstein_matrix.py (checked in).
+UNITS_SRC := t35.pas t35_near.pas t35_all.pas t35_bern.pas t35_bernstein.inc
+
+$(BUILD)/t35.ppu: $(UNITS_SRC) | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) t35.pas
 
 $(BUILD)/t35_io.ppu: t35_io.pas $(BUILD)/t35.ppu | $(BUILD)
@@ -86,15 +93,15 @@ check: all
 
 points: $(BUILD)/t35_points
 	mkdir -p $(POINTS)
-	rm -f $(POINTS)/*_vtran.csv $(POINTS)/*_rtran.csv
+	rm -f $(POINTS)/*_vtran.csv $(POINTS)/*_rtran.csv $(POINTS)/*_all.csv
 	$(BUILD)/t35_points $(POINTS) $(MD_FILES)
 
 golden: points layout $(BUILD)/t35_golden $(BUILD)/t35_arctan_check
 	mkdir -p $(GOLDEN)
-	rm -f $(GOLDEN)/*_vtran.csv $(GOLDEN)/*_rtran.csv
+	rm -f $(GOLDEN)/*_vtran.csv $(GOLDEN)/*_rtran.csv $(GOLDEN)/*_all.csv
 	$(BUILD)/t35_arctan_check > $(GOLDEN)/arctan.txt
 	for m in $(MD_NAMES); do \
-	  for d in vtran rtran; do \
+	  for d in vtran rtran all; do \
 	    $(BUILD)/t35_golden ../fixtures/md/$$m.toml $$d $(POINTS)/$${m}_$$d.csv \
 	      $(GOLDEN)/$${m}_$$d.csv || exit 1; \
 	  done; \

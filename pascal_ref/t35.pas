@@ -321,9 +321,78 @@ FUNCTION UNWRAP_NEAR (X, ALT :REAL) :REAL;
 FUNCTION OAT_FROM_ROT (CONST R :TDREH_MATRIX; O_ALT, A_ALT, T_ALT, EPS :REAL;
                        VAR O, A, T :REAL; VAR SINGULAER :BOOLEAN) :BOOLEAN;
 
+(*==========================================================================*)
+(*T35-REF: project: the IK internals that the units T35_ALL (every solution *)
+(* of a pose, ik/univariate.rs, all.rs, config.rs) and T35_NEAR (RTRAN's    *)
+(* nearest solution, ik/certify.rs and trafo.rs) build on. Pascal only, no  *)
+(* C symbols. The bodies are below, in the order of ik/newton.rs.           *)
+(*==========================================================================*)
+TYPE
+  TSC123 = RECORD              (* dk.rs ArmSinCos: G2+G3 as the seed's S3/C3 *)
+    S1, C1, S2, C2, S23, C23 :REAL;
+  END;
+  TGELENK = ARRAY [1..6] OF REAL;   (* G1..G6 (RAD)                          *)
+  THAND = RECORD                  (* ik/newton.rs Wrist                    *)
+    M :TDREH_MATRIX;              (* R3_6 = R0_3' * R                      *)
+    VZ, S4, C4, S5, C5 :REAL;     (* VZ: SIGN OF SIN G5                    *)
+    SINGULAER :BOOLEAN;           (* ABS(SIN G5) <= EPS_WRIST: G4 KEPT      *)
+    U :TPOS_VEKTOR;               (* FLANGE MINUS W, ROBOT-FOOT FRAME (MM) *)
+  END;
+  TAUSW = RECORD                  (* ik/newton.rs Eval                     *)
+    W :TPOS_VEKTOR;               (* WRIST POINT OF THE ARM ANGLES (MM)    *)
+    A03 :TDREH_MATRIX;
+    HAND :THAND;
+    F :TPOS_VEKTOR;               (* FLANGE POSITION ERROR P0 - P (MM)     *)
+  END;
+  TIK = RECORD                    (* ik/newton.rs Problem                  *)
+    ZIEL :THOMO_TRAMA;            (* TARGET FLANGE FRAME                   *)
+    ALT :TGELENK;                 (* OLD G1..G6 (RAD)                      *)
+    MIT_VZ :BOOLEAN;              (* WRIST FLIP HELD AT VZ (Some(VZ)), ELSE *)
+    VZ :REAL;                     (* THE ONE NEAREST THE OLD VALUES (None) *)
+    S4_ALT, C4_ALT, S5_ALT, S6_ALT, C6_ALT :REAL;
+  END;
+  TIK_LOESUNG = RECORD            (* ik/newton.rs IkSolution               *)
+    GEL :TGELENK;                 (* G1..G6 (RAD), NOT YET UNWRAPPED        *)
+    ITER :INTEGER;                (* OUTER ITERATIONS (RESIDUAL EVALUATIONS) *)
+    FEHLER :REAL;                 (* FINAL FLANGE POSITION ERROR (MM)      *)
+    JAC :TDREH_MATRIX;            (* DIFFERENCE JACOBIAN OF THE LAST STEP  *)
+    JAC_DIST :REAL;               (* ITS DISTANCE FROM GEL (RAD); INFINITE *)
+                                  (* WHEN THE START NEEDED NO STEP         *)
+    JAC_VZ :REAL;                 (* THE WRIST FLIP JAC WAS FORMED WITH    *)
+  END;
+
+FUNCTION SIN_R (X :REAL) :REAL;
+FUNCTION COS_R (X :REAL) :REAL;
+FUNCTION ATAN2_R (Y, X :REAL) :REAL;
+FUNCTION FMAX_R (A, B :REAL) :REAL;
+FUNCTION MAT_MUL (CONST A, B :TDREH_MATRIX) :TDREH_MATRIX;
+FUNCTION MAT_TMUL (CONST A, B :TDREH_MATRIX) :TDREH_MATRIX;
+FUNCTION MAT_VEC (CONST M :TDREH_MATRIX; CONST V :TPOS_VEKTOR) :TPOS_VEKTOR;
+FUNCTION VEC3 (X, Y, Z :REAL) :TPOS_VEKTOR;
+FUNCTION VEC_NORM (CONST V :TPOS_VEKTOR) :REAL;
+FUNCTION FRAME_MUL (CONST A, B :THOMO_TRAMA) :THOMO_TRAMA;
+FUNCTION NORMALISE (X :REAL) :REAL;
+FUNCTION ANG_DIST (X, Y :REAL) :REAL;
+FUNCTION SC123 (G1, G2, G3 :REAL) :TSC123;
+FUNCTION IK_PROBLEM (CONST ZIEL :THOMO_TRAMA; CONST ALT :TGELENK;
+                     MIT_VZ :BOOLEAN; VZ :REAL) :TIK;
+FUNCTION AUSWERTUNG (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                     CONST SC :TSC123) :TAUSW;
+FUNCTION AUSW_GEDREHT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                       CONST E :TAUSW; CONST SC :TSC123; ACHSE :INTEGER) :TPOS_VEKTOR;
+FUNCTION NEWTON (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; Q :TPOS_VEKTOR;
+                 SC :TSC123; E :TAUSW; MAX_IT :INTEGER; VAR L :TIK_LOESUNG) :INTEGER;
+FUNCTION AUSSER_REICHWEITE (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA) :BOOLEAN;
+FUNCTION IK_LOESEN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
+                    CONST ALT :TGELENK; VAR L :TIK_LOESUNG) :INTEGER;
+FUNCTION ZU_MASCHINE (CONSTREF G :TTRAFO_GLOBAL; CONST GEL, G_ALT, MK_ALT :TGELENK) :TGELENK;
+
 IMPLEMENTATION
 
-USES MATH;
+(*T35-REF: RTRANP35 takes the nearest solution (issue 9) from unit T35_NEAR, *)
+(* which builds on this unit's interface: a circular reference through this  *)
+(* implementation section, which FPC allows.                                 *)
+USES MATH, T35_NEAR;
 
 (*-----*)
 FUNCTION ARC_TAN (Z,N :REAL) :REAL; CDECL; PUBLIC NAME 'ARC_TAN';
@@ -384,11 +453,7 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
 (* vectors TPOS_VEKTOR (case 0, VEC), frames THOMO_TRAMA.                   *)
 (*==========================================================================*)
 
-TYPE
-  TSC123 = RECORD              (* dk.rs ArmSinCos: G2+G3 as the seed's S3/C3 *)
-    S1, C1, S2, C2, S23, C23 :REAL;
-  END;
-  TGELENK = ARRAY [1..6] OF REAL;   (* G1..G6 (RAD)                          *)
+(* TSC123, TGELENK: see the interface (T35-REF: exported for T35_ALL).     *)
 
 FUNCTION SIN_R (X :REAL) :REAL;
 BEGIN
@@ -725,24 +790,8 @@ END;
 (* forward-difference Jacobian and damped least squares (Cholesky).         *)
 (*--------------------------------------------------------------------------*)
 
-TYPE
-  THAND = RECORD                  (* ik.rs Wrist                           *)
-    M :TDREH_MATRIX;              (* R3_6 = R0_3' * R                      *)
-    VZ, S4, C4, S5, C5 :REAL;     (* VZ: SIGN OF SIN G5                    *)
-    SINGULAER :BOOLEAN;           (* ABS(SIN G5) <= EPS_WRIST: G4 KEPT      *)
-    U :TPOS_VEKTOR;               (* FLANGE MINUS W, ROBOT-FOOT FRAME (MM) *)
-  END;
-  TAUSW = RECORD                  (* ik.rs Eval                            *)
-    W :TPOS_VEKTOR;               (* WRIST POINT OF THE ARM ANGLES (MM)    *)
-    A03 :TDREH_MATRIX;
-    HAND :THAND;
-    F :TPOS_VEKTOR;               (* FLANGE POSITION ERROR P0 - P (MM)     *)
-  END;
-  TIK = RECORD                    (* ik.rs Problem                         *)
-    ZIEL :THOMO_TRAMA;            (* TARGET FLANGE FRAME                   *)
-    ALT :TGELENK;                 (* OLD G1..G6 (RAD)                      *)
-    S4_ALT, C4_ALT, S5_ALT, S6_ALT, C6_ALT :REAL;
-  END;
+(* THAND, TAUSW, TIK, TIK_LOESUNG: see the interface (T35-REF: exported   *)
+(* for T35_ALL and T35_NEAR).                                               *)
 
 (* Rotation by (S, C) about the unit axis K (Rodrigues)                     *)
 FUNCTION ROT_AXIS (CONST K :TPOS_VEKTOR; S, C :REAL) :TDREH_MATRIX;
@@ -826,14 +875,15 @@ BEGIN
   HAND := H;
 END;
 
-(* The residual for the arm angles of SC (ik.rs eval)                       *)
+(* The residual for the arm angles of SC (ik.rs eval); the wrist flip held  *)
+(* when P.MIT_VZ (ik/newton.rs Problem.flip)                                *)
 FUNCTION AUSWERTUNG (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
                      CONST SC :TSC123) :TAUSW;
 VAR E :TAUSW;
 BEGIN
   E.W := HW_PUNKT (G, SC);
   E.A03 := A03_ORI (SC);
-  E.HAND := HAND (G, P, E.A03, FALSE, 0.0);
+  E.HAND := HAND (G, P, E.A03, P.MIT_VZ, P.VZ);
   E.F := VEC_SUB (VEC_ADD (E.W, E.HAND.U), P.ZIEL.POS);
   AUSWERTUNG := E;
 END;
@@ -902,11 +952,11 @@ BEGIN
   SOLVE_DLS := VEC3 (X0, X1, X2);
 END;
 
-(* The Newton step for G1..G3 at E (ik.rs step)                             *)
+(* The Newton step for G1..G3 at E (ik.rs step), and its Jacobian JAC       *)
 FUNCTION NEWTON_SCHRITT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
-                         CONST E :TAUSW; CONST SC :TSC123) :TPOS_VEKTOR;
-VAR JAC :TDREH_MATRIX;
-    FC, D :TPOS_VEKTOR;
+                         CONST E :TAUSW; CONST SC :TSC123;
+                         VAR JAC :TDREH_MATRIX) :TPOS_VEKTOR;
+VAR FC, D :TPOS_VEKTOR;
     R, C :INTEGER;
     BIG, S :REAL;
 BEGIN
@@ -1060,14 +1110,20 @@ END;
 
 (* ik.rs Problem::newton: Newton on G1..G3 from Q (sines/cosines SC,       *)
 (* residual E), at most MAX_IT evaluations of the residual, E included.     *)
-(* Returns 0 with GEL and ITER, or the TRANS_ERR code 2, 3, 4 or 6.         *)
+(* Returns 0 with L (angles, iterations, error and the Jacobian of the last *)
+(* step), or the TRANS_ERR code 2, 3, 4 or 6.                               *)
 FUNCTION NEWTON (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; Q :TPOS_VEKTOR;
-                 SC :TSC123; E :TAUSW; MAX_IT :INTEGER;
-                 VAR GEL :TGELENK; VAR ITER :INTEGER) :INTEGER;
-VAR ERR :REAL;
+                 SC :TSC123; E :TAUSW; MAX_IT :INTEGER; VAR L :TIK_LOESUNG) :INTEGER;
+VAR ERR, JAC_DIST, JAC_VZ :REAL;
     D, O1 :TPOS_VEKTOR;
-    IT :INTEGER;
+    JAC, J :TDREH_MATRIX;
+    IT, R, C :INTEGER;
 BEGIN
+  FOR R := 1 TO 3 DO
+    FOR C := 1 TO 3 DO
+      JAC.MAT[R,C] := 0.0;
+  JAC_DIST := INFINITY;
+  JAC_VZ := 0.0;
   WITH G, ARM DO
   BEGIN
     FOR IT := 1 TO MAX_IT DO
@@ -1083,13 +1139,20 @@ BEGIN
               NEWTON := TE_GELENK_2;
               EXIT;
             END;
-          GEL := WINKEL (P, Q, E.HAND);
-          ITER := IT;
+          L.GEL := WINKEL (P, Q, E.HAND);
+          L.ITER := IT;
+          L.FEHLER := ERR;
+          L.JAC := JAC;
+          L.JAC_DIST := JAC_DIST;
+          L.JAC_VZ := JAC_VZ;
           NEWTON := TE_OK;
           EXIT;
         END;
       IF (NOT FINITE_R (ERR)) OR (IT = MAX_IT) THEN BREAK;
-      D := NEWTON_SCHRITT (G, P, E, SC);
+      D := NEWTON_SCHRITT (G, P, E, SC, J);
+      JAC := J;
+      JAC_DIST := VEC_NORM (D);
+      JAC_VZ := E.HAND.VZ;
       Q := VEC3 (Q.VEC[1] + D.VEC[1], Q.VEC[2] + D.VEC[2], Q.VEC[3] + D.VEC[3]);
       SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
       E := AUSWERTUNG (G, P, SC);
@@ -1098,13 +1161,43 @@ BEGIN
   END;
 END;
 
-(* ik.rs solve: the IK for the flange frame ZIEL (robot-foot frame) from    *)
-(* the old G1..G6. Returns 0 with G and ITER, or the TRANS_ERR code 2, 3,   *)
-(* 4 or 6.                                                                  *)
-FUNCTION IK_LOESEN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
-                    CONST ALT :TGELENK; VAR GEL :TGELENK; VAR ITER :INTEGER) :INTEGER;
+(* ik/newton.rs Problem::new: reaching ZIEL from the old G1..G6 ALT, the     *)
+(* wrist flip held at VZ when MIT_VZ, else chosen nearest the old values    *)
+FUNCTION IK_PROBLEM (CONST ZIEL :THOMO_TRAMA; CONST ALT :TGELENK;
+                     MIT_VZ :BOOLEAN; VZ :REAL) :TIK;
 VAR P :TIK;
-    PXY, DZ, DMIN, S4O, C4O, S5O, C5O, S6O, C6O :REAL;
+BEGIN
+  P.ZIEL := ZIEL;
+  P.ALT := ALT;
+  P.MIT_VZ := MIT_VZ;
+  P.VZ := VZ;
+  P.S4_ALT := SIN_R (ALT[4]); P.C4_ALT := COS_R (ALT[4]);
+  P.S5_ALT := SIN_R (ALT[5]);
+  P.S6_ALT := SIN_R (ALT[6]); P.C6_ALT := COS_R (ALT[6]);
+  IK_PROBLEM := P;
+END;
+
+(* ik/newton.rs beyond_reach, the quick reject: every wrist point lies       *)
+(* within L7 + 2*L6 of the flange; if even the nearest shoulder position    *)
+(* cannot reach that ball, nothing can                                      *)
+FUNCTION AUSSER_REICHWEITE (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA) :BOOLEAN;
+VAR PXY, DZ, DMIN :REAL;
+BEGIN
+  WITH G, ARM DO
+  BEGIN
+    PXY := SQRT (ZIEL.POS.VEC[1]*ZIEL.POS.VEC[1] + ZIEL.POS.VEC[2]*ZIEL.POS.VEC[2]);
+    DZ := ZIEL.POS.VEC[3] - L1;
+    DMIN := SQRT ((PXY - L3)*(PXY - L3) + DZ*DZ);
+    AUSSER_REICHWEITE := DMIN - R_WRIST > (L2 + L56) * (1.0 + EPS_AUSGESTRECKT);
+  END;
+END;
+
+(* ik.rs solve: the IK for the flange frame ZIEL (robot-foot frame) from    *)
+(* the old G1..G6. Returns 0 with L, or the TRANS_ERR code 2, 3, 4 or 6.    *)
+FUNCTION IK_LOESEN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
+                    CONST ALT :TGELENK; VAR L :TIK_LOESUNG) :INTEGER;
+VAR P :TIK;
+    S4O, C4O, S5O, C5O, S6O, C6O :REAL;
     V6, V0, W0, Q_ALT, Q0 :TPOS_VEKTOR;
     SC_ALT, SC0 :TSC123;
     E_ALT :TAUSW;
@@ -1113,24 +1206,17 @@ VAR P :TIK;
 BEGIN
   WITH G, ARM DO
   BEGIN
-    (* SCHNELLTEST: EVERY WRIST POINT LIES WITHIN L7 + 2*L6 OF THE FLANGE *)
-    PXY := SQRT (ZIEL.POS.VEC[1]*ZIEL.POS.VEC[1] + ZIEL.POS.VEC[2]*ZIEL.POS.VEC[2]);
-    DZ := ZIEL.POS.VEC[3] - L1;
-    DMIN := SQRT ((PXY - L3)*(PXY - L3) + DZ*DZ);
-    IF DMIN - R_WRIST > (L2 + L56) * (1.0 + EPS_AUSGESTRECKT)
+    (* SCHNELLTEST *)
+    IF AUSSER_REICHWEITE (G, ZIEL)
     THEN
       BEGIN
         IK_LOESEN := TE_AUSSER_REICHW;
         EXIT;
       END;
-    S4O := SIN_R (ALT[4]); C4O := COS_R (ALT[4]);
+    P := IK_PROBLEM (ZIEL, ALT, FALSE, 0.0);
+    S4O := P.S4_ALT; C4O := P.C4_ALT;
     S5O := SIN_R (ALT[5]); C5O := COS_R (ALT[5]);
-    S6O := SIN_R (ALT[6]); C6O := COS_R (ALT[6]);
-    P.ZIEL := ZIEL;
-    P.ALT := ALT;
-    P.S4_ALT := S4O; P.C4_ALT := C4O;
-    P.S5_ALT := S5O;
-    P.S6_ALT := S6O; P.C6_ALT := C6O;
+    S6O := P.S6_ALT; C6O := P.C6_ALT;
 
     (* START FROM THE OLD ARM ANGLES WHEN THEY ARE NEAR THE TARGET; ELSE,   *)
     (* OR WHEN THAT DOES NOT CONVERGE, THE REPORT'S STEP 1: W FROM THE OLD  *)
@@ -1144,7 +1230,7 @@ BEGIN
     IF NAH
     THEN
       BEGIN
-        RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, GEL, ITER);
+        RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, L);
         IF RC <> TE_KEINE_KONV
         THEN
           BEGIN
@@ -1158,11 +1244,11 @@ BEGIN
     V0 := MAT_VEC (ZIEL.ORI, V6);
     W0 := VEC_SUB (ZIEL.POS, V0);
     IF ARM_AUS_HW (G, W0, ALT, Q0, SC0)
-    THEN RC := NEWTON (G, P, Q0, SC0, AUSWERTUNG (G, P, SC0), MAX_ITER, GEL, ITER)
+    THEN RC := NEWTON (G, P, Q0, SC0, AUSWERTUNG (G, P, SC0), MAX_ITER, L)
     ELSE IF NOT NAH
-    THEN RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, GEL, ITER)
+    THEN RC := NEWTON (G, P, Q_ALT, SC_ALT, E_ALT, MAX_ITER, L)
     ELSE RC := TE_KEINE_KONV;
-    IF RC = TE_OK THEN ITER := ITER + USED;
+    IF RC = TE_OK THEN L.ITER := L.ITER + USED;
     IK_LOESEN := RC;
   END;
 END;
@@ -1347,6 +1433,40 @@ BEGIN
   END;     (*OF WITH*)
 END;     (*OF VTRANP35*)
 
+(*T35-REF: the skeleton's unwrapping and ENTKOPPLUNG of RTRANP35 as one    *)
+(* function (trafo.rs to_machine), because the nearest-solution rule       *)
+(* (T35_NEAR) measures every solution in machine axes: the DH joint values *)
+(* GEL unwrapped to the old ones G_ALT, then decoupled, the coupled MK3,   *)
+(* MK5, MK6 brought near the old MK_ALT (all RAD). MK6 is formed after MK5 *)
+(* has been unwrapped (trafo.rs decouple); the skeleton forms it before,   *)
+(* which moves G6 by F3*360 degrees whenever MK5 wraps.                    *)
+FUNCTION ZU_MASCHINE (CONSTREF G :TTRAFO_GLOBAL; CONST GEL, G_ALT, MK_ALT :TGELENK) :TGELENK;
+VAR PM, G1, G2, G3, G4, G5, G6 :REAL;
+    MK :TGELENK;
+BEGIN
+  WITH G DO
+  BEGIN
+    (* GELENKWINKEL IM BEREICH DER ALTEN WERTE, -N*PI .. +M*PI *)
+    G1 := UNWRAP_NEAR (GEL[1], G_ALT[1]);
+    G2 := UNWRAP_NEAR (GEL[2], G_ALT[2]);
+    G3 := UNWRAP_NEAR (GEL[3], G_ALT[3]);
+    G4 := UNWRAP_NEAR (GEL[4], G_ALT[4]);
+    G5 := UNWRAP_NEAR (GEL[5], G_ALT[5]);
+    G6 := UNWRAP_NEAR (GEL[6], G_ALT[6]);
+
+    (*--- ENTKOPPLUNG DER ACHSEN ---*)
+    (* GEKOPPELTE ACHSEN IN DEN BEREICH DER ALTEN WERTE BRINGEN.        *)
+    PM := PM_1;
+    MK[1] := PM*G1;
+    MK[2] := PM*G2;
+    MK[3] := UNWRAP_NEAR (PM*G3 - KOPPL.F4*MK[2], MK_ALT[3]);
+    MK[4] := PM*G4;
+    MK[5] := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK[4], MK_ALT[5]);
+    MK[6] := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK[4] - KOPPL.F3*MK[5], MK_ALT[6]);
+  END;
+  ZU_MASCHINE := MK;
+END;
+
 (*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
 PROCEDURE RTRANP35 (VAR RK,MK :REALFELD; KIN :BYTE); CDECL; PUBLIC NAME 'RTRANP35';
 (*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
@@ -1358,7 +1478,6 @@ VAR I :INTEGER;                 (*T35-REF: seed "FAST INTEGER"*)
 
     PM,
     OO, AA, TT,                 (*RAUM-KOORDINATEN*)
-    G1, G2, G3, G4, G5, G6,     (*GELENKWINKEL*)
     G3_NORM_ALT,
     MK1, MK2, MK3, MK4, MK5, MK6,
     MK1_ALT, MK2_ALT, MK3_ALT,
@@ -1366,7 +1485,8 @@ VAR I :INTEGER;                 (*T35-REF: seed "FAST INTEGER"*)
     RELI :REAL;                 (*EPS_RELI DIESES AUFRUFS*)
 
     G_ALT,                      (*ALTE WERTE DER GELENKWINKEL*)
-    G_IK :TGELENK;              (*GELENKWINKEL DER IK, NICHT ENTFALTET*)
+    MK_ALT_V,                   (*MK1_ALT..MK6_ALT ALS FELD*)
+    MK_NEU :TGELENK;            (*NAECHSTE LOESUNG IN MESS-SYSTEM-WINKELN*)
 
     R1, R2 :THOMO_TRAMA;        (*TCP IM RKS, FLANSCH IM FUSS-SYSTEM*)
 
@@ -1433,34 +1553,23 @@ BEGIN
     R1.POS := VEC3 (RK[1], RK[2], RK[3]);
     R2 := FRAME_MUL (FRAME_MUL (I_RKSYS, R1), IG_MATRIX);
 
-    (* INVERSE KINEMATIK (ik.rs solve): CODES 2, 3, 4, 6 *)
-    CODE := IK_LOESEN (TRAFO_GLOBAL[KIN], R2, G_ALT, G_IK, ITER);
+    (* INVERSE KINEMATIK: DIE NAECHSTE LOESUNG (trafo.rs nearest_solution, *)
+    (* T35_NEAR), UNWRAPPED AND DECOUPLED (ZU_MASCHINE): CODES 2, 3, 4, 6  *)
+    MK_ALT_V[1] := MK1_ALT; MK_ALT_V[2] := MK2_ALT; MK_ALT_V[3] := MK3_ALT;
+    MK_ALT_V[4] := MK4_ALT; MK_ALT_V[5] := MK5_ALT; MK_ALT_V[6] := MK6_ALT;
+    CODE := NAECHSTE_LOESUNG (TRAFO_GLOBAL[KIN], R2, G_ALT, MK_ALT_V, MK_NEU, ITER);
     IF CODE <> TE_OK
     THEN
       BEGIN
         TRANS_ERR := CODE;
         GOTO 99;
       END;
-
-    (* GELENKWINKEL IM BEREICH DER ALTEN WERTE, -N*PI .. +M*PI *)
-    G1 := UNWRAP_NEAR (G_IK[1], G_ALT[1]);
-    G2 := UNWRAP_NEAR (G_IK[2], G_ALT[2]);
-    G3 := UNWRAP_NEAR (G_IK[3], G_ALT[3]);
-    G4 := UNWRAP_NEAR (G_IK[4], G_ALT[4]);
-    G5 := UNWRAP_NEAR (G_IK[5], G_ALT[5]);
-    G6 := UNWRAP_NEAR (G_IK[6], G_ALT[6]);
-
-    (*--- ENTKOPPLUNG DER ACHSEN ---*)
-    (* GEKOPPELTE ACHSEN IN DEN BEREICH DER ALTEN WERTE BRINGEN.        *)
-    (*T35-REF: MK6 IS FORMED AFTER MK5 HAS BEEN UNWRAPPED (trafo.rs       *)
-    (* decouple); THE SKELETON FORMS IT BEFORE, WHICH MOVES G6 BY F3*360  *)
-    (* DEGREES WHENEVER MK5 WRAPS.                                       *)
-    MK1 := PM*G1;
-    MK2 := PM*G2;
-    MK3 := UNWRAP_NEAR (PM*G3 - KOPPL.F4*MK2, MK3_ALT);
-    MK4 := PM*G4;
-    MK5 := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK4, MK5_ALT);
-    MK6 := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK4 - KOPPL.F3*MK5, MK6_ALT);
+    MK1 := MK_NEU[1];
+    MK2 := MK_NEU[2];
+    MK3 := MK_NEU[3];
+    MK4 := MK_NEU[4];
+    MK5 := MK_NEU[5];
+    MK6 := MK_NEU[6];
 
     (* RAD -> WINKEL *)
     MK[1] := MK1 * RAD_TO_DEG;

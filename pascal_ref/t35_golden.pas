@@ -1,7 +1,7 @@
 (*============================================================================*)
 (* t35_golden: the golden driver of the Pascal reference.                     *)
 (*                                                                            *)
-(*   t35_golden MD.toml vtran|rtran IN.csv OUT.csv                            *)
+(*   t35_golden MD.toml vtran|rtran|all IN.csv OUT.csv                        *)
 (*                                                                            *)
 (* Loads the machine data into KIN 1 (the other slots stay uninitialised),    *)
 (* then runs every row of IN.csv through VTRANP35 or RTRANP35 of unit T35     *)
@@ -10,6 +10,13 @@
 (*                                                                            *)
 (*   vtran  IN  id,kin,mk1..mkN,rk1..rkN     OUT id,trans_err,iter,rk1..rkN   *)
 (*   rtran  IN  id,kin,rk1..rkN,mk1..mkN     OUT id,trans_err,iter,mk1..mkN   *)
+(*   all    IN  id,kin,rk1..rkN,mk1..mkN                                      *)
+(*              OUT id,trans_err,count,k,cfg,mk1..mkN                         *)
+(*                                                                            *)
+(* all runs RTRANP35_ALL (unit T35_NEAR, trafo.rs rtran_all): one row per     *)
+(* solution k = 1..count, nearest first, cfg its configuration byte (flags    *)
+(* in bits 0..2, branch index in bits 3..7); on failure one row with count,   *)
+(* k and cfg 0 and the incoming mk.                                           *)
 (*                                                                            *)
 (* N = 6..20 comes from the header; array elements beyond N are 0. The second *)
 (* group of the input is the incoming output array (the old values); on       *)
@@ -22,7 +29,7 @@
 (*============================================================================*)
 PROGRAM T35_GOLDEN;
 
-USES SYSUTILS, MATH, T35, T35_IO;
+USES SYSUTILS, MATH, T35, T35_IO, T35_NEAR;
 
 VAR MD_PATH, MODE, IN_PATH, OUT_PATH, LINE, S, HDR_IN, A_NAME, B_NAME :ANSISTRING;
     INFO :TMD_INFO;
@@ -32,7 +39,10 @@ VAR MD_PATH, MODE, IN_PATH, OUT_PATH, LINE, S, HDR_IN, A_NAME, B_NAME :ANSISTRIN
     KIN64 :INT64;
     A, B :REALFELD;
     X :REAL;
-    IS_V :BOOLEAN;
+    IS_V, IS_ALL :BOOLEAN;
+    ALLE :TALLE_MK;
+    KFG :TALLE_KFG;
+    K, NS :INTEGER;
     OUTBUF :ARRAY [0..65535] OF CHAR;
 
 PROCEDURE BAD (CONST WHAT :ANSISTRING);
@@ -46,14 +56,15 @@ BEGIN
   SETEXCEPTIONMASK ([EXINVALIDOP, EXDENORMALIZED, EXZERODIVIDE, EXOVERFLOW,
                      EXUNDERFLOW, EXPRECISION]);
   IF PARAMCOUNT <> 4 THEN
-    FAIL ('usage: t35_golden MD.toml vtran|rtran IN.csv OUT.csv');
+    FAIL ('usage: t35_golden MD.toml vtran|rtran|all IN.csv OUT.csv');
   MD_PATH := PARAMSTR (1);
   MODE := PARAMSTR (2);
   IN_PATH := PARAMSTR (3);
   OUT_PATH := PARAMSTR (4);
-  IF (MODE <> 'vtran') AND (MODE <> 'rtran') THEN
-    FAIL ('t35_golden: mode must be vtran or rtran, got "' + MODE + '"');
+  IF (MODE <> 'vtran') AND (MODE <> 'rtran') AND (MODE <> 'all') THEN
+    FAIL ('t35_golden: mode must be vtran, rtran or all, got "' + MODE + '"');
   IS_V := MODE = 'vtran';
+  IS_ALL := MODE = 'all';
   IF IS_V THEN BEGIN A_NAME := 'mk'; B_NAME := 'rk'; END
   ELSE BEGIN A_NAME := 'rk'; B_NAME := 'mk'; END;
 
@@ -89,7 +100,7 @@ BEGIN
   ASSIGN (FOUT, OUT_PATH + '.tmp');
   REWRITE (FOUT);
   SETTEXTBUF (FOUT, OUTBUF);
-  S := 'id,trans_err,iter';
+  IF IS_ALL THEN S := 'id,trans_err,count,k,cfg' ELSE S := 'id,trans_err,iter';
   FOR I := 1 TO N DO S := S + ',' + B_NAME + INTTOSTR (I);
   WRITELN (FOUT, S);
 
@@ -123,8 +134,16 @@ BEGIN
     END;
 
     ITER := 0;
+    NS := 0;
     IF (KIN64 < -128) OR (KIN64 > 127)
     THEN CODE := TE_KIN                 (* no call: KIN is a BYTE *)
+    ELSE IF IS_ALL
+      THEN
+        BEGIN
+          NS := RTRANP35_ALL (A, B, ALLE, KFG, SHORTINT (KIN64));
+          CODE := TRANS_ERR;
+          IF NS < 0 THEN NS := 0;
+        END
     ELSE IF IS_V
       THEN
         BEGIN
@@ -138,6 +157,23 @@ BEGIN
           IF CODE = 0 THEN ITER := TRAFO_GLOBAL[KIN64].IK_ITER;
         END;
 
+    IF IS_ALL THEN
+      BEGIN
+        IF NS = 0 THEN
+          BEGIN
+            S := F[0] + ',' + INTTOSTR (CODE) + ',0,0,0';
+            FOR I := 1 TO N DO S := S + ',' + FMT_R (B[I]);
+            WRITELN (FOUT, S);
+          END;
+        FOR K := 1 TO NS DO
+        BEGIN
+          S := F[0] + ',' + INTTOSTR (CODE) + ',' + INTTOSTR (NS) + ',' + INTTOSTR (K) + ','
+               + INTTOSTR (KFG[K]);
+          FOR I := 1 TO N DO S := S + ',' + FMT_R (ALLE[K][I]);
+          WRITELN (FOUT, S);
+        END;
+        CONTINUE;
+      END;
     S := F[0] + ',' + INTTOSTR (CODE) + ',' + INTTOSTR (ITER);
     FOR I := 1 TO N DO S := S + ',' + FMT_R (B[I]);
     WRITELN (FOUT, S);

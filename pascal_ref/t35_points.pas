@@ -29,7 +29,7 @@
 (*============================================================================*)
 PROGRAM T35_POINTS;
 
-USES SYSUTILS, MATH, T35, T35_IO;
+USES SYSUTILS, MATH, T35, T35_IO, T35_ALL, T35_NEAR;
 
 CONST
   SEED0 :QWORD = QWORD ($7435000000000003);   (* documented in README.md     *)
@@ -40,6 +40,14 @@ CONST
   NUDGE_DEG = 1.0E-11;
   STABLE_DEG = 1.0E-10;
   TOL_FINE_MM = 1.0E-11;
+  POSE_STABLE_DEG = 2.5E-10;  (* MK under the one-ulp pose nudge (criterion 4) *)
+  TIE_DEG = 1.0E-9;           (* trafo.rs NEAREST_TIE_RAD in degrees        *)
+  TIE_GUARD_DEG = 5.0E-10;    (* the margin kept from a tie decision        *)
+  NEAREST_CHECK_DEG = 1.0E-7; (* RTRAN against the nearest of RTRANP35_ALL  *)
+  NFAR = 1000;      (* RTRAN rows per far old-value set (o20, o90, ouni)     *)
+  NALL = 300;       (* poses of the every-solution file                      *)
+  SIN5_MIN = 1.0E-2;  (* every solution of the every-solution file this far *)
+                      (* from the wrist singularity (ABS(SIN G5))            *)
   TWO_M53 :REAL = 1.1102230246251565E-16;   (* 2^-53                          *)
 
 VAR
@@ -176,7 +184,22 @@ END;
 (*     count and MK within STABLE_DEG;                                      *)
 (*  3. a successful case solved again to TOL_FINE_MM must give MK within    *)
 (*     STABLE_DEG (the answer must not depend on where in the TOL_POS ball  *)
-(*     Newton stopped: near G5 = 0 that moves G4 by |dq|/|sin G5|).         *)
+(*     Newton stopped: near G5 = 0 that moves G4 by |dq|/|sin G5|);         *)
+(*  4. nudging every coordinate of the pose by one ulp, either way (the x87 *)
+(*     and libm roundings make the two implementations' flange frames differ *)
+(*     by about that), must give the same TRANS_ERR. Neither the MK (near a *)
+(*     singularity they legitimately move under a nudge of the pose) nor    *)
+(*     the iteration count are compared: after a fallback the count adds    *)
+(*     the Newton evaluations of every polished root, whose closed-form     *)
+(*     starts have residuals near TOL_POS, so it moves by 1 under such a    *)
+(*     nudge in 15 % of the far cases (measured); it is informational.     *)
+(*  5. the two nearest solutions (RTRANP35_ALL) must not be tied within     *)
+(*     TIE_GUARD_DEG of the tie rule: their L-infinity distances from the   *)
+(*     old MK differ by more than TIE_DEG + TIE_GUARD_DEG, or by less than  *)
+(*     TIE_DEG - TIE_GUARD_DEG with Euclidean norms more than TIE_GUARD_DEG *)
+(*     apart (else either could be returned).                               *)
+(* Also counted, never dropped: a result farther than NEAREST_CHECK_DEG     *)
+(* from the nearest member of RTRANP35_ALL (a bug: there are none).         *)
 FUNCTION SOLVE_ONCE (CONST RK, ALT :REALFELD; VAR M :REALFELD; VAR ITER :INTEGER) :INTEGER;
 VAR R :REALFELD;
 BEGIN
@@ -187,14 +210,69 @@ BEGIN
   ITER := TRAFO_GLOBAL[1].IK_ITER;
 END;
 
-VAR WHY :ARRAY [1..4] OF LONGINT;  (* drops by reason: code under the big  *)
+VAR WHY :ARRAY [1..6] OF LONGINT;  (* drops by reason: code under the big  *)
                                    (* nudge, code/iterations under the     *)
-                                   (* small one, MK under it, fine solve   *)
+                                   (* small one, MK under it, fine solve,  *)
+                                   (* pose nudge, tie                      *)
+    NOT_NEAREST :LONGINT;          (* results not the nearest (diagnostic) *)
+
+(* L-infinity and Euclidean distance of MK[1..6] from ALT[1..6] (degrees)    *)
+PROCEDURE ABSTAND_DEG (CONST MK, ALT :REALFELD; VAR LINF, L2 :REAL);
+VAR I :INTEGER;
+    D :REAL;
+BEGIN
+  LINF := 0.0;
+  L2 := 0.0;
+  FOR I := 1 TO 6 DO
+  BEGIN
+    D := ABS (MK[I] - ALT[I]);
+    IF D > LINF THEN LINF := D;
+    L2 := L2 + D*D;
+  END;
+  L2 := SQRT (L2);
+END;
+
+(* Criterion 5 for solutions A and B of the old MK ALT: FALSE when tied      *)
+FUNCTION UNTIED (CONST A, B, ALT :REALFELD) :BOOLEAN;
+VAR AI, A2, BI, B2, DI, D2 :REAL;
+BEGIN
+  ABSTAND_DEG (A, ALT, AI, A2);
+  ABSTAND_DEG (B, ALT, BI, B2);
+  DI := ABS (AI - BI);
+  D2 := ABS (A2 - B2);
+  UNTIED := (DI > TIE_DEG + TIE_GUARD_DEG)
+            OR ((DI < TIE_DEG - TIE_GUARD_DEG) AND (D2 > TIE_GUARD_DEG));
+END;
+
+(* The pose RK with every nonzero coordinate moved to its neighbouring      *)
+(* double, away from zero (S = 1) or towards it (S = -1). A variant record, *)
+(* not ABSOLUTE (README.md, "Floating point").                              *)
+TYPE TBITS = RECORD CASE BOOLEAN OF
+  FALSE : (D :REAL);
+  TRUE  : (B :INT64);
+END;
+
+PROCEDURE POSE_NUDGE (CONST RK :REALFELD; S :INTEGER; VAR R :REALFELD);
+VAR I :INTEGER;
+    U :TBITS;
+BEGIN
+  R := RK;
+  FOR I := 1 TO 6 DO
+    IF RK[I] <> 0.0 THEN
+      BEGIN
+        U.D := RK[I];
+        U.B := U.B + S;
+        R[I] := U.D;
+      END;
+END;
 
 FUNCTION STABLE (CONST RK, ALT :REALFELD) :BOOLEAN;
-VAR M0, M1, A1 :REALFELD;
-    C0, I0, I1, K, I :INTEGER;
+VAR M0, M1, A1, R1 :REALFELD;
+    C0, I0, I1, K, I, NS :INTEGER;
     L :TLIMITS35;
+    ALLE :TALLE_MK;
+    KFG :TALLE_KFG;
+    GAP :REAL;
 BEGIN
   STABLE := FALSE;
   C0 := SOLVE_ONCE (RK, ALT, M0, I0);
@@ -227,6 +305,37 @@ BEGIN
       IF K <> 0 THEN BEGIN INC (WHY[4]); EXIT; END;
       FOR I := 1 TO 6 DO
         IF NOT (ABS (M1[I] - M0[I]) <= STABLE_DEG) THEN BEGIN INC (WHY[4]); EXIT; END;
+    END;
+  FOR K := 0 TO 1 DO
+  BEGIN
+    POSE_NUDGE (RK, 2*K - 1, R1);
+    IF SOLVE_ONCE (R1, ALT, M1, I1) <> C0 THEN BEGIN INC (WHY[5]); EXIT; END;
+    IF C0 = 0 THEN
+      FOR I := 1 TO 6 DO
+        IF NOT (ABS (M1[I] - M0[I]) <= POSE_STABLE_DEG) THEN BEGIN INC (WHY[5]); EXIT; END;
+  END;
+  IF C0 = 0 THEN
+    BEGIN
+      NS := RTRANP35_ALL (RK, ALT, ALLE, KFG, 1);
+      IF NS < 1 THEN FAIL ('t35_points: RTRANP35 solved a pose that RTRANP35_ALL did not');
+      IF (NS >= 2) AND NOT UNTIED (ALLE[1], ALLE[2], ALT) THEN BEGIN INC (WHY[6]); EXIT; END;
+      (* as crates/rho3-t35/tests/nearest.rs: within NEAREST_CHECK_DEG, or   *)
+      (* 1E-3 of the L-infinity gap to the next solution near a singularity  *)
+      GAP := 0.0;
+      IF NS >= 2 THEN
+        FOR I := 1 TO 6 DO
+          IF ABS (ALLE[1][I] - ALLE[2][I]) > GAP THEN GAP := ABS (ALLE[1][I] - ALLE[2][I]);
+      GAP := 1.0E-3 * GAP;
+      IF GAP < NEAREST_CHECK_DEG THEN GAP := NEAREST_CHECK_DEG;
+      FOR I := 1 TO 6 DO
+        IF NOT (ABS (M0[I] - ALLE[1][I]) <= GAP) THEN
+          BEGIN
+            INC (NOT_NEAREST);
+            IF NOT_NEAREST <= 5 THEN
+              WRITELN ('  not the nearest: RTRAN axis ', I, ' ', FMT_R (M0[I]), ', nearest ',
+                       FMT_R (ALLE[1][I]), ' of ', NS, ' solutions');
+            BREAK;
+          END;
     END;
   STABLE := TRUE;
 END;
@@ -792,6 +901,179 @@ BEGIN
   END;
 END;
 
+(* RTRAN with old values far from the answer (issue 9): every axis of the    *)
+(* old MK within +-20 deg (o20) or +-90 deg (o90) of the joints, or the MK  *)
+(* of independent random joints in the same ranges (ouni)                   *)
+PROCEDURE GEN_FAR_OLD;
+VAR I, J, S :INTEGER;
+    MK, RK, ALT :REALFELD;
+    G :ARRAY [0..5] OF REAL;
+    CAT :ANSISTRING;
+BEGIN
+  FOR S := 1 TO 3 DO
+    FOR I := 1 TO NFAR DO
+    BEGIN
+      RAND_MK (MK);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      RAND_EXT (RK);
+      ZERO (ALT);
+      CASE S OF
+        1 : BEGIN
+              CAT := 'o20';
+              FOR J := 1 TO 6 DO ALT[J] := MK[J] + UNI (-20.0, 20.0);
+            END;
+        2 : BEGIN
+              CAT := 'o90';
+              FOR J := 1 TO 6 DO ALT[J] := MK[J] + UNI (-90.0, 90.0);
+            END;
+        ELSE
+            BEGIN
+              CAT := 'ouni';
+              RAND_G (G, 0.0);
+              MK_OF_G (G, ALT);
+            END;
+      END;
+      RAND_EXT (ALT);
+      WRITE_R (CAT, 1, RK, ALT);
+    END;
+END;
+
+(*--------------------------------------------------------------------------*)
+(* The every-solution file MD_all.csv (RTRANP35_ALL; t35_golden all): the    *)
+(* RTRAN input format. A pose is kept only if its answer is defined well    *)
+(* below the golden tolerance: nudging the old MK by +-NUDGE_BIG_DEG and the *)
+(* pose by one ulp (POSE_NUDGE), and solving to TOL_FINE_MM, give the same  *)
+(* count, the same configuration bytes in the same order and                *)
+(* every MK within STABLE_DEG; no two neighbours of the sorted list are     *)
+(* tied (criterion 5 of STABLE); and every solution has ABS(SIN G5) >=      *)
+(* SIN5_MIN. Nearer the wrist singularity a solution polished from its      *)
+(* closed-form start is fixed only to the rounding floor of the residual    *)
+(* over the smallest singular value of its Jacobian (about L7*SIN G5) and   *)
+(* SIN G5 again for G4 and G6: at G5 = 1.4E-3 rad the two implementations   *)
+(* were measured 8.6E-9 degrees apart.                                      *)
+(*--------------------------------------------------------------------------*)
+VAR FA :TEXT;
+    NA :LONGINT;
+    BUFA :ARRAY [0..65535] OF CHAR;
+    WHY_ALL :ARRAY [1..4] OF LONGINT;   (* nudges, fine solve, ties, G5    *)
+
+FUNCTION SAME_ALL (NS :INTEGER; CONST A :TALLE_MK; CONST KA :TALLE_KFG;
+                   NT :INTEGER; CONST B :TALLE_MK; CONST KB :TALLE_KFG) :BOOLEAN;
+VAR K, I :INTEGER;
+BEGIN
+  SAME_ALL := FALSE;
+  IF NS <> NT THEN EXIT;
+  FOR K := 1 TO NS DO
+  BEGIN
+    IF KA[K] <> KB[K] THEN EXIT;
+    FOR I := 1 TO 6 DO
+      IF NOT (ABS (A[K][I] - B[K][I]) <= STABLE_DEG) THEN EXIT;
+  END;
+  SAME_ALL := TRUE;
+END;
+
+FUNCTION ALL_STABLE (CONST RK, ALT :REALFELD) :BOOLEAN;
+VAR A0, A1 :TALLE_MK;
+    K0, K1 :TALLE_KFG;
+    N0, N1, K, I :INTEGER;
+    R1, ALT1 :REALFELD;
+    L :TLIMITS35;
+BEGIN
+  ALL_STABLE := FALSE;
+  N0 := RTRANP35_ALL (RK, ALT, A0, K0, 1);
+  FOR K := 0 TO 3 DO
+  BEGIN
+    R1 := RK;
+    ALT1 := ALT;
+    IF K < 2 THEN
+      FOR I := 1 TO 6 DO ALT1[I] := ALT[I] + (2*K - 1) * NUDGE_BIG_DEG
+    ELSE POSE_NUDGE (RK, 2*K - 5, R1);
+    N1 := RTRANP35_ALL (R1, ALT1, A1, K1, 1);
+    IF NOT SAME_ALL (N0, A0, K0, N1, A1, K1) THEN BEGIN INC (WHY_ALL[1]); EXIT; END;
+  END;
+  L := LIM0;
+  L.TOL_POS := TOL_FINE_MM;
+  L.MAX_ITER := MAX_ITER_LIMIT;
+  IF SET_LIMITS35 (L, 1) <> 0 THEN FAIL ('t35_points: SET_LIMITS35 failed');
+  N1 := RTRANP35_ALL (RK, ALT, A1, K1, 1);
+  IF SET_LIMITS35 (LIM0, 1) <> 0 THEN FAIL ('t35_points: SET_LIMITS35 failed');
+  IF NOT SAME_ALL (N0, A0, K0, N1, A1, K1) THEN BEGIN INC (WHY_ALL[2]); EXIT; END;
+  FOR K := 1 TO N0 - 1 DO
+    IF NOT UNTIED (A0[K], A0[K + 1], ALT) THEN BEGIN INC (WHY_ALL[3]); EXIT; END;
+  WITH TRAFO_GLOBAL[1] DO
+    FOR K := 1 TO N0 DO
+      IF NOT (ABS (SIN (PM_1 * (A0[K][5] + KOPPL.F1*A0[K][4]) * DEG_TO_RAD)) >= SIN5_MIN) THEN
+        BEGIN
+          INC (WHY_ALL[4]);
+          EXIT;
+        END;
+  ALL_STABLE := TRUE;
+END;
+
+PROCEDURE WRITE_A (CONST CAT :ANSISTRING; CONST RK, MK_ALT :REALFELD);
+BEGIN
+  IF NOT ALL_STABLE (RK, MK_ALT) THEN
+    BEGIN
+      COUNT_DROP (CAT);
+      EXIT;
+    END;
+  WRITELN (FA, ROW_TEXT (NEXT_ID (CAT), 1, RK, MK_ALT));
+  INC (NA);
+END;
+
+(* NALL random poses (old MK exact: all0, within +-20 deg: all20, random     *)
+(* joints: alluni), and poses near the singular sets (allsg): the stretched *)
+(* or folded arm 1E-4..1E-2 rad away, G5 = +-1E-2..5E-2 rad (see SIN5_MIN)  *)
+PROCEDURE GEN_ALL;
+VAR I, J :INTEGER;
+    MK, RK, ALT :REALFELD;
+    G :ARRAY [0..5] OF REAL;
+    CAT :ANSISTRING;
+BEGIN
+  FOR I := 1 TO NALL DO
+  BEGIN
+    RAND_MK (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    CASE I MOD 3 OF
+      0 : BEGIN
+            CAT := 'all0';
+            ALT := MK;
+          END;
+      1 : BEGIN
+            CAT := 'all20';
+            ALT := MK;
+            FOR J := 1 TO 6 DO ALT[J] := MK[J] + UNI (-20.0, 20.0);
+          END;
+      ELSE
+          BEGIN
+            CAT := 'alluni';
+            ZERO (ALT);
+            RAND_G (G, 0.0);
+            MK_OF_G (G, ALT);
+          END;
+    END;
+    RAND_EXT (ALT);
+    WRITE_A (CAT, RK, ALT);
+  END;
+  FOR I := 1 TO 150 DO
+  BEGIN
+    RAND_G (G, 0.2);
+    CASE I MOD 3 OF
+      0 : G[2] := PI_HALBE_D - TRAFO_GLOBAL[1].GAMMA + SIGNR * LOGUNI (1.0E-4, 1.0E-2);
+      1 : G[2] := -PI_HALBE_D - TRAFO_GLOBAL[1].GAMMA + SIGNR * LOGUNI (1.0E-4, 1.0E-2);
+      ELSE G[4] := SIGNR * LOGUNI (1.0E-2, 5.0E-2);
+    END;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    PERTURB (MK, 20.0 * DEG_TO_RAD, ALT);
+    WRITE_A ('allsg', RK, ALT);
+  END;
+END;
+
 PROCEDURE HEADER (VAR F :TEXT; CONST A, B :ANSISTRING);
 VAR S :ANSISTRING;
     I :INTEGER;
@@ -827,18 +1109,25 @@ BEGIN
     END;
     STATE := SEED0 XOR FNV1A (MDNAME);
     NDROP := 0;
-    FOR I := 1 TO 4 DO WHY[I] := 0;
+    FOR I := 1 TO 6 DO WHY[I] := 0;
+    FOR I := 1 TO 4 DO WHY_ALL[I] := 0;
+    NOT_NEAREST := 0;
     SEQ := 0;
     NV := 0;
     NR := 0;
+    NA := 0;
     ASSIGN (FV, INCLUDETRAILINGPATHDELIMITER (OUTDIR) + MDNAME + '_vtran.csv');
     REWRITE (FV);
     SETTEXTBUF (FV, BUFV);
     ASSIGN (FR, INCLUDETRAILINGPATHDELIMITER (OUTDIR) + MDNAME + '_rtran.csv');
     REWRITE (FR);
     SETTEXTBUF (FR, BUFR);
+    ASSIGN (FA, INCLUDETRAILINGPATHDELIMITER (OUTDIR) + MDNAME + '_all.csv');
+    REWRITE (FA);
+    SETTEXTBUF (FA, BUFA);
     HEADER (FV, 'mk', 'rk');
     HEADER (FR, 'rk', 'mk');
+    HEADER (FA, 'rk', 'mk');
 
     GEN_RANDOM;
     GEN_WRIST;
@@ -857,14 +1146,22 @@ BEGIN
     GEN_NAN;
     GEN_KIN;
     GEN_EXT;
+    GEN_FAR_OLD;
+    GEN_ALL;
 
     CLOSE (FV);
     CLOSE (FR);
-    WRITE (MDNAME, ': ', NV, ' VTRAN rows, ', NR, ' RTRAN rows; unstable RTRAN cases dropped:');
+    CLOSE (FA);
+    WRITE (MDNAME, ': ', NV, ' VTRAN rows, ', NR, ' RTRAN rows, ', NA,
+           ' every-solution poses; unstable cases dropped:');
     FOR I := 1 TO NDROP DO WRITE (' ', DROP_CAT[I], ' ', DROP_N[I]);
     WRITELN;
     WRITELN ('  (why: code under +-', NUDGE_BIG_DEG:0:6, ' deg ', WHY[1], '; code or iterations under +-1E-11 deg ',
-             WHY[2], '; MK under it ', WHY[3], '; fine solve ', WHY[4], ')');
+             WHY[2], '; MK under it ', WHY[3], '; fine solve ', WHY[4], '; pose nudge ', WHY[5],
+             '; tie ', WHY[6], '; every solution: nudges ', WHY_ALL[1], ', fine solve ',
+             WHY_ALL[2], ', ties ', WHY_ALL[3], ', G5 ', WHY_ALL[4], ')');
+    IF NOT_NEAREST > 0 THEN
+      WRITELN ('  WARNING: ', NOT_NEAREST, ' RTRAN results are not the nearest solution');
     (* the next file must not see this one's slot *)
     FILLCHAR (TRAFO_GLOBAL[1], SIZEOF (TTRAFO_GLOBAL), 0);
   END;

@@ -11,6 +11,10 @@
 //!   VTRAN modulo 360°, the MK columns plainly), and copied external axes exactly;
 //! - the RTRAN iteration counts must agree on at least [`ITER_AGREEMENT`] of the cases.
 //!
+//! For every `<md>_all.csv` (RTRANP35_ALL, `t35_golden all`) every pose goes through
+//! `T35::rtranp35_all`: the same `trans_err`, the same number of solutions in the same order
+//! (nearest first), the same configuration bytes, and every axis within [`TOL`].
+//!
 //! Every run prints (use `--nocapture`) the maximum deviation per column and per category and
 //! the iteration-count agreement; a failure prints the case id, the column, the expected
 //! (Pascal) and the actual (Rust) value.
@@ -18,17 +22,22 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
-use rho3_t35_tests::md::{self, Md, ToolOri};
-use rho3_t35_tests::repo_root;
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
 use rho3_t35::{set_limits, Limits, REALFELD, T35, TTRAN};
+use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
+use rho3_t35_tests::md::{self, Md, ToolOri};
+use rho3_t35_tests::repo_root;
 
 /// Largest deviation allowed between the Pascal reference and the core (mm or degrees).
 const TOL: f64 = 1e-9;
-/// Share of RTRAN cases whose iteration counts must agree.
-const ITER_AGREEMENT: f64 = 0.999;
+/// Share of RTRAN cases whose iteration counts must agree. The counts are informational:
+/// after a fallback to every solution they add the Newton evaluations of every polished
+/// root, whose closed-form starts have position residuals near `TOL_POS`, so the x87 and
+/// libm roundings move them by ±1 on about 1 % of the far-start cases and on 13 % of the
+/// `w5z` cases (θ5 = 0 exactly). The fast path alone agreed on 99.99 %; a porting error
+/// of it shows on nearly every row.
+const ITER_AGREEMENT: f64 = 0.98;
 /// Fewest cases a point file must have (issue 3).
 const MIN_ROWS: usize = 5000;
 
@@ -289,6 +298,20 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
     rep
 }
 
+/// The every-solution files `fixtures/golden/<md>_all.csv`, by machine-data name.
+fn all_files(root: &Path) -> Vec<String> {
+    let dir = root.join("fixtures/golden");
+    let mut v: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .filter_map(|e| {
+            let f = e.ok()?.file_name().into_string().ok()?;
+            f.strip_suffix("_all.csv").map(str::to_string)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
 fn golden_files(root: &Path) -> Vec<(String, bool)> {
     let dir = root.join("fixtures/golden");
     let mut v: Vec<(String, bool)> = std::fs::read_dir(&dir)
@@ -347,6 +370,161 @@ fn every_machine_data_file_has_its_golden_files() {
             "fixtures/golden/{m}_*.csv has no fixtures/md/{m}.toml"
         );
     }
+    assert_eq!(
+        all_files(&root),
+        mds,
+        "fixtures/golden/<md>_all.csv for exactly the machine data: run make -C pascal_ref golden"
+    );
+}
+
+/// One every-solution file: (poses, solutions, failures, max deviation per column).
+fn run_all_file(root: &Path, md_name: &str) -> (usize, usize, Vec<String>, Vec<Max>) {
+    let name = format!("{md_name}_all");
+    let m = md::load(&root.join("fixtures/md").join(format!("{md_name}.toml")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut t35 = install(&m);
+    let points = csv::read(&root.join("fixtures/points").join(format!("{name}.csv")));
+    let golden = csv::read(&root.join("fixtures/golden").join(format!("{name}.csv")));
+    let n = (points.header.len() - 2) / 2;
+    let mut gwant: Vec<String> = ["id", "trans_err", "count", "k", "cfg"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    gwant.extend((1..=n).map(|i| format!("mk{i}")));
+    assert_eq!(golden.header, gwant, "{name}: golden-file header");
+    let num = |s: &str, line: usize| {
+        parse_f64(s).unwrap_or_else(|| panic!("{name}:{line}: not a number: `{s}`"))
+    };
+    let int = |s: &str, line: usize| -> i64 {
+        s.parse()
+            .unwrap_or_else(|_| panic!("{name}:{line}: not an integer: `{s}`"))
+    };
+    let mut failures = Vec::new();
+    let mut cols: Vec<Max> = (0..n).map(|_| Max::default()).collect();
+    let (mut poses, mut solutions) = (0usize, 0usize);
+    let mut g = golden.rows.iter().peekable();
+    let mut out = [[0.0; 20]; rho3_t35::ik::MAX_SOLUTIONS];
+    let mut cfg = [rho3_t35::ik::Config::from_byte(0); rho3_t35::ik::MAX_SOLUTIONS];
+    for (pl, p) in &points.rows {
+        assert_eq!(p.len(), 2 + 2 * n, "{name}: points line {pl}: field count");
+        let id = &p[0];
+        let kin: i64 = int(&p[1], *pl);
+        let mut a: REALFELD = [0.0; 20];
+        let mut b: REALFELD = [0.0; 20];
+        for i in 0..n {
+            a[i] = num(&p[2 + i], *pl);
+            b[i] = num(&p[2 + n + i], *pl);
+        }
+        let rows: Vec<&(usize, Vec<String>)> = {
+            let mut v = Vec::new();
+            while let Some(r) = g.next_if(|r| &r.1[0] == id) {
+                v.push(r);
+            }
+            v
+        };
+        assert!(!rows.is_empty(), "{name}: no golden rows for {id}");
+        poses += 1;
+        let g_code = int(&rows[0].1[1], rows[0].0) as i16;
+        let g_count = int(&rows[0].1[2], rows[0].0) as usize;
+        let r = match i8::try_from(kin) {
+            Err(_) => Err(rho3_t35::TransErr::KinOutOfRange),
+            Ok(k) => t35.rtranp35_all(&a, &b, &mut out, &mut cfg, k),
+        };
+        let (code, count) = match r {
+            Ok(c) => (0, c),
+            Err(e) => (e.code(), 0),
+        };
+        if code != g_code || count != g_count {
+            failures.push(format!(
+                "{name}: {id}: trans_err/count: expected {g_code}/{g_count}, actual {code}/{count}"
+            ));
+            continue;
+        }
+        assert_eq!(rows.len(), count.max(1), "{name}: {id}: golden rows");
+        if count == 0 {
+            for (i, f) in rows[0].1[5..].iter().enumerate() {
+                let x = num(f, rows[0].0);
+                if !bits_same(x, b[i]) {
+                    failures.push(format!(
+                        "{name}: {id}: mk{}: Pascal changed the old values on failure",
+                        i + 1
+                    ));
+                }
+            }
+            continue;
+        }
+        solutions += count;
+        for (k, (gl, gr)) in rows.iter().map(|r| (&r.0, &r.1)).enumerate() {
+            assert_eq!(
+                int(&gr[3], *gl) as usize,
+                k + 1,
+                "{name}: {id}: solution order"
+            );
+            let g_cfg = int(&gr[4], *gl);
+            if g_cfg != cfg[k].to_byte() as i64 {
+                failures.push(format!(
+                    "{name}: {id}: solution {}: cfg: expected {g_cfg}, actual {} ({})",
+                    k + 1,
+                    cfg[k].to_byte(),
+                    cfg[k]
+                ));
+            }
+            for i in 0..n {
+                let e = num(&gr[5 + i], *gl);
+                let d = if i >= 6 {
+                    if bits_same(e, out[k][i]) {
+                        0.0
+                    } else {
+                        f64::INFINITY
+                    }
+                } else {
+                    dev(e, out[k][i], false)
+                };
+                cols[i].see(d, id);
+                if d > TOL || d.is_nan() {
+                    failures.push(format!(
+                        "{name}: {id}: solution {}: mk{}: expected {}, actual {}, deviation {d:.3e}",
+                        k + 1,
+                        i + 1,
+                        fmt_f64(e),
+                        fmt_f64(out[k][i])
+                    ));
+                }
+            }
+        }
+    }
+    assert!(g.next().is_none(), "{name}: golden rows beyond the points");
+    (poses, solutions, failures, cols)
+}
+
+#[test]
+fn golden_all_solutions_agree_with_the_pascal_reference() {
+    let root = repo_root();
+    let files = all_files(&root);
+    assert!(!files.is_empty(), "no fixtures/golden/*_all.csv");
+    let mut failures = Vec::new();
+    for m in &files {
+        let (poses, solutions, f, cols) = run_all_file(&root, m);
+        let c: Vec<String> = cols
+            .iter()
+            .enumerate()
+            .map(|(i, x)| format!("mk{} {:.2e} ({})", i + 1, x.dev, x.id))
+            .collect();
+        eprintln!(
+            "== {m}_all: {poses} poses, {solutions} solutions; max deviation {}",
+            c.join(", ")
+        );
+        assert!(poses >= 250, "{m}_all: only {poses} poses");
+        failures.extend(f);
+    }
+    for f in failures.iter().take(60) {
+        eprintln!("FAIL {f}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} every-solution mismatches",
+        failures.len()
+    );
 }
 
 #[test]
