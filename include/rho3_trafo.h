@@ -11,7 +11,8 @@
  *    RTRANP35 (and any NULL pointer) also TRAFO_GLOBAL[kin - 1].TRANS_ERR for kin in 1..10.
  *    On failure no output is written, and a failed TRAFO_INIT35 / rho3_md_load_toml leaves
  *    the slot as it was. Checks in this order: kin (8), NULL pointers (11), slot initialised
- *    (9), finite inputs (7), then the kinematics (1..6).
+ *    (9), finite inputs (7), inputs within the documented domain (14), then the kinematics
+ *    (1..6).
  *  - Inputs are copied before any output is written: mk == rk is allowed.
  *  - NOT REENTRANT PER KIN: the state is per KIN (TRAFO_GLOBAL[kin - 1]), like the original;
  *    calls on the same kin must not overlap. Calls on different kin may run on different
@@ -125,10 +126,42 @@
 #define RHO3_TRANS_ERR_INTERNAL 13
 
 /**
- * `TRANS_ERR` 15, RTRAN in a given configuration: the pose has solutions, but none in the
- * requested configuration.
+ * `TRANS_ERR` 14: a finite input outside the documented domain: an angle beyond ±1e6°, a
+ * position or length beyond ±1e5 mm, a coupling factor beyond ±10 (`docs/robustness.md`).
+ */
+#define RHO3_TRANS_ERR_OUT_OF_DOMAIN 14
+
+/**
+ * `TRANS_ERR` 15, RTRAN in a configuration (`rho3_rtran_cfg`): the pose has solutions, but
+ * none in the requested configuration.
  */
 #define RHO3_TRANS_ERR_CONFIG_NOT_FOUND 15
+
+/**
+ * Most solutions `rho3_rtran_all` can report: the IK's fixed capacity (a pose of this arm
+ * has at most 12).
+ */
+#define RHO3_MAX_SOLUTIONS 16
+
+/**
+ * Bit of a configuration byte (`rho3_rtran_all`): the wrist point behind axis 1.
+ */
+#define RHO3_CFG_BACK 1
+
+/**
+ * Bit of a configuration byte: the wrist point below the lower-arm line (elbow down).
+ */
+#define RHO3_CFG_BELOW 2
+
+/**
+ * Bit of a configuration byte: axis 5 negative as the machine counts it.
+ */
+#define RHO3_CFG_WRIST_NEG 4
+
+/**
+ * Shift of the branch index in a configuration byte (bits 3..7).
+ */
+#define RHO3_CFG_INDEX_SHIFT 3
 
 /**
  * `REALFELD = ARRAY [1..MAX_ACHS] OF REAL`: machine axes (MK) or space coordinates (RK).
@@ -933,7 +966,7 @@ extern int16_t TRF_CNT;
  * written to `rk` (X, Y, Z in mm, then O, A, T in degrees; external axes copied).
  *
  * The incoming `rk[3..5]` are the old O, A, T (branch choice and unwrapping). Results in
- * `TRANS_ERR`: 0, or 8, 11, 9, 7, 1 (in that order of checks); on failure `rk` is left
+ * `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 1 (in that order of checks); on failure `rk` is left
  * exactly as it was. Counts `TRF_CNT` on every call. `mk == rk` is allowed.
  *
  * # Safety
@@ -948,7 +981,7 @@ void VTRANP35(REALFELD *mk, REALFELD *rk, int8_t kin);
  *
  * The incoming `mk[0..5]` are the old axes: the iteration starts from them, every branch is
  * chosen nearest to them and every result is unwrapped to within ±180° of them. Results in
- * `TRANS_ERR`: 0, or 8, 11, 9, 7, 2..6 (in that order of checks); on failure `mk` is left
+ * `TRANS_ERR`: 0, or 8, 11, 9, 7, 14, 2..6 (in that order of checks); on failure `mk` is left
  * exactly as it was. On success the slot's `VAR.V34.IK_ITER` holds the outer iterations
  * used. `mk == rk` is allowed.
  *
@@ -959,9 +992,29 @@ void VTRANP35(REALFELD *mk, REALFELD *rk, int8_t kin);
 void RTRANP35(REALFELD *rk, REALFELD *mk, int8_t kin);
 
 /**
+ * Every solution of the TCP `rk` (mm, degrees): solution k goes to `mk_out[k]` (machine
+ * axes in degrees, unwrapped to the old axes, external axes copied from `rk`) and its
+ * configuration byte to `cfg_out[k]` (`RHO3_CFG_*` bits, branch index in bits 3..7),
+ * nearest first by RTRANP35's metric: the largest axis change, ties within 1e-9° broken by
+ * the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`.
+ *
+ * Returns the number of solutions (0..16; at most `cap` are written, the rest are counted
+ * only), or a negative code: −8, −11 (a NULL pointer, or `cap` < 1, which leaves no room
+ * for the old axes), −9, −7, −2..−4, −6. `TRANS_ERR` (global and slot) is 0 or that code.
+ * On failure nothing is written.
+ *
+ * # Safety
+ * `rk` is NULL or points to 20 readable doubles; `mk_out` is NULL or points to `cap`
+ * writable `REALFELD`s, the first one readable; `cfg_out` is NULL or points to `cap`
+ * writable bytes. No alignment needed; `rk` may be `mk_out[0]`. No other call on the same
+ * `kin` runs at the same time.
+ */
+int16_t rho3_rtran_all(int8_t kin, const REALFELD *rk, REALFELD *mk_out, uint8_t *cfg_out, int16_t cap);
+
+/**
  * `TRAFO_INIT35(TRAN, KIN)`: validates the machine data `tran` and initialises the slot of
  * `kin` from it (frames, case 34, default tolerances). Returns the code it also stores in
- * `TRANS_ERR`: 0, 8, 11 or 10.
+ * `TRANS_ERR`: 0, 8, 11, 10 or 14 (machine data beyond the domain).
  *
  * On failure the slot is left exactly as it was (a slot that was initialised stays usable),
  * as the Pascal `TRAFO_INIT35` does; a NULL `tran` also sets the slot's `TRANS_ERR` to 11. On

@@ -43,6 +43,9 @@ CONST
                                    (* relative residual                      *)
   BRANCH_ERR_ULPS :REAL = 16.0;    (* rounding unit of the branch functions, *)
                                    (* in EPSILON_D                           *)
+  STEEP_SIN5 :REAL = 0.2;          (* below this ABS(SIN G5) a root is       *)
+                                   (* refined on the exact branch product    *)
+                                   (* before Newton (ZWEIG_VERFEINERN)       *)
 {$WRITEABLECONST ON}
 
 TYPE
@@ -101,6 +104,12 @@ USES MATH;
 CONST
   LOCAL_GROW :REAL = 1.25;     (* an undecided chart is enlarged by this     *)
                                (* before it is resampled                     *)
+  REFINE_STEP :REAL = 1.1920928955078125E-07;  (* 2^-23 RAD OF G5: THE STEP  *)
+                               (* OF THE DIFFERENCE QUOTIENT OF ZWEIG_VERFEINERN *)
+  REFINE_HALF_C :REAL = 0.9999999999999982;    (* COS, SIN OF REFINE_STEP/2  *)
+  REFINE_HALF_S :REAL = 5.960464477539059E-08;
+  REFINE_MAX_RAD :REAL = 1.0E-3;   (* LARGEST SECANT STEP (RAD OF G5)        *)
+  REFINE_STEPS = 3;                (* SECANT STEPS                           *)
 {$WRITEABLECONST ON}
 
 FUNCTION TAN_R (X :REAL) :REAL;
@@ -442,9 +451,41 @@ BEGIN
     END;
 END;
 
+(* all.rs refine_theta5: refines a root of the shoulder branch K on the     *)
+(* exact P_SIGMA by secant steps from the polynomial's root (accurate to    *)
+(* its coefficients), keeping a step only when it lowers ABS(P_SIGMA);      *)
+(* LAM, MU and B are updated in place                                       *)
+PROCEDURE ZWEIG_VERFEINERN (CONSTREF G :TTRAFO_GLOBAL; CONST TG :TZIEL; K :INTEGER;
+                            VAR LAM, MU :REAL; VAR B :TZWEIG);
+VAR BH, BN :TZWEIGE;
+    D, H, C, S, LN, MN :REAL;
+    I :INTEGER;
+BEGIN
+  FOR I := 1 TO REFINE_STEPS DO
+  BEGIN
+    C := REFINE_HALF_C;
+    S := REFINE_HALF_S;
+    IF NOT ZWEIGE (G, TG, LAM*C - MU*S, MU*C + LAM*S, BH) THEN EXIT;
+    D := -B.P*REFINE_STEP/(BH[K].P - B.P);
+    IF NOT (ABS (D) < REFINE_MAX_RAD) THEN EXIT;
+    (* TURN THE HALF-ANGLE BY D/2 (ABS(D/2) < 5E-4: THREE TAYLOR TERMS ARE EXACT) *)
+    H := 0.5*D;
+    C := 1.0 - 0.5*H*H;
+    S := H - H*H*H/6.0;
+    LN := LAM*C - MU*S;
+    MN := MU*C + LAM*S;
+    IF NOT ZWEIGE (G, TG, LN, MN, BN) THEN EXIT;
+    IF NOT (ABS (BN[K].P) < ABS (B.P)) THEN EXIT;
+    LAM := LN;
+    MU := MN;
+    B := BN[K];
+  END;
+END;
+
 (* all.rs polish_candidate: the branches vanishing at C, G1..G3 from each,  *)
-(* polished by Newton with the wrist flip held at the sign of SIN G5;       *)
-(* converged ones go into L                                                 *)
+(* polished by Newton with the wrist flip held at the sign of SIN G5 (near  *)
+(* G5 = 0 and +-180 degrees from the root refined on the exact branch       *)
+(* product, ZWEIG_VERFEINERN); converged ones go into L                     *)
 PROCEDURE POLIEREN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
                     CONST ALT :TGELENK; CONST TG :TZIEL; CONST C :TKANDIDAT;
                     VAR L :TLOESUNGEN; VAR SCHULTER_SINGULAER :BOOLEAN);
@@ -453,7 +494,8 @@ VAR BS :TZWEIGE;
     ZW :ARRAY [1..4] OF INTEGER;         (* shoulder branch,                *)
     PHI :ARRAY [1..4] OF REAL;           (* PHI branch                      *)
     N, K, T, RC, I :INTEGER;
-    PM_PHI, E, EMAG, BEST, S5 :REAL;
+    PM_PHI, E, EMAG, BEST, S5, LAM, MU :REAL;
+    B :TZWEIG;
     MIT_VZ :BOOLEAN;
     VZ :REAL;
     P :TIK;
@@ -496,7 +538,14 @@ BEGIN
   FOR T := 1 TO N DO
   BEGIN
     IF NOT ((REL[T] <= BRANCH_REL_TOL) OR (REL[T] = BEST)) THEN CONTINUE;
-    Q := ARM_WINKEL (BS[ZW[T]], C.LAM, PHI[T]);
+    (* NEAR G5 = 0 AND +-180 DEG THE POSITION RESIDUAL IN G1..G3 IS STEEP (G4 IS *)
+    (* POORLY FIXED BY THE ORIENTATION THERE): START FROM THE ROOT REFINED TO  *)
+    (* DOUBLE PRECISION ON THE EXACT BRANCH PRODUCT                             *)
+    LAM := C.LAM;
+    MU := C.MU;
+    B := BS[ZW[T]];
+    IF ABS (S5) < STEEP_SIN5 THEN ZWEIG_VERFEINERN (G, TG, ZW[T], LAM, MU, B);
+    Q := ARM_WINKEL (B, LAM, PHI[T]);
     (* ik/newton.rs newton_from *)
     SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
     RC := NEWTON (G, P, Q, SC, AUSWERTUNG (G, P, SC), G.MAX_ITER, LS);
@@ -718,4 +767,9 @@ INITIALIZATION
   KONSTANTE_PRUEFEN ('BRANCH_REL_TOL', BRANCH_REL_TOL, $3EB0C6F7A0B5ED8D);
   KONSTANTE_PRUEFEN ('BRANCH_ERR_ULPS', BRANCH_ERR_ULPS, $4030000000000000);
   KONSTANTE_PRUEFEN ('LOCAL_GROW', LOCAL_GROW, $3FF4000000000000);
+  KONSTANTE_PRUEFEN ('STEEP_SIN5', STEEP_SIN5, $3FC999999999999A);
+  KONSTANTE_PRUEFEN ('REFINE_STEP', REFINE_STEP, $3E80000000000000);
+  KONSTANTE_PRUEFEN ('REFINE_HALF_C', REFINE_HALF_C, $3FEFFFFFFFFFFFF0);
+  KONSTANTE_PRUEFEN ('REFINE_HALF_S', REFINE_HALF_S, $3E6FFFFFFFFFFFFB);
+  KONSTANTE_PRUEFEN ('REFINE_MAX_RAD', REFINE_MAX_RAD, $3F50624DD2F1A9FC);
 END.

@@ -504,7 +504,9 @@ FUNCTION RTRANP35_ALL (CONST RK, MK_ALT :REALFELD; VAR AUS :TALLE_MK;
                        VAR KFG :TALLE_KFG; KIN :BYTE) :INTEGER;
 (*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
 (* The prelude is RTRANP35's (trafo.rs Reverse::new): KIN, RTYP, finite     *)
-(* inputs, the old joints through the coupling, the flange frame.           *)
+(* inputs, the input domain (code 14), the old joints through the coupling, *)
+(* the flange frame. Every solution must stay in the domain (code 14 for    *)
+(* the call otherwise, trafo.rs Reverse::write).                           *)
 LABEL 99;
 VAR I, J, K, N, CODE :INTEGER;
     PM :REAL;
@@ -515,6 +517,7 @@ VAR I, J, K, N, CODE :INTEGER;
     CFG :ARRAY [1..MAX_LOESUNGEN] OF INTEGER;
     DIST :ARRAY [1..MAX_LOESUNGEN] OF TABSTAND;
     TS :TGELENK;
+    ERG :REALFELD;
     TC :INTEGER;
     TD :TABSTAND;
 BEGIN
@@ -540,6 +543,8 @@ BEGIN
       IF NOT FINITE_R (RK[I]) THEN GOTO 99;
     FOR I := 1 TO 6 DO
       IF NOT FINITE_R (MK_ALT[I]) THEN GOTO 99;
+    CODE := TE_DOMAENE;
+    IF NOT DOMAENE_RTRAN (TRAFO_GLOBAL[KIN], RK, MK_ALT) THEN GOTO 99;
     FOR I := 1 TO 6 DO
       MK_A[I] := MK_ALT[I] * DEG_TO_RAD;
     PM := PM_1;
@@ -572,6 +577,14 @@ BEGIN
         TD := DIST[J]; DIST[J] := DIST[J - 1]; DIST[J - 1] := TD;
         DEC (J);
       END;
+    END;
+    FOR K := 1 TO L.LEN DO
+    BEGIN
+      ERG := MK_ALT;
+      FOR I := 1 TO 6 DO
+        ERG[I] := SOL[K][I] * RAD_TO_DEG;
+      CODE := TE_DOMAENE;
+      IF NOT ACHSEN_IM_BEREICH (TRAFO_GLOBAL[KIN], ERG) THEN GOTO 99;
     END;
     FOR K := 1 TO L.LEN DO
     BEGIN

@@ -18,6 +18,15 @@
 //!   intrinsic Z-Y'-X'' angles, `R = Rz(O)·Ry(A)·Rx(T)`. The TCP is `RKSYS·T(θ)·G_MATRIX`.
 //! - Indices are 0-based here (Pascal `MK[1]` is `mk[0]`); see [`consts`] for named indices.
 //! - `TRANS_ERR` codes are in [`error`]; on failure the output array is left untouched.
+//! - Every entry point accepts the input domain of [`domain`] (angles within ±1e6°,
+//!   positions within ±1e5 mm) and refuses anything beyond it with code 14.
+//!
+//! ## Continuous-path motion
+//! The seed's CP generator around the transformation: [`df_lin`] (Paul's drive function,
+//! eqs. 46–68 rederived), [`df_circ`] (the circle through an auxiliary point), [`timelaw`]
+//! (trapezoid and S-curve on the path parameter) and [`cp`] (one IPO cycle: `T_POS(r)` →
+//! `RTRANP35` seeded with the previous cycle's axes, and the axis speed and acceleration
+//! checks). All of it allocation-free and bounded; `docs/cp-motion.md` has the method.
 //!
 //! ## Example
 //! ```
@@ -43,19 +52,25 @@
 
 pub mod arctan;
 pub mod consts;
+pub mod cp;
+pub mod df_circ;
+pub mod df_lin;
 pub mod dk;
+pub mod domain;
 pub mod error;
 pub mod frame;
+pub mod geom;
 pub mod ik;
 pub mod layout;
+pub mod timelaw;
 pub mod trafo;
 
 pub use arctan::ARC_TAN;
 pub use error::{trans_err_text, TransErr, TRANS_OK};
 pub use layout::*;
 pub use trafo::{
-    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_path, set_limits,
-    trafo_init35, trf_cnt_next, vtran, Limits, RtranPath, T35,
+    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_iteration_bound,
+    rtran_path, set_limits, trafo_init35, trf_cnt_next, vtran, Limits, RtranPath, T35,
 };
 
 impl TTRAN {

@@ -122,6 +122,7 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     if !all_finite(&mk[..n]) || !all_finite(&rk[RK_O..=RK_T]) {
         return Err(TransErr::NonFinite);
     }
+    crate::domain::check_vtran(g, mk, rk)?;
     let th = Coupling::of(g).couple(&rad6(mk));
     let arm = Arm::new(g.ARM.l());
     let (flange, sc) = dk(&arm, &th);
@@ -135,6 +136,8 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     ];
     let oat =
         oat_from_rot(&tcp.r, old, g.VAR.v34().EPS_CA).ok_or(TransErr::DegenerateOrientation)?;
+    let oat_deg = oat.oat.map(|x| x * RAD_TO_DEG);
+    crate::domain::check_oat_result(&oat_deg)?;
     let e = g.SINCOS_EXPORT.sc_mut();
     (e.SIN1, e.SIN2, e.SIN3) = (sc.s1, sc.s2, sc.s23);
     (e.COS1, e.COS2, e.COS3) = (sc.c1, sc.c2, sc.c23);
@@ -142,9 +145,7 @@ fn vtran_inner(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, rk: &mut REALFELD) -> Resul
     rk[RK_X] = tcp.p[0];
     rk[RK_Y] = tcp.p[1];
     rk[RK_Z] = tcp.p[2];
-    rk[RK_O] = oat.oat[0] * RAD_TO_DEG;
-    rk[RK_A] = oat.oat[1] * RAD_TO_DEG;
-    rk[RK_T] = oat.oat[2] * RAD_TO_DEG;
+    rk[RK_O..=RK_T].copy_from_slice(&oat_deg);
     rk[AX_EXT..n].copy_from_slice(&mk[AX_EXT..n]);
     Ok(())
 }
@@ -183,6 +184,7 @@ impl Reverse {
         if !all_finite(&rk[..n]) || !all_finite(&mk_old[..AX_EXT]) {
             return Err(TransErr::NonFinite);
         }
+        crate::domain::check_rtran(g, rk, mk_old)?;
         let cp = Coupling::of(g);
         let mk_old = rad6(mk_old);
         let g_old = cp.couple(&mk_old);
@@ -208,12 +210,21 @@ impl Reverse {
         })
     }
 
-    /// Writes machine axes `out` (rad) and the external axes of `rk` to `mk`.
-    fn write(&self, out: &[f64; 6], rk: &REALFELD, mk: &mut REALFELD) {
-        for i in 0..AX_EXT {
-            mk[i] = out[i] * RAD_TO_DEG;
-        }
+    /// Writes machine axes `out` (rad) and the external axes of `rk` to `mk`, or code 14
+    /// with `mk` untouched when the result, unwrapped to old values at the domain's edge,
+    /// leaves the domain.
+    fn write(
+        &self,
+        g: &TTRAFO_GLOBAL,
+        out: &[f64; 6],
+        rk: &REALFELD,
+        mk: &mut REALFELD,
+    ) -> Result<(), TransErr> {
+        let deg: [f64; AX_EXT] = core::array::from_fn(|i| out[i] * RAD_TO_DEG);
+        crate::domain::check_result(g, &deg)?;
+        mk[..AX_EXT].copy_from_slice(&deg);
         mk[AX_EXT..self.n].copy_from_slice(&rk[AX_EXT..self.n]);
+        Ok(())
     }
 
     /// Every solution in machine axes (rad, unwrapped to the old ones), with its label and
@@ -257,7 +268,7 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
     };
     let (out, iterations) =
         nearest_solution(&rv.arm, &rv.par, &rv.cp, &rv.flange, &rv.g_old, &rv.mk_old)?;
-    rv.write(&out, rk, mk);
+    rv.write(g, &out, rk, mk)?;
     let v = g.VAR.v34_mut();
     v.IK_ITER = iterations;
     v.EPS_RELI = eps_reli;
@@ -292,9 +303,13 @@ pub fn rtran_all(
     let r = (|| {
         let rv = Reverse::new(g, rk, mk_old)?;
         let (v, n) = rv.all()?;
+        let mut tmp = *mk_old;
+        for s in &v[..n] {
+            rv.write(g, &s.0, rk, &mut tmp)?;
+        }
         for (k, (o, c)) in out.iter_mut().zip(cfg.iter_mut()).take(n).enumerate() {
             *o = *mk_old;
-            rv.write(&v[k].0, rk, o);
+            rv.write(g, &v[k].0, rk, o)?;
             *c = v[k].1;
         }
         Ok(n)
@@ -320,10 +335,16 @@ pub fn rtran_cfg(
             .iter()
             .find(|(_, c, _)| c.same_flags(&want) && (!with_index || c.index == want.index))
             .ok_or(TransErr::ConfigNotFound)?;
-        rv.write(&hit.0, rk, mk);
-        Ok(())
+        rv.write(g, &hit.0, rk, mk)
     })();
     record(g, r)
+}
+
+/// The bound on the iterations RTRANP35 reports (and stores in `IK_ITER`) for an iteration
+/// bound `max_iter` per Newton start: the fast path makes at most two starts; a fallback to
+/// every solution polishes at most [`ik::all::MAX_CANDIDATES`] more.
+pub const fn rtran_iteration_bound(max_iter: i16) -> i32 {
+    (2 + ik::all::MAX_CANDIDATES as i32) * max_iter as i32
 }
 
 /// Two machine-axis distances (L∞, rad) within this are a tie, broken by the Euclidean
@@ -449,9 +470,11 @@ fn nearest_solution_path(
 ///
 /// Rules: `RTYP` = 35; `PM_1` (`RESERV1_BYTE`) ±1; `AXANZ` (`RESERV2_BYTE`) 6..20; L1..L7
 /// finite and ≥ 0 with L2 > 0 and L4² + L5² > 0; L8 = 0; F1..F4 finite, F5..F8 = 0;
-/// `RK_OFFSET` and `FLANSCH_KORR` finite.
+/// `RK_OFFSET` and `FLANSCH_KORR` finite (code 10); then the domain of [`crate::domain`]
+/// (code 14).
 pub fn trafo_init35(tran: &TTRAN, g: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
     validate_tran(tran)?;
+    crate::domain::check_tran(tran)?;
     let mut s = TTRAFO_GLOBAL::zeroed();
     s.GK_ERLAUBT = tran.GK_ERLAUBT;
     s.AXANZ = tran.RESERV2_BYTE as i16;
@@ -687,8 +710,8 @@ impl T35 {
         cfg: &mut [ik::Config],
         kin: i8,
     ) -> Result<usize, TransErr> {
-        let r = kin_index(kin)
-            .and_then(|k| rtran_all(&mut self.TRAFO_GLOBAL[k], rk, mk_old, out, cfg));
+        let r =
+            kin_index(kin).and_then(|k| rtran_all(&mut self.TRAFO_GLOBAL[k], rk, mk_old, out, cfg));
         self.finish(r)
     }
 
