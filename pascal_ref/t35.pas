@@ -188,7 +188,9 @@ CASE RTYP :BYTE OF (*--- RTYP-ABHAENGIGE VARIABLEN-DEF ---*)
       GAMMA :REAL;      (*ELBOW ANGLE OFFSET ATAN2(L4,L5) (RAD)               *)
       R_WRIST :REAL;    (*MAX. DISTANCE WRIST POINT - FLANGE, L7+2*L6 (MM)    *)
       MAX_ITER :INTEGER; (*ITERATION BOUND OF THE IK                          *)
-      IK_ITER :INTEGER); (*ITERATIONS USED BY THE LAST RTRAN                  *)
+      IK_ITER :INTEGER;  (*ITERATIONS USED BY THE LAST RTRAN                  *)
+      ZERO_OFS :ARRAY [1..6] OF REAL); (*ACHS-NULLPUNKTE Z1..Z6 (RAD):     *)
+                         (*G AUS MK+Z VOR DER KOPPLUNG, [zero] offset_deg     *)
 
   80,81,82 :
     (EINHEITS_GR :THOMO_TRAMA); (*GREIFER MIT EINHEITS-*)
@@ -273,6 +275,7 @@ CONST
 CONST
   DEFAULT_MAX_ITER = 30;    (* OUTER ITERATIONS OF THE IK                    *)
   MAX_ITER_LIMIT   = 200;   (* LARGEST MAX_ITER MACHINE DATA MAY SET         *)
+  MAX_ZERO_OFFSET_DEG = 180.0; (* LARGEST ABS. ZERO OFFSET (DEG), consts.rs   *)
   RTYP_T35         = 35;
   AXANZ_MIN        = 6;
 
@@ -303,6 +306,8 @@ TYPE
     EPS_AUSGESTRECKT, EPS_EINGEKLAFFT, EPS_CA :REAL;
     MAX_ITER :INTEGER;
   END;
+  (*T35-REF: project: the axis zero offsets of the machine data, degrees.   *)
+  TZERO35 = ARRAY [1..6] OF REAL;
 
 (*==========================================================================*)
 (* The transformation (seed skeletons, bodies filled with the PIAP          *)
@@ -317,6 +322,11 @@ PROCEDURE TRAFO_INIT35 (CONSTREF TRAN :TTRAN; KIN :BYTE); CDECL;
 (* Returns 0, 8 (KIN), 9 (not initialised) or 10 (invalid); touches neither *)
 (* TRANS_ERR nor, on failure, the slot (trafo.rs "set_limits").            *)
 FUNCTION SET_LIMITS35 (CONSTREF LIM :TLIMITS35; KIN :BYTE) :INTEGER; CDECL;
+(*T35-REF: project: [zero] offset_deg (degrees) into ZERO_OFS (rad) of case  *)
+(* 34. Returns 0, 8, 9 or 10 (an offset not finite or beyond +-180 deg);     *)
+(* touches neither TRANS_ERR nor, on failure, the slot (trafo.rs            *)
+(* "set_zero_offsets").                                                     *)
+FUNCTION SET_ZERO35 (CONSTREF Z :TZERO35; KIN :BYTE) :INTEGER; CDECL;
 
 (*T35-REF: Pascal-only helpers of frame.rs, exported for the golden driver  *)
 (* (tool given as nut, prec, obr) and the point generator. Not C symbols.   *)
@@ -1415,6 +1425,14 @@ BEGIN
     MK5 := MK[5] * DEG_TO_RAD;
     MK6 := MK[6] * DEG_TO_RAD;
 
+    (*T35-REF: NULLPUNKTE: MK+Z STATT MK VOR DER KOPPLUNG (trafo.rs couple) *)
+    MK1 := MK1 + ZERO_OFS[1];
+    MK2 := MK2 + ZERO_OFS[2];
+    MK3 := MK3 + ZERO_OFS[3];
+    MK4 := MK4 + ZERO_OFS[4];
+    MK5 := MK5 + ZERO_OFS[5];
+    MK6 := MK6 + ZERO_OFS[6];
+
     (* GELENKWINKEL UND ENTKOPPLUNG DER ACHSEN *)
     PM := PM_1;
     G1 := PM * MK1;
@@ -1508,12 +1526,14 @@ END;     (*OF VTRANP35*)
 (* function (trafo.rs to_machine), because the nearest-solution rule       *)
 (* (T35_NEAR) measures every solution in machine axes: the DH joint values *)
 (* GEL unwrapped to the old ones G_ALT, then decoupled, the coupled MK3,   *)
-(* MK5, MK6 brought near the old MK_ALT (all RAD). MK6 is formed after MK5 *)
-(* has been unwrapped (trafo.rs decouple); the skeleton forms it before,   *)
-(* which moves G6 by F3*360 degrees whenever MK5 wraps.                    *)
+(* MK5, MK6 brought near the old MK_ALT + Z, then the zero offsets Z       *)
+(* removed (all RAD; MK_ALT and the result without Z, as trafo.rs). MK6 is *)
+(* formed after MK5 has been unwrapped (trafo.rs decouple); the skeleton   *)
+(* forms it before, which moves G6 by F3*360 degrees whenever MK5 wraps.   *)
 FUNCTION ZU_MASCHINE (CONSTREF G :TTRAFO_GLOBAL; CONST GEL, G_ALT, MK_ALT :TGELENK) :TGELENK;
 VAR PM, G1, G2, G3, G4, G5, G6 :REAL;
     MK :TGELENK;
+    I :INTEGER;
 BEGIN
   WITH G DO
   BEGIN
@@ -1530,10 +1550,13 @@ BEGIN
     PM := PM_1;
     MK[1] := PM*G1;
     MK[2] := PM*G2;
-    MK[3] := UNWRAP_NEAR (PM*G3 - KOPPL.F4*MK[2], MK_ALT[3]);
+    MK[3] := UNWRAP_NEAR (PM*G3 - KOPPL.F4*MK[2], MK_ALT[3] + ZERO_OFS[3]);
     MK[4] := PM*G4;
-    MK[5] := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK[4], MK_ALT[5]);
-    MK[6] := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK[4] - KOPPL.F3*MK[5], MK_ALT[6]);
+    MK[5] := UNWRAP_NEAR (PM*G5 - KOPPL.F1*MK[4], MK_ALT[5] + ZERO_OFS[5]);
+    MK[6] := UNWRAP_NEAR (PM*G6 - KOPPL.F2*MK[4] - KOPPL.F3*MK[5], MK_ALT[6] + ZERO_OFS[6]);
+    (* NULLPUNKTE ABZIEHEN *)
+    FOR I := 1 TO 6 DO
+      MK[I] := MK[I] - ZERO_OFS[I];
   END;
   ZU_MASCHINE := MK;
 END;
@@ -1556,7 +1579,7 @@ VAR I :INTEGER;                 (*T35-REF: seed "FAST INTEGER"*)
     RELI :REAL;                 (*EPS_RELI DIESES AUFRUFS*)
 
     G_ALT,                      (*ALTE WERTE DER GELENKWINKEL*)
-    MK_ALT_V,                   (*MK1_ALT..MK6_ALT ALS FELD*)
+    MK_ALT_V,                   (*ALTE MK (RAD) OHNE NULLPUNKTE*)
     MK_NEU :TGELENK;            (*NAECHSTE LOESUNG IN MESS-SYSTEM-WINKELN*)
 
     R1, R2 :THOMO_TRAMA;        (*TCP IM RKS, FLANSCH IM FUSS-SYSTEM*)
@@ -1598,12 +1621,13 @@ BEGIN
         GOTO 99;
       END;
 
-    MK1_ALT := MK[1] * DEG_TO_RAD;
-    MK2_ALT := MK[2] * DEG_TO_RAD;
-    MK3_ALT := MK[3] * DEG_TO_RAD;
-    MK4_ALT := MK[4] * DEG_TO_RAD;
-    MK5_ALT := MK[5] * DEG_TO_RAD;
-    MK6_ALT := MK[6] * DEG_TO_RAD;
+    (*T35-REF: DIE ALTEN WERTE MIT DEN NULLPUNKTEN, MK+Z (trafo.rs couple) *)
+    MK1_ALT := MK[1] * DEG_TO_RAD + ZERO_OFS[1];
+    MK2_ALT := MK[2] * DEG_TO_RAD + ZERO_OFS[2];
+    MK3_ALT := MK[3] * DEG_TO_RAD + ZERO_OFS[3];
+    MK4_ALT := MK[4] * DEG_TO_RAD + ZERO_OFS[4];
+    MK5_ALT := MK[5] * DEG_TO_RAD + ZERO_OFS[5];
+    MK6_ALT := MK[6] * DEG_TO_RAD + ZERO_OFS[6];
 
     (* ALTE GELENKWINKEL UND ENTKOPPLUNG DER ACHSEN *)
     PM := PM_1;
@@ -1631,9 +1655,10 @@ BEGIN
     R2 := FRAME_MUL (FRAME_MUL (I_RKSYS, R1), IG_MATRIX);
 
     (* INVERSE KINEMATIK: DIE NAECHSTE LOESUNG (trafo.rs nearest_solution, *)
-    (* T35_NEAR), UNWRAPPED AND DECOUPLED (ZU_MASCHINE): CODES 2, 3, 4, 6  *)
-    MK_ALT_V[1] := MK1_ALT; MK_ALT_V[2] := MK2_ALT; MK_ALT_V[3] := MK3_ALT;
-    MK_ALT_V[4] := MK4_ALT; MK_ALT_V[5] := MK5_ALT; MK_ALT_V[6] := MK6_ALT;
+    (* T35_NEAR), UNWRAPPED AND DECOUPLED (ZU_MASCHINE, ZERO OFFSETS        *)
+    (* REMOVED), MEASURED AGAINST THE OLD MK WITHOUT THEM: CODES 2, 3, 4, 6 *)
+    FOR I := 1 TO 6 DO
+      MK_ALT_V[I] := MK[I] * DEG_TO_RAD;
     CODE := NAECHSTE_LOESUNG (TRAFO_GLOBAL[KIN], R2, G_ALT, MK_ALT_V, MK_NEU, ITER);
     IF CODE <> TE_OK
     THEN
@@ -1648,8 +1673,9 @@ BEGIN
     MK5 := MK_NEU[5];
     MK6 := MK_NEU[6];
 
-    (* RAD -> WINKEL; T35-REF: project: the result stays in the domain     *)
-    (* (domain.rs check_result), else 14 and MK untouched                  *)
+    (* RAD -> WINKEL (THE ZERO OFFSETS ARE REMOVED BY ZU_MASCHINE, trafo.rs   *)
+    (* decouple); T35-REF: project: the result stays in the domain           *)
+    (* (domain.rs check_result), else 14 and MK untouched                    *)
     ERG[1] := MK1 * RAD_TO_DEG;
     ERG[2] := MK2 * RAD_TO_DEG;
     ERG[3] := MK3 * RAD_TO_DEG;
@@ -1842,5 +1868,38 @@ BEGIN
   END;
   SET_LIMITS35 := TE_OK;
 END;     (*OF SET_LIMITS35*)
+
+(*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
+FUNCTION SET_ZERO35 (CONSTREF Z :TZERO35; KIN :BYTE) :INTEGER; CDECL; PUBLIC NAME 'SET_ZERO35';
+(*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
+(* T35-REF: project, trafo.rs set_zero_offsets: every offset finite and    *)
+(* within +-MAX_ZERO_OFFSET_DEG, else 10 and the slot untouched.            *)
+VAR I :INTEGER;
+BEGIN
+  IF (KIN < 1) OR (KIN > MAX_KIN)
+  THEN
+    BEGIN
+      SET_ZERO35 := TE_KIN;
+      EXIT;
+    END;
+  WITH TRAFO_GLOBAL[KIN] DO
+  BEGIN
+    IF RTYP <> RTYP_T35
+    THEN
+      BEGIN
+        SET_ZERO35 := TE_NICHT_INIT;
+        EXIT;
+      END;
+    FOR I := 1 TO 6 DO
+      IF NOT (FINITE_R (Z[I]) AND (ABS (Z[I]) <= MAX_ZERO_OFFSET_DEG)) THEN
+        BEGIN
+          SET_ZERO35 := TE_MASCHINENDATEN;
+          EXIT;
+        END;
+    FOR I := 1 TO 6 DO
+      ZERO_OFS[I] := Z[I] * DEG_TO_RAD;
+  END;
+  SET_ZERO35 := TE_OK;
+END;     (*OF SET_ZERO35*)
 
 END.

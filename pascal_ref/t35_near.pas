@@ -504,13 +504,14 @@ FUNCTION RTRANP35_ALL (CONST RK, MK_ALT :REALFELD; VAR AUS :TALLE_MK;
                        VAR KFG :TALLE_KFG; KIN :BYTE) :INTEGER;
 (*+++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++++*)
 (* The prelude is RTRANP35's (trafo.rs Reverse::new): KIN, RTYP, finite     *)
-(* inputs, the input domain (code 14), the old joints through the coupling, *)
+(* inputs, the input domain (code 14), the old joints through the zero      *)
+(* offsets and the coupling,                                                *)
 (* the flange frame. Every solution must stay in the domain (code 14 for    *)
 (* the call otherwise, trafo.rs Reverse::write).                           *)
 LABEL 99;
 VAR I, J, K, N, CODE :INTEGER;
     PM :REAL;
-    MK_A, G_ALT :TGELENK;
+    MK_A, MZ, G_ALT :TGELENK;
     R1, R2 :THOMO_TRAMA;
     L :TLOESUNGEN;
     SOL :ARRAY [1..MAX_LOESUNGEN] OF TGELENK;
@@ -545,15 +546,19 @@ BEGIN
       IF NOT FINITE_R (MK_ALT[I]) THEN GOTO 99;
     CODE := TE_DOMAENE;
     IF NOT DOMAENE_RTRAN (TRAFO_GLOBAL[KIN], RK, MK_ALT) THEN GOTO 99;
+    (* THE OLD MK (RAD), AND WITH THE ZERO OFFSETS THROUGH THE COUPLING *)
     FOR I := 1 TO 6 DO
+    BEGIN
       MK_A[I] := MK_ALT[I] * DEG_TO_RAD;
+      MZ[I] := MK_A[I] + ZERO_OFS[I];
+    END;
     PM := PM_1;
-    G_ALT[1] := PM * MK_A[1];
-    G_ALT[2] := PM * MK_A[2];
-    G_ALT[3] := PM * (MK_A[3] + KOPPL.F4*MK_A[2]);
-    G_ALT[4] := PM * MK_A[4];
-    G_ALT[5] := PM * (MK_A[5] + KOPPL.F1*MK_A[4]);
-    G_ALT[6] := PM * (MK_A[6] + KOPPL.F2*MK_A[4] + KOPPL.F3*MK_A[5]);
+    G_ALT[1] := PM * MZ[1];
+    G_ALT[2] := PM * MZ[2];
+    G_ALT[3] := PM * (MZ[3] + KOPPL.F4*MZ[2]);
+    G_ALT[4] := PM * MZ[4];
+    G_ALT[5] := PM * (MZ[5] + KOPPL.F1*MZ[4]);
+    G_ALT[6] := PM * (MZ[6] + KOPPL.F2*MZ[4] + KOPPL.F3*MZ[5]);
     R1.ORI := ROT_OAT (RK[4] * DEG_TO_RAD, RK[5] * DEG_TO_RAD, RK[6] * DEG_TO_RAD);
     R1.POS := VEC3 (RK[1], RK[2], RK[3]);
     R2 := FRAME_MUL (FRAME_MUL (I_RKSYS, R1), IG_MATRIX);
