@@ -96,12 +96,12 @@ static void check_texts(void)
 {
     int c;
     check(strcmp(rho3_trans_err_text(RHO3_TRANS_OK), "ok") == 0, "text of 0");
-    for (c = 1; c <= 14; c++) {
+    for (c = 1; c <= 15; c++) {
         const char *s = rho3_trans_err_text((int16_t)c);
         check(s != NULL && strlen(s) > 3 && strcmp(s, "unknown TRANS_ERR code") != 0,
               "text of %d", c);
     }
-    check(strcmp(rho3_trans_err_text(15), "unknown TRANS_ERR code") == 0, "text of 15");
+    check(strcmp(rho3_trans_err_text(16), "unknown TRANS_ERR code") == 0, "text of 16");
     check(strcmp(rho3_trans_err_text(-1), "unknown TRANS_ERR code") == 0, "text of -1");
     check(strstr(rho3_trans_err_text(RHO3_TRANS_ERR_OUT_OF_REACH), "reach") != NULL,
           "text of 2 names the reach");
