@@ -96,12 +96,12 @@ static void check_texts(void)
 {
     int c;
     check(strcmp(rho3_trans_err_text(RHO3_TRANS_OK), "ok") == 0, "text of 0");
-    for (c = 1; c <= 14; c++) {
+    for (c = 1; c <= 15; c++) {
         const char *s = rho3_trans_err_text((int16_t)c);
         check(s != NULL && strlen(s) > 3 && strcmp(s, "unknown TRANS_ERR code") != 0,
               "text of %d", c);
     }
-    check(strcmp(rho3_trans_err_text(15), "unknown TRANS_ERR code") == 0, "text of 15");
+    check(strcmp(rho3_trans_err_text(16), "unknown TRANS_ERR code") == 0, "text of 16");
     check(strcmp(rho3_trans_err_text(-1), "unknown TRANS_ERR code") == 0, "text of -1");
     check(strstr(rho3_trans_err_text(RHO3_TRANS_ERR_OUT_OF_REACH), "reach") != NULL,
           "text of 2 names the reach");
@@ -611,8 +611,11 @@ struct golden_stats {
     double maxdev[MAX_ACHS];
 };
 
-/* Share of RTRAN rows whose iteration count must equal the golden file's (as tests/golden.rs). */
-#define ITER_AGREEMENT 0.999
+/* Share of RTRAN rows whose iteration count must equal the golden file's (as tests/golden.rs):
+ * the counts are informational; after a fallback to every solution they add the Newton
+ * evaluations of every polished root, which the x87 and libm roundings move by 1 on about 1 %
+ * of the far-start rows. */
+#define ITER_AGREEMENT 0.98
 
 /* One golden file pair. vtran: 1 for VTRANP35 (input MK, output RK), 0 for RTRANP35. */
 static int run_golden(const char *points, const char *golden, int vtran, const char *label)
