@@ -261,6 +261,25 @@ CONST
                                    (* FLANGE IS THIS NEAR THE TARGET (MM)    *)
   DLS_LAMBDA_REL   :REAL = 1.0E-10;
 
+  (* dk.rs small_sincos: SIN AND COS OF ABS(X) <= SMALL_ANGLE_MAX_RAD BY     *)
+  (* THEIR TAYLOR POLYNOMIALS THROUGH X^13 AND X^14 (REMAINDER BELOW 1E-20)  *)
+  (* AFTER A NEWTON STEP, INSTEAD OF SIN AND COS. THE COEFFICIENTS ARE THE   *)
+  (* DOUBLES NEAREST 1/K! (Rust folds -1.0/6.0 etc. exactly; checked).       *)
+  SMALL_ANGLE_MAX_RAD :REAL = 0.25;
+  SIN_K3   :REAL = -0.16666666666666666;
+  SIN_K5   :REAL = 0.008333333333333333;
+  SIN_K7   :REAL = -0.0001984126984126984;
+  SIN_K9   :REAL = 2.7557319223985893E-06;
+  SIN_K11  :REAL = -2.505210838544172E-08;
+  SIN_K13  :REAL = 1.6059043836821613E-10;
+  COS_K2   :REAL = -0.5;
+  COS_K4   :REAL = 0.041666666666666664;
+  COS_K6   :REAL = -0.001388888888888889;
+  COS_K8   :REAL = 2.48015873015873E-05;
+  COS_K10  :REAL = -2.755731922398589E-07;
+  COS_K12  :REAL = 2.08767569878681E-09;
+  COS_K14  :REAL = -1.1470745597729725E-11;
+
   (* Defaults of case 34 (consts.rs), set by TRAFO_INIT35.                  *)
   DEFAULT_TOL_POS          :REAL = 1.0E-9;   (* MM                          *)
   DEFAULT_EPS_WRIST        :REAL = 1.0E-10;  (* ON ABS(SIN G5)              *)
@@ -371,10 +390,14 @@ TYPE
     GEL :TGELENK;                 (* G1..G6 (RAD), NOT YET UNWRAPPED        *)
     ITER :INTEGER;                (* OUTER ITERATIONS (RESIDUAL EVALUATIONS) *)
     FEHLER :REAL;                 (* FINAL FLANGE POSITION ERROR (MM)      *)
-    JAC :TDREH_MATRIX;            (* DIFFERENCE JACOBIAN OF THE LAST STEP  *)
+    JAC :TDREH_MATRIX;            (* JACOBIAN OF THE LAST STEP (MM/RAD)    *)
     JAC_DIST :REAL;               (* ITS DISTANCE FROM GEL (RAD); INFINITE *)
                                   (* WHEN THE START NEEDED NO STEP         *)
     JAC_VZ :REAL;                 (* THE WRIST FLIP JAC WAS FORMED WITH    *)
+    JAC_ANALYTISCH :BOOLEAN;      (* JAC IS THE ANALYTIC ONE (ELSE BY      *)
+                                  (* DIFFERENCES, IN THE SINGULAR BAND)    *)
+    S5, C5 :REAL;                 (* SIN G5, COS G5 OF THE SOLUTION        *)
+    RHO :REAL;                    (* ABS(RHO): W'S DISTANCE FROM AXIS 1 (MM) *)
   END;
 
 FUNCTION SIN_R (X :REAL) :REAL;
@@ -390,12 +413,16 @@ FUNCTION FRAME_MUL (CONST A, B :THOMO_TRAMA) :THOMO_TRAMA;
 FUNCTION NORMALISE (X :REAL) :REAL;
 FUNCTION ANG_DIST (X, Y :REAL) :REAL;
 FUNCTION SC123 (G1, G2, G3 :REAL) :TSC123;
+PROCEDURE SMALL_SINCOS (X :REAL; VAR S, C :REAL);
+FUNCTION SC_GEDREHT (CONST SC :TSC123; CONST D :TPOS_VEKTOR; VAR AUS :TSC123) :BOOLEAN;
 FUNCTION IK_PROBLEM (CONST ZIEL :THOMO_TRAMA; CONST ALT :TGELENK;
                      MIT_VZ :BOOLEAN; VZ :REAL) :TIK;
 FUNCTION AUSWERTUNG (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
                      CONST SC :TSC123) :TAUSW;
 FUNCTION AUSW_GEDREHT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
                        CONST E :TAUSW; CONST SC :TSC123; ACHSE :INTEGER) :TPOS_VEKTOR;
+FUNCTION JACOBI_BEI (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                     CONST Q :TPOS_VEKTOR; VAR ANALYTISCH :BOOLEAN) :TDREH_MATRIX;
 FUNCTION NEWTON (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; Q :TPOS_VEKTOR;
                  SC :TSC123; E :TAUSW; MAX_IT :INTEGER; VAR L :TIK_LOESUNG) :INTEGER;
 FUNCTION AUSSER_REICHWEITE (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA) :BOOLEAN;
@@ -749,6 +776,43 @@ BEGIN
   SC123 := R;
 END;
 
+(* dk.rs small_sincos: SIN AND COS OF ABS(X) <= SMALL_ANGLE_MAX_RAD, HORNER *)
+PROCEDURE SMALL_SINCOS (X :REAL; VAR S, C :REAL);
+VAR Z :REAL;
+BEGIN
+  Z := X*X;
+  S := X*(1.0 + Z*(SIN_K3 + Z*(SIN_K5 + Z*(SIN_K7 + Z*(SIN_K9
+       + Z*(SIN_K11 + Z*SIN_K13))))));
+  C := 1.0 + Z*(COS_K2 + Z*(COS_K4 + Z*(COS_K6 + Z*(COS_K8
+       + Z*(COS_K10 + Z*(COS_K12 + Z*COS_K14))))));
+END;
+
+(* dk.rs ArmSinCos::turned: the sines and cosines after turning G1..G3 by D *)
+(* (RAD), by angle addition; FALSE (AUS untouched) when a turn exceeds      *)
+(* SMALL_ANGLE_MAX_RAD                                                      *)
+FUNCTION SC_GEDREHT (CONST SC :TSC123; CONST D :TPOS_VEKTOR; VAR AUS :TSC123) :BOOLEAN;
+VAR D23, SD1, CD1, SD2, CD2, SD23, CD23 :REAL;
+BEGIN
+  D23 := D.VEC[2] + D.VEC[3];
+  IF NOT ((ABS (D.VEC[1]) <= SMALL_ANGLE_MAX_RAD) AND (ABS (D.VEC[2]) <= SMALL_ANGLE_MAX_RAD)
+          AND (ABS (D23) <= SMALL_ANGLE_MAX_RAD))
+  THEN
+    BEGIN
+      SC_GEDREHT := FALSE;
+      EXIT;
+    END;
+  SMALL_SINCOS (D.VEC[1], SD1, CD1);
+  SMALL_SINCOS (D.VEC[2], SD2, CD2);
+  SMALL_SINCOS (D23, SD23, CD23);
+  AUS.S1 := SC.S1*CD1 + SC.C1*SD1;
+  AUS.C1 := SC.C1*CD1 - SC.S1*SD1;
+  AUS.S2 := SC.S2*CD2 + SC.C2*SD2;
+  AUS.C2 := SC.C2*CD2 - SC.S2*SD2;
+  AUS.S23 := SC.S23*CD23 + SC.C23*SD23;
+  AUS.C23 := SC.C23*CD23 - SC.S23*SD23;
+  SC_GEDREHT := TRUE;
+END;
+
 (* R0_3: columns x3, y3, z3                                                 *)
 FUNCTION A03_ORI (CONST SC :TSC123) :TDREH_MATRIX;
 VAR R :TDREH_MATRIX;
@@ -906,13 +970,10 @@ BEGIN
   AUSWERTUNG := E;
 END;
 
-(* The residual after turning joint ACHSE (1..3) by FD_STEP_RAD from E      *)
-(* (ik.rs eval_turned): exact rotations, no trigonometry.                   *)
-FUNCTION AUSW_GEDREHT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
-                       CONST E :TAUSW; CONST SC :TSC123; ACHSE :INTEGER) :TPOS_VEKTOR;
-VAR K, O, W :TPOS_VEKTOR;
-    ROT :TDREH_MATRIX;
-    H :THAND;
+(* The axis of arm joint ACHSE (1..3) at SC: unit direction K and a point O *)
+(* on it (ik/newton.rs joint_axis)                                          *)
+PROCEDURE GELENK_ACHSE (CONSTREF G :TTRAFO_GLOBAL; CONST SC :TSC123; ACHSE :INTEGER;
+                        VAR K, O :TPOS_VEKTOR);
 BEGIN
   WITH G.ARM DO
     CASE ACHSE OF
@@ -932,6 +993,17 @@ BEGIN
                        L1 + L2*SC.C2);
           END;
     END;
+END;
+
+(* The residual after turning joint ACHSE (1..3) by FD_STEP_RAD from E      *)
+(* (ik.rs eval_turned): exact rotations, no trigonometry.                   *)
+FUNCTION AUSW_GEDREHT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                       CONST E :TAUSW; CONST SC :TSC123; ACHSE :INTEGER) :TPOS_VEKTOR;
+VAR K, O, W :TPOS_VEKTOR;
+    ROT :TDREH_MATRIX;
+    H :THAND;
+BEGIN
+  GELENK_ACHSE (G, SC, ACHSE, K, O);
   ROT := ROT_AXIS (K, FD_SIN, FD_COS);
   W := VEC_ADD (O, MAT_VEC (ROT, VEC_SUB (E.W, O)));
   H := HAND (G, P, MAT_MUL (ROT, E.A03), TRUE, E.HAND.VZ);
@@ -970,20 +1042,92 @@ BEGIN
   SOLVE_DLS := VEC3 (X0, X1, X2);
 END;
 
-(* The Newton step for G1..G3 at E (ik.rs step), and its Jacobian JAC       *)
-FUNCTION NEWTON_SCHRITT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
-                         CONST E :TAUSW; CONST SC :TSC123;
-                         VAR JAC :TDREH_MATRIX) :TPOS_VEKTOR;
-VAR FC, D :TPOS_VEKTOR;
+FUNCTION KREUZ (CONST A, B :TPOS_VEKTOR) :TPOS_VEKTOR;
+BEGIN
+  KREUZ := VEC3 (A.VEC[2]*B.VEC[3] - A.VEC[3]*B.VEC[2],
+                 A.VEC[3]*B.VEC[1] - A.VEC[1]*B.VEC[3],
+                 A.VEC[1]*B.VEC[2] - A.VEC[2]*B.VEC[1]);
+END;
+
+(* ik/newton.rs jacobian_analytic: the Jacobian of the residual in G1..G3   *)
+(* (MM/RAD) at E. With the wrist re-solved for the fixed target orientation *)
+(* the flange sits at U = -L6*TAU*(Z3 + Z6) + L7*Z6 from W (TAU =          *)
+(* TAN(G5/2)), so turning arm joint I about its axis K through O moves it  *)
+(* by K x (W - O) - L6*(DTAU*(Z3 + Z6) + TAU*K x Z3), DTAU =               *)
+(* -(1 + TAU^2)/(2*SIN G5)*(K x Z3).Z6. FALSE in the singular band, where  *)
+(* G4 is held and the difference Jacobian is used.                         *)
+FUNCTION JACOBI_ANALYTISCH (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                            CONST E :TAUSW; CONST SC :TSC123;
+                            VAR J :TDREH_MATRIX) :BOOLEAN;
+VAR Z3, Z6, ZS, K, O, KZ, KW :TPOS_VEKTOR;
+    TAU, GF, DTAU :REAL;
+    C, R :INTEGER;
+BEGIN
+  IF E.HAND.SINGULAER THEN
+    BEGIN
+      JACOBI_ANALYTISCH := FALSE;
+      EXIT;
+    END;
+  Z3 := VEC3 (E.A03.MAT[1,3], E.A03.MAT[2,3], E.A03.MAT[3,3]);
+  Z6 := VEC3 (P.ZIEL.ORI.MAT[1,3], P.ZIEL.ORI.MAT[2,3], P.ZIEL.ORI.MAT[3,3]);
+  IF E.HAND.C5 >= 0.0
+  THEN TAU := E.HAND.S5 / (1.0 + E.HAND.C5)
+  ELSE TAU := (1.0 - E.HAND.C5) / E.HAND.S5;
+  GF := (1.0 + TAU*TAU) / (2.0*E.HAND.S5);
+  ZS := VEC_ADD (Z3, Z6);
+  FOR C := 1 TO 3 DO
+  BEGIN
+    GELENK_ACHSE (G, SC, C, K, O);
+    KZ := KREUZ (K, Z3);
+    DTAU := -GF*(KZ.VEC[1]*Z6.VEC[1] + KZ.VEC[2]*Z6.VEC[2] + KZ.VEC[3]*Z6.VEC[3]);
+    KW := KREUZ (K, VEC_SUB (E.W, O));
+    FOR R := 1 TO 3 DO
+      J.MAT[R,C] := KW.VEC[R] - G.ARM.L6*(DTAU*ZS.VEC[R] + TAU*KZ.VEC[R]);
+  END;
+  JACOBI_ANALYTISCH := TRUE;
+END;
+
+(* ik/newton.rs jacobian_fd: the forward-difference Jacobian at E (MM/RAD) *)
+FUNCTION JACOBI_DIFF (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                      CONST E :TAUSW; CONST SC :TSC123) :TDREH_MATRIX;
+VAR FC :TPOS_VEKTOR;
+    J :TDREH_MATRIX;
     R, C :INTEGER;
-    BIG, S :REAL;
 BEGIN
   FOR C := 1 TO 3 DO
   BEGIN
     FC := AUSW_GEDREHT (G, P, E, SC, C);
     FOR R := 1 TO 3 DO
-      JAC.MAT[R,C] := (FC.VEC[R] - E.F.VEC[R]) / FD_STEP_RAD;
+      J.MAT[R,C] := (FC.VEC[R] - E.F.VEC[R]) / FD_STEP_RAD;
   END;
+  JACOBI_DIFF := J;
+END;
+
+(* ik/newton.rs jacobian_at: the Jacobian at the arm angles Q as Newton     *)
+(* forms it, and whether it is the analytic one                             *)
+FUNCTION JACOBI_BEI (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                     CONST Q :TPOS_VEKTOR; VAR ANALYTISCH :BOOLEAN) :TDREH_MATRIX;
+VAR SC :TSC123;
+    E :TAUSW;
+    J :TDREH_MATRIX;
+BEGIN
+  SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
+  E := AUSWERTUNG (G, P, SC);
+  ANALYTISCH := JACOBI_ANALYTISCH (G, P, E, SC, J);
+  IF NOT ANALYTISCH THEN J := JACOBI_DIFF (G, P, E, SC);
+  JACOBI_BEI := J;
+END;
+
+(* The Newton step for G1..G3 at E (ik.rs step), its Jacobian JAC (analytic,*)
+(* or by differences in the singular band) and which one                    *)
+FUNCTION NEWTON_SCHRITT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                         CONST E :TAUSW; CONST SC :TSC123;
+                         VAR JAC :TDREH_MATRIX; VAR ANALYTISCH :BOOLEAN) :TPOS_VEKTOR;
+VAR D :TPOS_VEKTOR;
+    BIG, S :REAL;
+BEGIN
+  ANALYTISCH := JACOBI_ANALYTISCH (G, P, E, SC, JAC);
+  IF NOT ANALYTISCH THEN JAC := JACOBI_DIFF (G, P, E, SC);
   D := SOLVE_DLS (JAC, VEC3 (-E.F.VEC[1], -E.F.VEC[2], -E.F.VEC[3]));
   BIG := FMAX_R (FMAX_R (ABS (D.VEC[1]), ABS (D.VEC[2])), ABS (D.VEC[3]));
   IF BIG > MAX_STEP_RAD
@@ -1135,13 +1279,16 @@ FUNCTION NEWTON (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; Q :TPOS_VEKTOR;
 VAR ERR, JAC_DIST, JAC_VZ :REAL;
     D, O1 :TPOS_VEKTOR;
     JAC, J :TDREH_MATRIX;
+    SC_NEU :TSC123;
     IT, R, C :INTEGER;
+    JAC_ANA, ANA :BOOLEAN;
 BEGIN
   FOR R := 1 TO 3 DO
     FOR C := 1 TO 3 DO
       JAC.MAT[R,C] := 0.0;
   JAC_DIST := INFINITY;
   JAC_VZ := 0.0;
+  JAC_ANA := FALSE;
   WITH G, ARM DO
   BEGIN
     FOR IT := 1 TO MAX_IT DO
@@ -1163,16 +1310,25 @@ BEGIN
           L.JAC := JAC;
           L.JAC_DIST := JAC_DIST;
           L.JAC_VZ := JAC_VZ;
+          L.JAC_ANALYTISCH := JAC_ANA;
+          L.S5 := E.HAND.S5;
+          L.C5 := E.HAND.C5;
+          L.RHO := ABS (-E.W.VEC[1]*SC.S1 + E.W.VEC[2]*SC.C1);
           NEWTON := TE_OK;
           EXIT;
         END;
       IF (NOT FINITE_R (ERR)) OR (IT = MAX_IT) THEN BREAK;
-      D := NEWTON_SCHRITT (G, P, E, SC, J);
+      D := NEWTON_SCHRITT (G, P, E, SC, J, ANA);
       JAC := J;
       JAC_DIST := VEC_NORM (D);
       JAC_VZ := E.HAND.VZ;
+      JAC_ANA := ANA;
       Q := VEC3 (Q.VEC[1] + D.VEC[1], Q.VEC[2] + D.VEC[2], Q.VEC[3] + D.VEC[3]);
-      SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
+      (* STEPS ARE AT MOST MAX_STEP_RAD PER ANGLE: THE SINES AND COSINES     *)
+      (* FOLLOW BY ANGLE ADDITION, WITHOUT SIN AND COS                       *)
+      IF SC_GEDREHT (SC, D, SC_NEU)
+      THEN SC := SC_NEU
+      ELSE SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
       E := AUSWERTUNG (G, P, SC);
     END;
     NEWTON := FEHLER_ART (G, P, E, SC);

@@ -37,7 +37,7 @@ CONST
 
 {$WRITEABLECONST OFF}
 CONST
-  MERGE_TOL_RAD  :REAL = 1.0E-7;   (* two solutions this near in every joint *)
+  MERGE_TOL_RAD  :REAL = 1.0E-7;   (* two solutions this near in G1..G3, G5 *)
                                    (* (RAD, MODULO 2*PI) ARE ONE              *)
   BRANCH_REL_TOL :REAL = 1.0E-6;   (* a branch vanishes at a root below this *)
                                    (* relative residual                      *)
@@ -427,17 +427,20 @@ BEGIN
   ANHAENGEN := TRUE;
 END;
 
-(* Solutions::insert: S unless it is within MERGE_TOL_RAD of one already    *)
-(* there (then the one with the smaller residual stays)                     *)
+(* Solutions::insert: S unless one already there has the same G1..G3 and   *)
+(* G5 within MERGE_TOL_RAD (then the one with the smaller residual stays).  *)
+(* Those fix G4 and G6 through the orientation, which near G5 = 0 fixes     *)
+(* them only to about 1E-9/ABS(SIN G5) each: they are not compared.         *)
 PROCEDURE EINFUEGEN (VAR L :TLOESUNGEN; CONST S :TLOESUNG);
+CONST VERGLICHEN :ARRAY [1..4] OF INTEGER = (1, 2, 3, 5);
 VAR K, I :INTEGER;
     D :REAL;
 BEGIN
   FOR K := 1 TO L.LEN DO
   BEGIN
     D := 0.0;
-    FOR I := 1 TO 6 DO
-      D := FMAX_R (D, ANG_DIST (L.LISTE[K].THETA[I], S.THETA[I]));
+    FOR I := 1 TO 4 DO
+      D := FMAX_R (D, ANG_DIST (L.LISTE[K].THETA[VERGLICHEN[I]], S.THETA[VERGLICHEN[I]]));
     IF D <= MERGE_TOL_RAD THEN
       BEGIN
         IF S.RESIDUUM < L.LISTE[K].RESIDUUM THEN L.LISTE[K] := S;

@@ -73,8 +73,10 @@ USES MATH, T35_BERN;    (* T35_ALL gives TAN_R, ATAN_R, FMIN_R *)
 {$WRITEABLECONST OFF}
 CONST
   A_Z3          :REAL = 1.7320508075688772;   (* ABS(DZ3) <= A_Z3*ABS(DQ): SQRT(3) *)
-  B_Z3          :REAL = 5.0;                  (* ABS(DDZ3) <= B_Z3*ABS(DQ)^2       *)
   FD_NOISE_MM   :REAL = 1.0E-10;   (* ROUNDING NOISE OF ONE RESIDUAL (MM)      *)
+  JAC_ROUNDING  :REAL = 1.0E-13;   (* RELATIVE ROUNDING OF AN ANALYTIC ENTRY   *)
+  (* THE WEIGHTS OF AXIS 1 TRIED BY UNIQUE_IN_BOX, FIRST THE PLAIN NORM     *)
+  CERT_WEIGHTS  :ARRAY [1..3] OF REAL = (1.0, 0.3, 0.1);
   RADIUS_SAFETY :REAL = 0.9;       (* SAFETY FACTOR ON THE KANTOROVICH RADIUS  *)
   LOCAL_SPAN    :REAL = 1.6;       (* THE LOCAL CHART SPANS THIS MULTIPLE OF H5 *)
   OTHER_ROOT_SLACK_RAD :REAL = 1.0E-6;   (* SLACK ON ANOTHER ROOT'S ARM ANGLES *)
@@ -82,184 +84,102 @@ CONST
   STERN         :REAL = -0.3333333333333333;  (* -1/3: WHERE G5* SITS          *)
 {$WRITEABLECONST ON}
 
-FUNCTION ACOS_R (X :REAL) :REAL;
-BEGIN
-  ACOS_R := ARCCOS (X);
-END;
-
 (*--------------------------------------------------------------------------*)
 (* certify.rs                                                               *)
 (*--------------------------------------------------------------------------*)
 
-TYPE
-  TDREI = ARRAY [1..3] OF REAL;
-
-(* The eigenvalues of a symmetric 3x3 matrix, ascending (the trigonometric  *)
-(* solution of the characteristic cubic)                                    *)
-FUNCTION SYM3_EIGEN (CONST A :TDREH_MATRIX) :TDREI;
-VAR P1, Q, P2, P, DET_B, R, PHI, HI, LO :REAL;
-    B :TDREH_MATRIX;
-    E :TDREI;
-    I, K :INTEGER;
-BEGIN
-  P1 := A.MAT[1,2]*A.MAT[1,2] + A.MAT[1,3]*A.MAT[1,3] + A.MAT[2,3]*A.MAT[2,3];
-  Q := (A.MAT[1,1] + A.MAT[2,2] + A.MAT[3,3])/3.0;
-  P2 := (A.MAT[1,1] - Q)*(A.MAT[1,1] - Q) + (A.MAT[2,2] - Q)*(A.MAT[2,2] - Q)
-        + (A.MAT[3,3] - Q)*(A.MAT[3,3] - Q) + 2.0*P1;
-  P := SQRT (P2/6.0);
-  IF NOT (P > 0.0) THEN
-    BEGIN
-      E[1] := Q; E[2] := Q; E[3] := Q;
-      SYM3_EIGEN := E;
-      EXIT;
-    END;
-  FOR I := 1 TO 3 DO
-    FOR K := 1 TO 3 DO
-      IF I = K THEN B.MAT[I,K] := (A.MAT[I,K] - Q)/P
-      ELSE B.MAT[I,K] := A.MAT[I,K]/P;
-  DET_B := B.MAT[1,1]*(B.MAT[2,2]*B.MAT[3,3] - B.MAT[2,3]*B.MAT[3,2])
-           - B.MAT[1,2]*(B.MAT[2,1]*B.MAT[3,3] - B.MAT[2,3]*B.MAT[3,1])
-           + B.MAT[1,3]*(B.MAT[2,1]*B.MAT[3,2] - B.MAT[2,2]*B.MAT[3,1]);
-  R := 0.5*DET_B;                          (* CLAMP TO -1..1, NAN STAYS *)
-  IF R < -1.0 THEN R := -1.0;
-  IF R > 1.0 THEN R := 1.0;
-  PHI := ACOS_R (R)/3.0;
-  HI := Q + 2.0*P*COS_R (PHI);
-  LO := Q + 2.0*P*COS_R (PHI + TAU_D/3.0);
-  E[1] := LO;
-  E[2] := 3.0*Q - HI - LO;
-  E[3] := HI;
-  SYM3_EIGEN := E;
-END;
-
-(* ABS(DET J) / FROBENIUS NORM OF ADJ J                                      *)
-FUNCTION SIGMA_MIN_ADJ (CONST J :TDREH_MATRIX) :REAL;
-VAR COF :TDREH_MATRIX;
-    DET, ADJ2 :REAL;
-    I, K :INTEGER;
-
-  FUNCTION C (R0, R1, C0, C1 :INTEGER) :REAL;
-  BEGIN
-    C := J.MAT[R0,C0]*J.MAT[R1,C1] - J.MAT[R0,C1]*J.MAT[R1,C0];
-  END;
-
-BEGIN
-  COF.MAT[1,1] := C (2, 3, 2, 3);
-  COF.MAT[1,2] := -C (2, 3, 1, 3);
-  COF.MAT[1,3] := C (2, 3, 1, 2);
-  COF.MAT[2,1] := -C (1, 3, 2, 3);
-  COF.MAT[2,2] := C (1, 3, 1, 3);
-  COF.MAT[2,3] := -C (1, 3, 1, 2);
-  COF.MAT[3,1] := C (1, 2, 2, 3);
-  COF.MAT[3,2] := -C (1, 2, 1, 3);
-  COF.MAT[3,3] := C (1, 2, 1, 2);
-  DET := J.MAT[1,1]*COF.MAT[1,1] + J.MAT[1,2]*COF.MAT[1,2] + J.MAT[1,3]*COF.MAT[1,3];
-  ADJ2 := 0.0;
-  FOR I := 1 TO 3 DO
-    FOR K := 1 TO 3 DO
-      ADJ2 := ADJ2 + COF.MAT[I,K]*COF.MAT[I,K];
-  IF NOT (ADJ2 > 0.0) THEN
-    BEGIN
-      SIGMA_MIN_ADJ := 0.0;
-      EXIT;
-    END;
-  SIGMA_MIN_ADJ := ABS (DET)/SQRT (ADJ2);
-END;
-
-(* The smallest singular value of J, from below: the smallest eigenvalue of *)
-(* J'J less its rounding bound, and never below SIGMA_MIN_ADJ              *)
-FUNCTION SIGMA_MIN_LOWER (CONST J :TDREH_MATRIX) :REAL;
-VAR A :TDREH_MATRIX;
-    FRO, LAM, BY_EIGEN :REAL;
-    E :TDREI;
-    I, K :INTEGER;
-BEGIN
-  A := MAT_TMUL (J, J);
-  FRO := 0.0;
-  FOR I := 1 TO 3 DO
-    FOR K := 1 TO 3 DO
-      FRO := FRO + A.MAT[I,K]*A.MAT[I,K];
-  FRO := SQRT (FRO);
-  E := SYM3_EIGEN (A);
-  LAM := E[1] - 64.0*EPSILON_D*FRO;
-  IF LAM > 0.0 THEN BY_EIGEN := SQRT (LAM) ELSE BY_EIGEN := 0.0;
-  SIGMA_MIN_LOWER := FMAX_R (BY_EIGEN, SIGMA_MIN_ADJ (J));
-END;
-
-(* A bound M on the second derivative of the residual (MM/RAD^2) over the   *)
-(* ball of radius R around the arm angles Q with wrist angle T5; FALSE when *)
-(* the ball reaches G5 = 0 or +-180 degrees (docs/kinematics.md)            *)
-FUNCTION HESSIAN_BOUND (CONSTREF G :TTRAFO_GLOBAL; CONST Q :TPOS_VEKTOR;
-                        T5, R :REAL; VAR M :REAL) :BOOLEAN;
-VAR A5, DT5, LO, HI, S, C, TAU, Q1, A2, M_U, RHO, NORM :REAL;
-    E :TDREI;
-    SC :TSC123;
+(* certify.rs hessian_bound: a bound M on the second derivative of the      *)
+(* residual (MM/RAD^2) in the norm ABS(D*DQ), D = DIAG(W, 1, 1), over the   *)
+(* ball of radius R in that norm around arm angles whose wrist point lies  *)
+(* RHO (MM) from axis 1 and whose wrist has SIN G5 = S5, COS G5 = C5; FALSE *)
+(* when the ball reaches G5 = 0 or +-180 degrees (or is too wide for the   *)
+(* small-angle formulas). No trigonometry: the range of G5 follows by      *)
+(* angle addition (docs/kinematics.md).                                    *)
+FUNCTION HESSIAN_BOUND (CONSTREF G :TTRAFO_GLOBAL; RHO, S5, C5, R, W :REAL;
+                        VAR M :REAL) :BOOLEAN;
+VAR A2, A, B, DT5, SD, CD, SA, S_LO, S_HI, C_LO, C_HI, S, C, TAU, Q1, M_U,
+    M_W :REAL;
     FORM :TDREH_MATRIX;
+    X, MX :TPOS_VEKTOR;
+    I :INTEGER;
 BEGIN
   HESSIAN_BOUND := FALSE;
-  A5 := ABS (NORMALISE (T5));
-  DT5 := A_Z3*R;
-  LO := A5 - DT5;
-  HI := A5 + DT5;
-  IF NOT ((LO > 0.0) AND (HI < PI_D)) THEN EXIT;
-  (* SIN IS CONCAVE AND ABS(COS) CONVEX ON (0, PI): EXTREMES AT THE ENDS *)
-  S := FMIN_R (SIN_R (LO), SIN_R (HI));
-  C := FMAX_R (ABS (COS_R (LO)), ABS (COS_R (HI)));
-  TAU := TAN_R (0.5*HI);
+  (* ABS(DZ3) <= ABS(D1) + ABS(D2+D3) <= A*ABS(D*DQ), ABS(DDZ3) <=          *)
+  (* (5/4)*(ABS(D1) + ABS(D2+D3))^2 <= B*ABS(D*DQ)^2                        *)
+  A2 := 1.0/(W*W) + 2.0;
+  A := SQRT (A2);
+  B := 1.25*A2;
+  DT5 := A*R;
+  IF NOT (DT5 <= SMALL_ANGLE_MAX_RAD) THEN EXIT;
+  SMALL_SINCOS (DT5, SD, CD);
+  SA := ABS (S5);
+  (* G5 RANGES OVER ABS(G5 OF SOL) +- DT5 WITHIN (0, PI): SIN IS CONCAVE AND *)
+  (* ABS(COS) HAS ITS MAXIMUM AT AN END THERE, TAN(G5/2) GROWS              *)
+  S_LO := SA*CD - C5*SD;
+  S_HI := SA*CD + C5*SD;
+  IF NOT ((S_LO > 0.0) AND (S_HI > 0.0)) THEN EXIT;
+  C_LO := C5*CD + SA*SD;
+  C_HI := C5*CD - SA*SD;
+  S := FMIN_R (S_LO, S_HI);
+  C := FMAX_R (ABS (C_LO), ABS (C_HI));
+  TAU := S_HI/(1.0 + C_HI);
   Q1 := SQRT (1.0 + TAU*TAU);
-  A2 := A_Z3*A_Z3;
   WITH G, ARM DO
   BEGIN
-    M_U := L6*(Q1*(A2*C/S + B_Z3 + TAU*A2) + (1.0 + TAU*TAU)*A2 + TAU*B_Z3);
-    (* W(Q) = RHO*E_R + Z*E_Z: A QUADRATIC FORM BOUNDED BY ITS MATRIX'S     *)
-    (* LARGEST EIGENVALUE                                                   *)
-    SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
-    RHO := ABS (L3 - L2*SC.S2 - L4*SC.S23 + L5*SC.C23) + (L2 + SQRT_2_D*L56)*R;
-    FORM.MAT[1,1] := RHO;     FORM.MAT[1,2] := L2 + L56; FORM.MAT[1,3] := L56;
-    FORM.MAT[2,1] := L2 + L56; FORM.MAT[2,2] := L2 + L56; FORM.MAT[2,3] := L56;
-    FORM.MAT[3,1] := L56;     FORM.MAT[3,2] := L56;      FORM.MAT[3,3] := L56;
-    NORM := 2.0*(RHO + 3.0*L2 + 5.0*L56);
+    M_U := L6*(Q1*(A2*C/S + B + TAU*A2) + (1.0 + TAU*TAU)*A2 + TAU*B);
+    (* W(Q) = RHO*E_R + Z*E_Z: A QUADRATIC FORM WITH A NONNEGATIVE MATRIX;  *)
+    (* ITS LARGEST EIGENVALUE IS AT MOST MAX (MX)_I/X_I FOR ANY POSITIVE X  *)
+    (* (COLLATZ-WIELANDT); TWO POWER STEPS MAKE X CLOSE                     *)
+    RHO := RHO + (L2 + SQRT_2_D*L56)*R;
+    FORM.MAT[1,1] := RHO/(W*W);  FORM.MAT[1,2] := (L2 + L56)/W; FORM.MAT[1,3] := L56/W;
+    FORM.MAT[2,1] := (L2 + L56)/W; FORM.MAT[2,2] := L2 + L56;   FORM.MAT[2,3] := L56;
+    FORM.MAT[3,1] := L56/W;      FORM.MAT[3,2] := L56;          FORM.MAT[3,3] := L56;
   END;
-  E := SYM3_EIGEN (FORM);
-  M := (E[3] + 64.0*EPSILON_D*NORM) + M_U;
+  X := VEC3 (1.0, 1.0, 0.5);
+  FOR I := 1 TO 2 DO
+    X := MAT_VEC (FORM, X);
+  MX := MAT_VEC (FORM, X);
+  M_W := FMAX_R (FMAX_R (MX.VEC[1]/X.VEC[1], MX.VEC[2]/X.VEC[2]), MX.VEC[3]/X.VEC[3])
+         * (1.0 + 64.0*EPSILON_D);
+  M := M_W + M_U;
   HESSIAN_BOUND := TRUE;
 END;
 
-(* ik/newton.rs jacobian_at: the difference Jacobian at the arm angles Q    *)
-FUNCTION JACOBI_BEI (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
-                     CONST Q :TPOS_VEKTOR) :TDREH_MATRIX;
-VAR SC :TSC123;
-    E :TAUSW;
-    FC :TPOS_VEKTOR;
-    J :TDREH_MATRIX;
-    R, C :INTEGER;
+(* certify.rs lambda_min_exceeds: the smallest eigenvalue of the symmetric  *)
+(* 3x3 A exceeds MU: the LDL' pivots of A - MU*I are positive, each by more *)
+(* than its rounding                                                        *)
+FUNCTION LAMBDA_MIN_UEBER (CONST A :TDREH_MATRIX; MU :REAL) :BOOLEAN;
+VAR MARGIN, D1, D2, D3, L21, L31, L32 :REAL;
 BEGIN
-  SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
-  E := AUSWERTUNG (G, P, SC);
-  FOR C := 1 TO 3 DO
-  BEGIN
-    FC := AUSW_GEDREHT (G, P, E, SC, C);
-    FOR R := 1 TO 3 DO
-      J.MAT[R,C] := (FC.VEC[R] - E.F.VEC[R])/FD_STEP_RAD;
-  END;
-  JACOBI_BEI := J;
+  LAMBDA_MIN_UEBER := FALSE;
+  MARGIN := 64.0*EPSILON_D*(A.MAT[1,1] + A.MAT[2,2] + A.MAT[3,3]);
+  D1 := A.MAT[1,1] - MU;
+  IF NOT (D1 > MARGIN) THEN EXIT;
+  L21 := A.MAT[2,1]/D1;
+  L31 := A.MAT[3,1]/D1;
+  D2 := (A.MAT[2,2] - MU) - L21*L21*D1;
+  IF NOT (D2 > MARGIN) THEN EXIT;
+  L32 := (A.MAT[3,2] - L31*L21*D1)/D2;
+  D3 := (A.MAT[3,3] - MU) - L31*L31*D1 - L32*L32*D2;
+  LAMBDA_MIN_UEBER := D3 > MARGIN;
 END;
 
 (* certify.rs unique_in_box: SOL (from IK_LOESEN for ZIEL and ALT) is the   *)
 (* only solution in the box of half-widths H (DH, RAD), by the              *)
-(* Newton-Kantorovich bound                                                 *)
+(* Newton-Kantorovich bound in one of the norms of CERT_WEIGHTS             *)
 FUNCTION UNIQUE_IN_BOX (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
                         CONST ALT :TGELENK; CONST SOL :TIK_LOESUNG;
                         CONST H :TGELENK) :BOOLEAN;
-VAR T5, A5, R, VZ, DIST, REACH, M, FD_ERR, SIGMA, RADIUS :REAL;
+VAR T5, A5, VZ, DIST, JMAX, W, R, REACH, M, PER_COL, FD_ERR, K, NEED, MU :REAL;
     Q :TPOS_VEKTOR;
-    JAC :TDREH_MATRIX;
+    JAC, JS :TDREH_MATRIX;
+    ANALYTISCH :BOOLEAN;
+    I, C, NW :INTEGER;
 BEGIN
   UNIQUE_IN_BOX := FALSE;
   T5 := NORMALISE (SOL.GEL[5]);
   A5 := ABS (T5);
   IF NOT (FMIN_R (A5, PI_D - A5) > H[5]) THEN EXIT;
-  R := SQRT (H[1]*H[1] + H[2]*H[2] + H[3]*H[3]);
   Q := VEC3 (SOL.GEL[1], SOL.GEL[2], SOL.GEL[3]);
   (* THE BALL MUST REACH PAST THE BOX BY THE JACOBIAN'S DISTANCE TOO *)
   IF T5 >= 0.0 THEN VZ := 1.0 ELSE VZ := -1.0;
@@ -268,20 +188,50 @@ BEGIN
     BEGIN
       JAC := SOL.JAC;
       DIST := SOL.JAC_DIST;
+      ANALYTISCH := SOL.JAC_ANALYTISCH;
     END
   ELSE
     BEGIN
-      JAC := JACOBI_BEI (G, IK_PROBLEM (ZIEL, ALT, TRUE, VZ), Q);
+      JAC := JACOBI_BEI (G, IK_PROBLEM (ZIEL, ALT, TRUE, VZ), Q, ANALYTISCH);
       DIST := 0.0;
     END;
-  REACH := FMAX_R (R, DIST + FD_STEP_RAD);
-  IF NOT HESSIAN_BOUND (G, Q, T5, REACH, M) THEN EXIT;
-  (* ABS(J(QSTAR) - J_FD) <= M*(DIST + H_FD/2) + 2*NOISE/H_FD PER COLUMN *)
-  FD_ERR := A_Z3*(M*(DIST + 0.5*FD_STEP_RAD) + 2.0*FD_NOISE_MM/FD_STEP_RAD);
-  SIGMA := SIGMA_MIN_LOWER (JAC) - FD_ERR;
-  IF NOT (SIGMA > 0.0) THEN EXIT;
-  RADIUS := RADIUS_SAFETY*(2.0*SIGMA/M) - 2.0*SOL.FEHLER/SIGMA;
-  UNIQUE_IN_BOX := R < RADIUS;
+  JMAX := 0.0;
+  FOR I := 1 TO 3 DO
+    FOR C := 1 TO 3 DO
+      JMAX := FMAX_R (JMAX, ABS (JAC.MAT[I,C]));
+  FOR NW := 1 TO 3 DO
+  BEGIN
+    W := CERT_WEIGHTS[NW];
+    (* IN THE NORM ABS(D*DQ), D = DIAG(W, 1, 1): THE BOX'S RADIUS, J*D^-1 *)
+    R := SQRT (W*W*H[1]*H[1] + H[2]*H[2] + H[3]*H[3]);
+    REACH := FMAX_R (R, DIST + FD_STEP_RAD);
+    IF NOT HESSIAN_BOUND (G, SOL.RHO, SOL.S5, SOL.C5, REACH, W, M) THEN CONTINUE;
+    (* ABS(J(Q_SOL) - J) <= M*DIST, PLUS FOR A DIFFERENCE JACOBIAN         *)
+    (* M*H_FD/2 + 2*NOISE/H_FD, PER COLUMN (DIVIDED BY W IN THE FIRST),     *)
+    (* SQRT(3) COLUMNS; AN ANALYTIC ONE CARRIES ROUNDING ONLY               *)
+    IF ANALYTISCH
+    THEN PER_COL := M*DIST + JAC_ROUNDING*JMAX
+    ELSE PER_COL := M*(DIST + 0.5*FD_STEP_RAD) + 2.0*FD_NOISE_MM/FD_STEP_RAD;
+    FD_ERR := A_Z3*PER_COL/W;
+    (* R < RADIUS_SAFETY*2*SIGMA/M - 2*ABS(F(Q_SOL))/SIGMA EXACTLY WHEN SIGMA  *)
+    (* EXCEEDS THE POSITIVE ROOT OF 2*RADIUS_SAFETY*SIGMA^2 - R*M*SIGMA     *)
+    (* - 2*ABS(F(Q_SOL))*M: SIGMA_MIN(J*D^-1)^2 IS TESTED AGAINST IT, WITHOUT  *)
+    (* THE EIGENVALUES                                                      *)
+    K := 2.0*RADIUS_SAFETY;
+    NEED := (R*M + SQRT (R*R*M*M + 8.0*K*SOL.FEHLER*M))/(2.0*K);
+    MU := (NEED + FD_ERR)*(NEED + FD_ERR);
+    FOR I := 1 TO 3 DO
+    BEGIN
+      JS.MAT[I,1] := JAC.MAT[I,1]/W;
+      JS.MAT[I,2] := JAC.MAT[I,2];
+      JS.MAT[I,3] := JAC.MAT[I,3];
+    END;
+    IF LAMBDA_MIN_UEBER (MAT_TMUL (JS, JS), MU) THEN
+      BEGIN
+        UNIQUE_IN_BOX := TRUE;
+        EXIT;
+      END;
+  END;
 END;
 
 (* certify.rs local_root_unique: H has exactly one certified simple root at *)
@@ -612,7 +562,23 @@ END;
 INITIALIZATION
   KONSTANTE_PRUEFEN ('NEAREST_TIE_RAD', NEAREST_TIE_RAD, $3DB330AA445BE654);
   KONSTANTE_PRUEFEN ('A_Z3', A_Z3, $3FFBB67AE8584CAA);
-  KONSTANTE_PRUEFEN ('B_Z3', B_Z3, $4014000000000000);
+  KONSTANTE_PRUEFEN ('JAC_ROUNDING', JAC_ROUNDING, $3D3C25C268497682);
+  KONSTANTE_PRUEFEN ('CERT_WEIGHTS[2]', CERT_WEIGHTS[2], $3FD3333333333333);
+  KONSTANTE_PRUEFEN ('CERT_WEIGHTS[3]', CERT_WEIGHTS[3], $3FB999999999999A);
+  KONSTANTE_PRUEFEN ('SMALL_ANGLE_MAX_RAD', SMALL_ANGLE_MAX_RAD, $3FD0000000000000);
+  KONSTANTE_PRUEFEN ('SIN_K3', SIN_K3, $BFC5555555555555);
+  KONSTANTE_PRUEFEN ('SIN_K5', SIN_K5, $3F81111111111111);
+  KONSTANTE_PRUEFEN ('SIN_K7', SIN_K7, $BF2A01A01A01A01A);
+  KONSTANTE_PRUEFEN ('SIN_K9', SIN_K9, $3EC71DE3A556C734);
+  KONSTANTE_PRUEFEN ('SIN_K11', SIN_K11, $BE5AE64567F544E4);
+  KONSTANTE_PRUEFEN ('SIN_K13', SIN_K13, $3DE6124613A86D09);
+  KONSTANTE_PRUEFEN ('COS_K2', COS_K2, $BFE0000000000000);
+  KONSTANTE_PRUEFEN ('COS_K4', COS_K4, $3FA5555555555555);
+  KONSTANTE_PRUEFEN ('COS_K6', COS_K6, $BF56C16C16C16C17);
+  KONSTANTE_PRUEFEN ('COS_K8', COS_K8, $3EFA01A01A01A01A);
+  KONSTANTE_PRUEFEN ('COS_K10', COS_K10, $BE927E4FB7789F5C);
+  KONSTANTE_PRUEFEN ('COS_K12', COS_K12, $3E21EED8EFF8D898);
+  KONSTANTE_PRUEFEN ('COS_K14', COS_K14, $BDA93974A8C07C9D);
   KONSTANTE_PRUEFEN ('FD_NOISE_MM', FD_NOISE_MM, $3DDB7CDFD9D7BDBB);
   KONSTANTE_PRUEFEN ('RADIUS_SAFETY', RADIUS_SAFETY, $3FECCCCCCCCCCCCD);
   KONSTANTE_PRUEFEN ('LOCAL_SPAN', LOCAL_SPAN, $3FF999999999999A);

@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{set_limits, set_zero_offsets, Limits, REALFELD, T35, TTRAN};
+use rho3_t35::{rtran_path, set_limits, set_zero_offsets, Limits, RtranPath, REALFELD, T35, TTRAN};
 use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
 use rho3_t35_tests::md::{self, Md, ToolOri};
 use rho3_t35_tests::repo_root;
@@ -135,6 +135,9 @@ struct FileReport {
     failures: Vec<String>,
     columns: Vec<(String, Max)>,
     categories: BTreeMap<String, (usize, Max, usize)>,
+    /// RTRAN successes per category by the path that gave them: fast (Kantorovich), local
+    /// chart, fallback.
+    paths: BTreeMap<String, [usize; 3]>,
     codes: BTreeMap<i16, usize>,
     iter_total: usize,
     iter_equal: usize,
@@ -179,6 +182,7 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
             .map(|i| (format!("{gb}{i}"), Max::default()))
             .collect(),
         categories: BTreeMap::new(),
+        paths: BTreeMap::new(),
         codes: BTreeMap::new(),
         iter_total: 0,
         iter_equal: 0,
@@ -207,6 +211,16 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
         let g_out: Vec<f64> = (0..n).map(|i| num(&g[3 + i], "golden", *gl)).collect();
 
         let b_in = b;
+        if !vtran && kin == 1 {
+            if let Ok((_, _, path)) = rtran_path(&t35.TRAFO_GLOBAL[0], &a, &b) {
+                let k = match path {
+                    RtranPath::Fast => 0,
+                    RtranPath::LocalRoot => 1,
+                    RtranPath::Fallback => 2,
+                };
+                rep.paths.entry(category(id)).or_default()[k] += 1;
+            }
+        }
         let (code, iter) = match i8::try_from(kin) {
             Err(_) => (8, 0),
             Ok(k) => {
@@ -568,6 +582,23 @@ fn golden_cases_agree_with_the_pascal_reference() {
             );
         }
         if !*vt {
+            let shares: Vec<String> = rep
+                .paths
+                .iter()
+                .map(|(c, n)| {
+                    let t = (n[0] + n[1] + n[2]).max(1) as f64;
+                    format!(
+                        "{c} {:.0}/{:.0}/{:.0}",
+                        100.0 * n[0] as f64 / t,
+                        100.0 * n[1] as f64 / t,
+                        100.0 * n[2] as f64 / t
+                    )
+                })
+                .collect();
+            eprintln!(
+                "   RTRAN path, % Kantorovich/local chart/fallback: {}",
+                shares.join(", ")
+            );
             eprintln!(
                 "   iteration counts equal: {} of {} ({:.3} %)",
                 rep.iter_equal,
