@@ -394,7 +394,7 @@ fn to_machine(cp: &Coupling, theta: &[f64; 6], g_old: &[f64; 6], mk_old: &[f64; 
 
 /// RTRAN's rule: the solution nearest the old machine axes (rad), and the IK work spent.
 ///
-/// The fast path (Newton from the old axes) is kept when [`ik::certify::unique_in_box`]
+/// The fast path (Newton from the old axes) is kept when [`ik::certify::prove_unique`]
 /// proves that no other solution lies as near; otherwise every solution is computed
 /// ([`ik::solve_all`]) and the nearest taken. The iterations returned are the fast path's
 /// outer iterations plus, after a fallback, the Newton evaluations of every polished root.

@@ -286,7 +286,6 @@ pub fn solve_all(
             old,
             &tg,
             c,
-            pm,
             &mut out,
             &mut shoulder_singular,
         );
@@ -376,11 +375,9 @@ fn polish_candidate(
     old: &[f64; 6],
     tg: &Target,
     c: &Candidate,
-    pm: f64,
     out: &mut Solutions,
     shoulder_singular: &mut bool,
 ) {
-    let _ = pm;
     let Some(bs) = branches(arm, tg, c.lam, c.mu) else {
         return;
     };
@@ -414,12 +411,11 @@ fn polish_candidate(
         // Near θ5 = 0 and ±180° the position residual in θ1..θ3 is steep (θ4 is poorly fixed
         // by the orientation there): start from the root refined to double precision on the
         // exact branch product, so Newton starts within rounding of the solution.
-        let (lam, mu, b) = if libm::fabs(s5) < STEEP_SIN5 {
+        let (lam, _, b) = if libm::fabs(s5) < STEEP_SIN5 {
             refine_theta5(arm, tg, c.lam, c.mu, k, &bs[k])
         } else {
             (c.lam, c.mu, bs[k])
         };
-        let _ = mu;
         let q = arm_angles(&b, lam, pm_phi);
         let r = pr.newton_from(q, par.max_iter);
         out.starts += 1;
