@@ -19,6 +19,8 @@
 (*   unw   unwrapping across +-180 deg and multi-turn old values              *)
 (*   far   beyond reach (quick reject, and just beyond the stretched arm)     *)
 (*   inner inside the inner limit (|L2 - L56| > 0 only)                       *)
+(*   in3   code 3: every wrist point inside the inner limit, whichever way    *)
+(*         axis 1 turns (|L2 - L56| > L3 + L7 + 2*L6 only: piap_short)        *)
 (*   nan   NaN, +Inf, -Inf in every input column                             *)
 (*   kin   invalid KIN: out of 1..10, out of -128..127, uninitialised slots   *)
 (*   ext   external axes (AXANZ > 6)                                          *)
@@ -784,10 +786,11 @@ END;
 
 (* Beyond reach and inside the inner limit                                  *)
 PROCEDURE GEN_REACH;
-VAR I :INTEGER;
+VAR I, J, K :INTEGER;
     G :ARRAY [0..5] OF REAL;
     MK, RK, ALT :REALFELD;
-    R, INNER :REAL;
+    R, INNER, ROOM, DN, DL, C23 :REAL;
+    O1, W, P, D :TPOS_VEKTOR;
 BEGIN
   WITH TRAFO_GLOBAL[1], ARM DO
     R := L2 + L56 + L3 + R_WRIST + 500.0;
@@ -837,6 +840,50 @@ BEGIN
       RAND_EXT (RK);
       PERTURB (MK, RAND_AMP, ALT);
       WRITE_R ('inner', 1, RK, ALT);
+    END;
+  (* code 3: the flange within ROOM of axis 1 at the shoulder height, so     *)
+  (* every wrist point (within R_WRIST of the flange) lies nearer axis 2     *)
+  (* than INNER, however axis 1 turns (axis 2 is L3 from that point). The    *)
+  (* orientation is that of random joints with G5 = 0, where the flange is   *)
+  (* W + L7*Z3.                                                              *)
+  WITH TRAFO_GLOBAL[1], ARM DO
+    ROOM := INNER - L3 - R_WRIST;
+  IF ROOM > 10.0 THEN
+    FOR I := 1 TO 120 DO
+    BEGIN
+      RAND_G (G, 0.0);
+      G[4] := 0.0;
+      ZERO (MK);
+      MK_OF_G (G, MK);
+      IF NOT POSE (MK, RK) THEN CONTINUE;
+      O1_W (G, O1, W);
+      C23 := COS (G[1] + G[2]);
+      WITH TRAFO_GLOBAL[1], ARM DO
+      BEGIN
+        P.VEC[1] := W.VEC[1] - L7*SIN (G[0])*C23;
+        P.VEC[2] := W.VEC[2] + L7*COS (G[0])*C23;
+        P.VEC[3] := W.VEC[3] + L7*SIN (G[1] + G[2]);
+      END;
+      (* A RANDOM DIRECTION, 0..0.9*ROOM FROM (0, 0, L1) *)
+      REPEAT
+        DN := 0.0;
+        FOR J := 1 TO 3 DO
+        BEGIN
+          D.VEC[J] := UNI (-1.0, 1.0);
+          DN := DN + SQR (D.VEC[J]);
+        END;
+      UNTIL (DN > 1.0E-4) AND (DN <= 1.0);
+      DL := UNI (0.0, 0.9) * ROOM / SQRT (DN);
+      D.VEC[1] := D.VEC[1]*DL - P.VEC[1];
+      D.VEC[2] := D.VEC[2]*DL - P.VEC[2];
+      D.VEC[3] := D.VEC[3]*DL + TRAFO_GLOBAL[1].ARM.L1 - P.VEC[3];
+      WITH TRAFO_GLOBAL[1] DO
+        FOR J := 1 TO 3 DO
+          FOR K := 1 TO 3 DO
+            RK[J] := RK[J] + RKSYS.ORI.MAT[J, K] * D.VEC[K];
+      RAND_EXT (RK);
+      PERTURB (MK, RAND_AMP, ALT);
+      WRITE_R ('in3', 1, RK, ALT);
     END;
 END;
 
