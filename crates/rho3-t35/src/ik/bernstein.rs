@@ -138,14 +138,35 @@ pub fn split(b: &Bern) -> (Bern, Bern) {
     let mut right = [0.0; NCOEF];
     left[0] = w[0];
     right[DEG] = w[DEG];
-    for r in 1..=DEG {
-        for i in 0..=DEG - r {
-            w[i] = 0.5 * (w[i] + w[i + 1]);
-        }
-        left[r] = w[0];
-        right[DEG - r] = w[DEG - r];
-    }
+    // One level per call with a constant trip count, so that every level unrolls without
+    // bounds checks: the isolation's hottest loop (callgrind). The same operations in the
+    // same order as the plain double loop, so the results are bit for bit the same.
+    casteljau_level::<1>(&mut w, &mut left, &mut right);
+    casteljau_level::<2>(&mut w, &mut left, &mut right);
+    casteljau_level::<3>(&mut w, &mut left, &mut right);
+    casteljau_level::<4>(&mut w, &mut left, &mut right);
+    casteljau_level::<5>(&mut w, &mut left, &mut right);
+    casteljau_level::<6>(&mut w, &mut left, &mut right);
+    casteljau_level::<7>(&mut w, &mut left, &mut right);
+    casteljau_level::<8>(&mut w, &mut left, &mut right);
+    casteljau_level::<9>(&mut w, &mut left, &mut right);
+    casteljau_level::<10>(&mut w, &mut left, &mut right);
+    casteljau_level::<11>(&mut w, &mut left, &mut right);
+    casteljau_level::<12>(&mut w, &mut left, &mut right);
     (left, right)
+}
+
+// `split` spells out the levels 1..=12.
+const _: () = assert!(DEG == 12);
+
+/// Level `R` of de Casteljau's triangle at the midpoint.
+#[inline(always)]
+fn casteljau_level<const R: usize>(w: &mut Bern, left: &mut Bern, right: &mut Bern) {
+    for i in 0..=DEG - R {
+        w[i] = 0.5 * (w[i] + w[i + 1]);
+    }
+    left[R] = w[0];
+    right[DEG - R] = w[DEG - R];
 }
 
 /// The polynomial at `x` ∈ [0, 1] of its interval (0 = left end), by Horner's scheme in
@@ -187,15 +208,12 @@ fn classify(c: &Bern, bound: f64, narrow: bool) -> Result<Option<Kind>, ()> {
     let mut small = 0usize;
     let mut v = 0u32;
     let mut prev = 0.0f64;
+    // Branch-free: the signs are random, so branches would mispredict half the time.
     for &x in c {
-        if !(libm::fabs(x) > bound) {
-            small += 1;
-            continue;
-        }
-        if prev != 0.0 && (x > 0.0) != (prev > 0.0) {
-            v += 1;
-        }
-        prev = x;
+        let big = libm::fabs(x) > bound;
+        small += usize::from(!big);
+        v += u32::from(big && prev != 0.0 && (x > 0.0) != (prev > 0.0));
+        prev = if big { x } else { prev };
     }
     Ok(if small == NCOEF {
         Some(Kind::Undecided)
@@ -323,6 +341,32 @@ pub const REFINE_ITER: usize = 60;
 
 #[cfg(test)]
 mod tests {
+
+    /// The unrolled `split` is the plain de Casteljau double loop, bit for bit.
+    #[test]
+    fn split_is_the_plain_double_loop() {
+        let mut b = [0.0; NCOEF];
+        for (i, x) in b.iter_mut().enumerate() {
+            *x = libm::sin(1.7 * i as f64 + 0.3) * (1.0 + i as f64 * 1e-3);
+        }
+        let (l, r) = split(&b);
+        let mut w = b;
+        let (mut lw, mut rw) = ([0.0; NCOEF], [0.0; NCOEF]);
+        lw[0] = w[0];
+        rw[DEG] = w[DEG];
+        for k in 1..=DEG {
+            for i in 0..=DEG - k {
+                w[i] = 0.5 * (w[i] + w[i + 1]);
+            }
+            lw[k] = w[0];
+            rw[DEG - k] = w[DEG - k];
+        }
+        for i in 0..NCOEF {
+            assert_eq!(l[i].to_bits(), lw[i].to_bits(), "left {i}");
+            assert_eq!(r[i].to_bits(), rw[i].to_bits(), "right {i}");
+        }
+    }
+
     use super::*;
 
     /// A polynomial given by its roots (times a constant), sampled at the nodes, and the
