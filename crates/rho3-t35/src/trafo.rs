@@ -429,7 +429,7 @@ fn nearest_solution_path(
     g_old: &[f64; 6],
     mk_old: &[f64; 6],
 ) -> Result<([f64; 6], i16, RtranPath), TransErr> {
-    let fast = ik::solve(arm, par, flange, g_old);
+    let fast = ik::solve_turn_limited(arm, par, flange, g_old, true);
     let mut iterations = 0i16;
     if let Ok(sol) = &fast {
         iterations = sol.iterations;

@@ -21,6 +21,8 @@ pub(crate) mod univariate;
 
 pub use all::{solve_all, Solution, Solutions, MAX_SOLUTIONS};
 pub use config::Config;
+pub(crate) use newton::solve_turn_limited;
 pub use newton::{
-    solve, IkParams, IkSolution, DLS_LAMBDA_REL, FD_STEP_RAD, MAX_STEP_RAD, START_OLD_MAX_MM,
+    solve, IkParams, IkSolution, DLS_LAMBDA_REL, FAR_TURN_TRACE, FD_STEP_RAD, MAX_STEP_RAD,
+    START_OLD_MAX_MM,
 };

@@ -128,6 +128,7 @@ pub(crate) struct Problem<'a> {
     s4_old: f64,
     c4_old: f64,
     s5_old: f64,
+    c5_old: f64,
     s6_old: f64,
     c6_old: f64,
 }
@@ -189,7 +190,8 @@ impl<'a> Problem<'a> {
         flip: Option<f64>,
     ) -> Problem<'a> {
         let (s4_old, c4_old) = libm::sincos(old[3]);
-        let s5_old = libm::sin(old[4]);
+        // sincos gives sin and cos bit for bit (libm), so solve needs no second call.
+        let (s5_old, c5_old) = libm::sincos(old[4]);
         let (s6_old, c6_old) = libm::sincos(old[5]);
         Problem {
             arm,
@@ -200,6 +202,7 @@ impl<'a> Problem<'a> {
             s4_old,
             c4_old,
             s5_old,
+            c5_old,
             s6_old,
             c6_old,
         }
@@ -514,6 +517,26 @@ fn arm_from_wrist(
     Some(([t1, t2, t3], a))
 }
 
+/// Whether the old flange orientation `R0_3(old)·r36_old` is turned by more than 90° from
+/// the target `R`, given `m = R0_3(old)ᵀ·R`: the trace of `r36_oldᵀ·m` (1 + 2·cos of the
+/// angle) below 1. False for NaN.
+fn far_turn(r36_old: &Mat3, m: &Mat3) -> bool {
+    let mut tr = 0.0;
+    for i in 0..3 {
+        for j in 0..3 {
+            tr += r36_old[i][j] * m[i][j];
+        }
+    }
+    tr < FAR_TURN_TRACE
+}
+
+/// RTRAN skips its fast path when the trace of `R_oldᵀ·R` is below this (dimensionless):
+/// the old flange orientation more than 90° from the target's. Measured on piap120 with 5,000
+/// poses each (`rtran_path`), the certificate held on 8 of the 1,608 calls beyond it with old
+/// values within ±60° and on none of the 4,107 with old values anywhere; skipping saves the
+/// fast path's Newton iterations, about 12 % of a fallback's instructions (callgrind).
+pub const FAR_TURN_TRACE: f64 = 1.0;
+
 /// The quick reject: every wrist point lies within L7 + 2·L6 of the flange; if even the
 /// nearest shoulder position cannot reach that ball, nothing can.
 pub(crate) fn beyond_reach(arm: &Arm, par: &IkParams, target: &Frame) -> bool {
@@ -534,13 +557,28 @@ pub fn solve(
     target: &Frame,
     old: &[f64; 6],
 ) -> Result<IkSolution, TransErr> {
+    solve_turn_limited(arm, par, target, old, false)
+}
+
+/// [`solve`], but when `skip_far_turn` gives up at once (code 6, no iteration) if the old
+/// flange orientation is turned by more than 90° from the target's, where RTRAN's
+/// certificate practically never holds (docs/kinematics.md) and every solution is computed
+/// anyway.
+pub(crate) fn solve_turn_limited(
+    arm: &Arm,
+    par: &IkParams,
+    target: &Frame,
+    old: &[f64; 6],
+    skip_far_turn: bool,
+) -> Result<IkSolution, TransErr> {
     if beyond_reach(arm, par, target) {
         return Err(TransErr::OutOfReach);
     }
     let pr = Problem::new(arm, par, target, old, None);
     let (s4o, c4o) = (pr.s4_old, pr.c4_old);
-    let (s5o, c5o) = libm::sincos(old[4]);
+    let (s5o, c5o) = (pr.s5_old, pr.c5_old);
     let (s6o, c6o) = (pr.s6_old, pr.c6_old);
+    let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
     // Start from the old arm angles when they are near the target: Newton then finds the
     // solution nearest to them even where two solutions lie close together (near the
     // stretched arm). Otherwise, or when that does not converge (within a few centimetres of
@@ -550,6 +588,9 @@ pub fn solve(
     let q_old = [old[0], old[1], old[2]];
     let a_old = ArmSinCos::new(old[0], old[1], old[2]);
     let e_old = pr.eval(&a_old);
+    if skip_far_turn && far_turn(&r36_old, &e_old.wr.m) {
+        return Err(TransErr::NotConverged);
+    }
     let near = norm(&e_old.f) <= START_OLD_MAX_MM; // false for NaN too
     let mut used = 0;
     if near {
@@ -558,7 +599,6 @@ pub fn solve(
             r => return r,
         }
     }
-    let r36_old = crate::dk::r36(s4o, c4o, s5o, c5o, s6o, c6o);
     // Flange minus W in the flange frame, then in the robot-foot frame.
     let v6 = mat_tvec(&r36_old, &flange_from_wrist(arm, s4o, c4o, s5o, c5o));
     let w0 = sub(&target.p, &mat_vec(&target.r, &v6));
