@@ -2,14 +2,18 @@
 //!
 //! A counting global allocator (the `allocation-counter` crate) replaces the allocator of
 //! this test binary; every VTRANP35 and RTRANP35 call below, successes and every kind of
-//! failure, must make zero allocations. The bound: `RTRANP35` makes at most two starts of at
-//! most `MAX_ITER` outer iterations each (docs/kinematics.md), so it reports at most
-//! 2·`MAX_ITER` iterations or fails with code 6.
+//! failure, must make zero allocations. The bound: `RTRANP35` reports at most
+//! `rtran_iteration_bound(MAX_ITER)` = (2 + 48)·`MAX_ITER` iterations (two fast-path starts,
+//! at most 48 polished candidates after a fallback; docs/kinematics.md) or fails with code 6.
 //!
-//! Hook for the CP generator (branch `cp`): one interpolation cycle joins
-//! `real_time_paths_allocate_nothing` as a third measured closure, on the same slot.
+//! One interpolation cycle of every kind of move (`cp_step` of LIN with each orientation
+//! mode and of CIRC, `ptp_step`) is measured the same way, planned outside the measurement.
 
-use rho3_t35::consts::{DEFAULT_MAX_ITER, DEFAULT_TOL_POS};
+use rho3_t35::consts::{DEFAULT_MAX_ITER, DEFAULT_TOL_POS, DEG_TO_RAD};
+use rho3_t35::cp::{cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Dyn, PtpMove};
+use rho3_t35::df_lin::Ori;
+use rho3_t35::frame::Frame;
+use rho3_t35::timelaw::Profile;
 use rho3_t35::{rtran_iteration_bound, set_limits, Limits, TransErr, REALFELD, T35, TTRAN};
 
 /// The piap_ext fixture's record: coupling, PM_1 = −1, base, tool, 8 axes.
@@ -140,4 +144,96 @@ fn the_iteration_bound_is_hit_and_reported() {
             );
         }
     }
+}
+
+/// The TCP frame of `mk` on slot 1 and its O, A, T (degrees).
+fn tcp(t35: &mut T35, mk: &REALFELD) -> (Frame, [f64; 3]) {
+    let mut rk = [0.0; 20];
+    t35.vtranp35(mk, &mut rk, 1).unwrap();
+    let f = Frame::from_xyz_oat(
+        [rk[0], rk[1], rk[2]],
+        [rk[3] * DEG_TO_RAD, rk[4] * DEG_TO_RAD, rk[5] * DEG_TO_RAD],
+    );
+    (f, [rk[3], rk[4], rk[5]])
+}
+
+#[test]
+fn one_interpolation_cycle_allocates_nothing() {
+    let mut t35 = slot();
+    let mk1 = field(&[10.0, 20.0, -30.0, 40.0, 50.0, 60.0, 5.0, -7.0]);
+    let mk2 = field(&[25.0, 10.0, -15.0, 20.0, 65.0, 80.0, 5.0, -7.0]);
+    let (t1, oat1) = tcp(&mut t35, &mk1);
+    let (t2, _) = tcp(&mut t35, &mk2);
+    let (t_aux, _) = tcp(
+        &mut t35,
+        &field(&[18.0, 16.0, -22.0, 30.0, 57.0, 70.0, 5.0, -7.0]),
+    );
+    let axis = AxisLimits {
+        vel: [1e6; 6],
+        acc: [1e9; 6],
+        jerk: [1e12; 6],
+    };
+    let d = |vel: f64, acc: f64| Dyn {
+        vel,
+        acc,
+        dec: acc,
+        jerk: 10.0 * acc,
+    };
+    let lim = CpLimits {
+        path: d(500.0, 2000.0),
+        ori1: d(90.0, 200.0),
+        ori2: d(90.0, 200.0),
+    };
+    let g = &mut t35.TRAFO_GLOBAL[0];
+    let moves = [
+        (None, Ori::Var),
+        (None, Ori::Constant),
+        (None, Ori::Joint),
+        (Some(&t_aux.p), Ori::Path),
+    ];
+    for (aux, ori) in moves {
+        let mv = CpMove::plan(
+            g,
+            &mk1,
+            &t1,
+            aux,
+            &t2,
+            ori,
+            &lim,
+            &axis,
+            Profile::SCurve,
+            100.0,
+            0.012,
+        )
+        .unwrap_or_else(|e| panic!("{ori:?}: {e}"));
+        let mut st = AxisState::at_rest(mk1, oat1);
+        let n = mv.law.samples();
+        assert!(n > 4, "{ori:?}: {n} samples");
+        for k in 1..n {
+            let m = allocation_counter::measure(|| {
+                let step = cp_step(g, &mv, k, &mut st, &axis);
+                std::hint::black_box(&step);
+            });
+            assert_eq!(m.count_total, 0, "cp_step allocated: {ori:?}, cycle {k}");
+        }
+        assert_eq!(
+            st.mk[..6]
+                .iter()
+                .zip(&mk2[..6])
+                .all(|(a, b)| (a - b).abs() < 1e-6),
+            ori != Ori::Constant,
+            "{ori:?}: the move ends at the goal axes (unless the orientation is held): {:?}",
+            st.mk
+        );
+    }
+    let mv = PtpMove::plan(&mk1, &mk2, &axis, 100.0, 100.0, Profile::Trapezoid, 0.012).unwrap();
+    let mut st = AxisState::at_rest(mk1, oat1);
+    for k in 1..mv.law.samples() {
+        let m = allocation_counter::measure(|| {
+            let step = ptp_step(g, &mv, k, &mut st, &axis);
+            std::hint::black_box(&step);
+        });
+        assert_eq!(m.count_total, 0, "ptp_step allocated, cycle {k}");
+    }
+    assert_eq!(st.mk, mk2);
 }
