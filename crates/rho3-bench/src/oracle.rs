@@ -78,6 +78,8 @@ pub struct Model {
     axes: usize,
     base: Fr,
     tool: Fr,
+    /// Axis zero offsets (degrees), added to MK before the coupling.
+    zero: [f64; 6],
 }
 
 /// What is wrong with a call, for the failure message.
@@ -97,7 +99,13 @@ impl Model {
             axes: t.RESERV2_BYTE.clamp(6, 20) as usize,
             base: Fr::of_pose(&t.RK_OFFSET),
             tool: Fr::of_pose(&t.FLANSCH_KORR),
+            zero: [0.0; 6],
         }
+    }
+
+    /// With the axis zero offsets `deg` of the machine data's `[zero]` (degrees).
+    pub fn with_zero(self, deg: [f64; 6]) -> Model {
+        Model { zero: deg, ..self }
     }
 
     /// The tolerance (mm, orientation) of a success at axes `mk` (degrees): [`TRUE_TOL_MM`]
@@ -117,6 +125,7 @@ impl Model {
 
     fn joints(&self, mk: &[f64]) -> [f64; 6] {
         let (pm, f) = (self.pm, self.f);
+        let mk: [f64; 6] = std::array::from_fn(|i| mk[i] + self.zero[i]);
         [
             pm * mk[0],
             pm * mk[1],

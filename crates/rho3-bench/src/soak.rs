@@ -2,7 +2,7 @@
 //! each judged by [`crate::oracle`].
 //!
 //! `cargo run --release -p rho3-bench --bin rho3-soak -- [CALLS] [SEED]` (default 10⁷ calls,
-//! seed [`SEED`]). Slots 1..10 hold the four machine-data fixtures in turn. Every call draws:
+//! seed [`SEED`]). Slots 1..10 hold the six machine-data fixtures in turn. Every call draws:
 //!
 //! - the operation (half VTRAN, half RTRAN) and the slot; 1 in 200 calls a KIN outside
 //!   1..10 (0, 11, −1, 127, −128), which must give code 8 and touch nothing;
@@ -14,8 +14,8 @@
 //!   beyond a bound, or a subnormal.
 //!
 //! A call passes when the oracle accepts it, and for RTRAN its iteration count is within
-//! the documented bound `rtran_iteration_bound(MAX_ITER)`. The soak counts codes per operation and the largest
-//! errors of the successes, and keeps the first failures.
+//! the documented bound `rtran_iteration_bound(MAX_ITER)`. The soak counts codes per
+//! operation and the largest errors of the successes, and keeps the first failures.
 
 use std::collections::BTreeMap;
 use std::time::Instant;
@@ -30,7 +30,7 @@ use crate::rng::SplitMix;
 /// The default seed.
 pub const SEED: u64 = 0x7435_5041_4b00_0001;
 /// The machine data of the slots, in turn.
-pub const MD_FILES: [(&str, &str); 4] = [
+pub const MD_FILES: [(&str, &str); 6] = [
     ("piap120", include_str!("../../../fixtures/md/piap120.toml")),
     ("piap150", include_str!("../../../fixtures/md/piap150.toml")),
     (
@@ -40,6 +40,14 @@ pub const MD_FILES: [(&str, &str); 4] = [
     (
         "piap_fold",
         include_str!("../../../fixtures/md/piap_fold.toml"),
+    ),
+    (
+        "piap_short",
+        include_str!("../../../fixtures/md/piap_short.toml"),
+    ),
+    (
+        "piap_zero",
+        include_str!("../../../fixtures/md/piap_zero.toml"),
     ),
 ];
 /// Failures kept for the report.
@@ -82,7 +90,7 @@ fn slots(t35: &mut T35) -> Vec<Slot> {
             md.install(t35, kin).expect("fixture installs");
             let tran: TTRAN = md.to_ttran();
             Slot {
-                model: Model::new(&tran),
+                model: Model::new(&tran).with_zero(md.zero.offset_deg),
                 axes: md.robot.axes as usize,
                 max_iter: t35.TRAFO_GLOBAL[kin as usize - 1].VAR.v34().MAX_ITER,
             }
