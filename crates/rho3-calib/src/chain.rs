@@ -156,9 +156,9 @@ impl Op {
 pub struct ChainEval {
     /// The end frame.
     pub end: Pose,
-    /// ∂(end point)/∂p[k] (mm per unit).
+    /// ∂(end point)/∂p\[k\] (mm per unit).
     pub dp: Vec<Vector3<f64>>,
-    /// ∂(end rotation)/∂p[k] as an angular vector (rad per unit).
+    /// ∂(end rotation)/∂p\[k\] as an angular vector (rad per unit).
     pub dw: Vec<Vector3<f64>>,
 }
 

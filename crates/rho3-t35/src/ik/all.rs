@@ -1,6 +1,6 @@
 //! Every IK solution of a flange pose: `solve_all`.
 //!
-//! 1. **Sample** `H(θ5)` ([`super::univariate`]) at 13 equally spaced θ5: a trigonometric
+//! 1. **Sample** `H(θ5)` (`univariate`) at 13 equally spaced θ5: a trigonometric
 //!    polynomial of degree 6 is determined by them. Two fixed matrices turn the values into
 //!    the Bernstein coefficients of `H(c + 2·atan(s))·(1 + s²)⁶`, a polynomial of degree 12
 //!    in s ∈ [−1, 1], on the charts c = 0 (θ5 ∈ [−90°, 90°]) and c = 180°.
@@ -307,7 +307,7 @@ pub fn solve_all(
 }
 
 /// Below this |sin θ5| a root is refined on the exact branch product before Newton
-/// ([`refine_theta5`]), dimensionless.
+/// (`refine_theta5`), dimensionless.
 pub const STEEP_SIN5: f64 = 0.2;
 /// Step of the difference quotient in [`refine_theta5`]: 2⁻²³ rad of θ5.
 const REFINE_STEP: f64 = 1.1920928955078125e-07;

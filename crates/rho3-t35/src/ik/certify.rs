@@ -16,7 +16,7 @@
 //!
 //! When that bound is too weak (the reduced residual steepens towards θ5 = ±180°, where
 //! the orientation alone leaves θ4 free although the eccentric wrist does not), a second,
-//! dearer test decides with the polynomial `H(θ5)` of [`super::univariate`]: every solution
+//! dearer test decides with the polynomial `H(θ5)` of `univariate`: every solution
 //! in the box has its θ5 within `h5` of θ5*, and a local chart of H around θ5* (13
 //! evaluations, certified isolation) that shows exactly one simple root there leaves no room
 //! for another (two solutions with one θ5 would make that root multiple).

@@ -4,7 +4,7 @@
 //!   closed-form wrist, from the old axes. A controller calls it cycle after cycle.
 //! - [`solve_all`] (module `all`): every solution of a flange pose, with its configuration.
 //!   The IK reduces to one equation in θ5 whose product over the four branches is a
-//!   trigonometric polynomial of degree 6 ([`univariate`]); its real roots are isolated with
+//!   trigonometric polynomial of degree 6 (`univariate`); its real roots are isolated with
 //!   certainty ([`bernstein`]) and each is polished by the same Newton iteration.
 //! - [`config`]: the configuration label of a solution (shoulder, elbow, wrist flags and a
 //!   branch index), with the mapping to KUKA's Status and ABB's confdata.
