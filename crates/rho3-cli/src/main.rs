@@ -6,6 +6,9 @@
 //! `calibrate` (kinematic calibration, its pose selection and simulation), `demo` (a first
 //! look). Exit status: 0 success (for `diff`: equal; for `run`: the program ran to its end),
 //! 1 `diff` found differences or `run` stopped at a limit, 2 an error. Reference: docs/cli.md.
+// The doc comments of the argument structs are clap's help text, where `[zero]` and
+// `x,y,z[,o,a,t]` mean TOML tables and optional columns, not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 mod cmd_calib;
 mod cmd_md;
