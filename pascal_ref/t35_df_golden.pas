@@ -349,7 +349,7 @@ BEGIN
         ELSE
         BEGIN
           DF_LIN (P, ORI, R, T);
-          T := FRAME_MUL_DF (T1, T);
+          T := FRAME_MUL (T1, T);
         END;
         IF NOT OAT_FROM_ROT (T.ORI, OLD[0] * D2R, OLD[1] * D2R, OLD[2] * D2R,
                              TRAFO_GLOBAL[1].EPS_CA, O, A, TT, SING) THEN
