@@ -15,8 +15,11 @@ use rho3_t35::frame::{rot_oat, Frame};
 use rho3_t35::ik::{solve_all, IkParams};
 use rho3_t35::{rtran_path, Limits, RtranPath, REALFELD, T35, TARM_L, TTRAN};
 
+#[path = "../tests/common/fixtures.rs"]
+mod fixtures;
 #[path = "../tests/common/lcg.rs"]
 mod lcg;
+use fixtures::WORKING_RANGES_DEG;
 use lcg::Lcg;
 
 const N: usize = 20_000;
@@ -47,20 +50,11 @@ fn main() {
         L8: 0.0,
     });
     let par = IkParams::from(&Limits::default());
-    // The criterion bench's ranges: the working ranges of an arm of this kind.
-    let ranges = [
-        (-170.0, 170.0),
-        (-60.0, 60.0),
-        (-80.0, 70.0),
-        (-170.0, 170.0),
-        (-120.0, 120.0),
-        (-170.0, 170.0),
-    ];
     let mut rng = Lcg(2026);
     let mut set = Vec::with_capacity(N);
     while set.len() < N {
         let mut mk: REALFELD = [0.0; 20];
-        for (i, (a, b)) in ranges.iter().enumerate() {
+        for (i, (a, b)) in WORKING_RANGES_DEG.iter().enumerate() {
             mk[i] = rng.range(*a, *b);
         }
         let mut rk: REALFELD = [0.0; 20];

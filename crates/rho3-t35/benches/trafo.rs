@@ -6,8 +6,11 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rho3_t35::{REALFELD, T35, TTRAN};
 
+#[path = "../tests/common/fixtures.rs"]
+mod fixtures;
 #[path = "../tests/common/lcg.rs"]
 mod lcg;
+use fixtures::WORKING_RANGES_DEG;
 use lcg::Lcg;
 
 const N: usize = 1024;
@@ -28,15 +31,7 @@ fn setup() -> (T35, Vec<REALFELD>, Vec<REALFELD>, Vec<REALFELD>) {
     let (mut mks, mut rks, mut olds) = (vec![], vec![], vec![]);
     while mks.len() < N {
         let mut mk = [0.0; 20];
-        let ranges = [
-            (-170.0, 170.0),
-            (-60.0, 60.0),
-            (-80.0, 70.0),
-            (-170.0, 170.0),
-            (-120.0, 120.0),
-            (-170.0, 170.0),
-        ];
-        for (i, (a, b)) in ranges.iter().enumerate() {
+        for (i, (a, b)) in WORKING_RANGES_DEG.iter().enumerate() {
             mk[i] = rng.range(*a, *b);
         }
         let mut rk = [0.0; 20];

@@ -22,19 +22,9 @@ use rho3_t35::*;
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
-
-fn arm() -> Arm {
-    Arm::new(&TARM_L {
-        L1: 450.0,
-        L2: 1150.0,
-        L3: 350.0,
-        L4: 41.0,
-        L5: 1200.0,
-        L6: 120.0,
-        L7: 80.0,
-        L8: 0.0,
-    })
-}
+#[path = "common/fixtures.rs"]
+mod fixtures;
+use fixtures::piap_arm as arm;
 
 fn par() -> IkParams {
     IkParams::from(&Limits::default())

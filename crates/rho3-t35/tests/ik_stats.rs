@@ -2,10 +2,12 @@
 //! Run with `--nocapture` to see the histograms (the figures in docs/kinematics.md).
 #![allow(clippy::needless_range_loop)]
 
-use rho3_t35::dk::{dk, Arm};
+use rho3_t35::dk::dk;
 use rho3_t35::ik::{solve, IkParams};
 use rho3_t35::*;
 
+#[path = "common/fixtures.rs"]
+mod fixtures;
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
@@ -19,16 +21,7 @@ struct Stats {
 }
 
 fn run(noise: f64, n: usize) -> Stats {
-    let arm = Arm::new(&TARM_L {
-        L1: 450.0,
-        L2: 1150.0,
-        L3: 350.0,
-        L4: 41.0,
-        L5: 1200.0,
-        L6: 120.0,
-        L7: 80.0,
-        L8: 0.0,
-    });
+    let arm = fixtures::piap_arm();
     let par = IkParams::from(&Limits::default());
     let mut rng = Lcg(42);
     let mut hist = [0usize; 256];

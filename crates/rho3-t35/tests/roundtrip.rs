@@ -6,6 +6,9 @@ use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{mat_tmul, rot_oat};
 use rho3_t35::*;
 
+#[path = "common/fixtures.rs"]
+mod fixtures;
+
 /// Deterministic runs: a fixed seed and no regression files.
 fn fixed_seed() -> ProptestConfig {
     ProptestConfig {
@@ -27,16 +30,8 @@ const TOL_ORI_RAD: f64 = 1e-12;
 
 /// A demanding machine data: negative PM_1, all couplings, base and tool offsets, 8 axes.
 fn t35_ext() -> T35 {
-    let mut tran = TTRAN::t35(
-        [450.0, 1250.0, 400.0, 60.0, 1350.0, 150.0, 90.0],
-        [0.1, -0.05, 0.02, 1.0],
-        -1,
-        8,
-    );
-    tran.RK_OFFSET = [1200.0, -300.0, 150.0, 30.0, 5.0, -3.0];
-    tran.FLANSCH_KORR = [10.0, -20.0, 250.0, 15.0, -30.0, 45.0];
     let mut t = T35::default();
-    t.trafo_init35(&tran, 3).unwrap();
+    t.trafo_init35(&fixtures::ext_tran(8), 3).unwrap();
     t
 }
 

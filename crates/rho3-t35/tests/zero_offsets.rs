@@ -3,6 +3,8 @@
 //! after the decoupling, so that the two round trip with offsets as without.
 #![allow(clippy::needless_range_loop)]
 
+#[path = "common/fixtures.rs"]
+mod fixtures;
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
@@ -18,15 +20,7 @@ const TOL_AXIS_DEG: f64 = 1e-7;
 
 /// A demanding slot: negative PM_1, all couplings, base and tool offsets.
 fn slot(kin: i8, t: &mut T35) {
-    let mut tran = TTRAN::t35(
-        [450.0, 1250.0, 400.0, 60.0, 1350.0, 150.0, 90.0],
-        [0.1, -0.05, 0.02, 1.0],
-        -1,
-        6,
-    );
-    tran.RK_OFFSET = [1200.0, -300.0, 150.0, 30.0, 5.0, -3.0];
-    tran.FLANSCH_KORR = [10.0, -20.0, 250.0, 15.0, -30.0, 45.0];
-    t.trafo_init35(&tran, kin).unwrap();
+    t.trafo_init35(&fixtures::ext_tran(6), kin).unwrap();
 }
 
 fn field(v: &[f64]) -> REALFELD {
