@@ -11,9 +11,11 @@ use std::time::Instant;
 use rho3_md::{Loc, MachineData, MdError};
 use rho3_t35::consts::{DEG_TO_RAD, RK_O, RK_T};
 use rho3_t35::cp::{
-    cp_deviation, cp_step, ptp_step, AxisLimits, AxisState, CpMove, Cycle, PlanError, PtpMove, Step,
+    cp_deviation, cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Cycle, PlanError,
+    PtpMove, Step,
 };
-use rho3_t35::frame::Frame;
+use rho3_t35::df_lin::Ori;
+use rho3_t35::frame::{Frame, Vec3};
 use rho3_t35::{rtran, vtran, TransErr, REALFELD, T35, TTRAFO_GLOBAL};
 
 use crate::program::{Move, MoveKind, Program, PtpTarget};
@@ -348,6 +350,26 @@ fn plan(
 ) -> Result<Planned, String> {
     let ipo = program.ipo_s;
     let plan_err = |e: PlanError| e.to_string();
+    // LIN (no via point) and CIRC.
+    let plan_cp =
+        |g: &mut TTRAFO_GLOBAL, via: Option<&Vec3>, to: &[f64; 6], ori: Ori, lim: &CpLimits| {
+            let t2 = frame_of(to);
+            CpMove::plan(
+                g,
+                &st.mk,
+                pose,
+                via,
+                &t2,
+                ori,
+                lim,
+                axis,
+                program.profile,
+                mv.override_pct,
+                ipo,
+            )
+            .map(|c| Planned::Cp(Box::new(c)))
+            .map_err(plan_err)
+        };
     match &mv.kind {
         MoveKind::Ptp {
             target,
@@ -377,36 +399,8 @@ fn plan(
                 .map(|p| Planned::Ptp(Box::new(p)))
                 .map_err(plan_err)
         }
-        MoveKind::Lin { to, ori, lim } => CpMove::plan(
-            g,
-            &st.mk,
-            pose,
-            None,
-            &frame_of(to),
-            *ori,
-            lim,
-            axis,
-            program.profile,
-            mv.override_pct,
-            ipo,
-        )
-        .map(|c| Planned::Cp(Box::new(c)))
-        .map_err(plan_err),
-        MoveKind::Circ { via, to, ori, lim } => CpMove::plan(
-            g,
-            &st.mk,
-            pose,
-            Some(via),
-            &frame_of(to),
-            *ori,
-            lim,
-            axis,
-            program.profile,
-            mv.override_pct,
-            ipo,
-        )
-        .map(|c| Planned::Cp(Box::new(c)))
-        .map_err(plan_err),
+        MoveKind::Lin { to, ori, lim } => plan_cp(g, None, to, *ori, lim),
+        MoveKind::Circ { via, to, ori, lim } => plan_cp(g, Some(via), to, *ori, lim),
     }
 }
 
