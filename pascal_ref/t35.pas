@@ -1113,19 +1113,27 @@ BEGIN
   JACOBI_DIFF := J;
 END;
 
+(* ik/newton.rs jacobian: the Jacobian at E, analytic or by differences in *)
+(* the singular band, and which                                             *)
+FUNCTION JACOBI (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK; CONST E :TAUSW;
+                 CONST SC :TSC123; VAR ANALYTISCH :BOOLEAN) :TDREH_MATRIX;
+VAR J :TDREH_MATRIX;
+BEGIN
+  ANALYTISCH := JACOBI_ANALYTISCH (G, P, E, SC, J);
+  IF NOT ANALYTISCH THEN J := JACOBI_DIFF (G, P, E, SC);
+  JACOBI := J;
+END;
+
 (* ik/newton.rs jacobian_at: the Jacobian at the arm angles Q as Newton     *)
 (* forms it, and whether it is the analytic one                             *)
 FUNCTION JACOBI_BEI (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
                      CONST Q :TPOS_VEKTOR; VAR ANALYTISCH :BOOLEAN) :TDREH_MATRIX;
 VAR SC :TSC123;
     E :TAUSW;
-    J :TDREH_MATRIX;
 BEGIN
   SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
   E := AUSWERTUNG (G, P, SC);
-  ANALYTISCH := JACOBI_ANALYTISCH (G, P, E, SC, J);
-  IF NOT ANALYTISCH THEN J := JACOBI_DIFF (G, P, E, SC);
-  JACOBI_BEI := J;
+  JACOBI_BEI := JACOBI (G, P, E, SC, ANALYTISCH);
 END;
 
 (* The Newton step for G1..G3 at E (ik.rs step), its Jacobian JAC (analytic,*)
@@ -1136,8 +1144,7 @@ FUNCTION NEWTON_SCHRITT (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
 VAR D :TPOS_VEKTOR;
     BIG, S :REAL;
 BEGIN
-  ANALYTISCH := JACOBI_ANALYTISCH (G, P, E, SC, JAC);
-  IF NOT ANALYTISCH THEN JAC := JACOBI_DIFF (G, P, E, SC);
+  JAC := JACOBI (G, P, E, SC, ANALYTISCH);
   D := SOLVE_DLS (JAC, VEC3 (-E.F.VEC[1], -E.F.VEC[2], -E.F.VEC[3]));
   BIG := FMAX_R (FMAX_R (ABS (D.VEC[1]), ABS (D.VEC[2])), ABS (D.VEC[3]));
   IF BIG > MAX_STEP_RAD

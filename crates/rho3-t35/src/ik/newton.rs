@@ -367,10 +367,7 @@ impl Problem<'_> {
     /// or by differences in the singular band).
     #[inline(always)] // hot path: out of line it costs 13 % more instructions (callgrind)
     fn step(&self, e: &Eval, a: &ArmSinCos) -> ([f64; 3], Mat3, bool) {
-        let (j, analytic) = match self.jacobian_analytic(e, a) {
-            Some(j) => (j, true),
-            None => (self.jacobian_fd(e, a), false),
-        };
+        let (j, analytic) = self.jacobian(e, a);
         let mut d = solve_dls(&j, &[-e.f[0], -e.f[1], -e.f[2]]);
         let big = libm::fabs(d[0]).max(libm::fabs(d[1])).max(libm::fabs(d[2]));
         if big > MAX_STEP_RAD {
@@ -384,10 +381,15 @@ impl Problem<'_> {
     /// and whether it is the analytic one.
     pub(crate) fn jacobian_at(&self, q: &[f64; 3]) -> (Mat3, bool) {
         let a = ArmSinCos::new(q[0], q[1], q[2]);
-        let e = self.eval(&a);
-        match self.jacobian_analytic(&e, &a) {
+        self.jacobian(&self.eval(&a), &a)
+    }
+
+    /// The Jacobian at `e`: analytic, or by differences in the singular band; and which.
+    #[inline(always)] // hot path
+    fn jacobian(&self, e: &Eval, a: &ArmSinCos) -> (Mat3, bool) {
+        match self.jacobian_analytic(e, a) {
             Some(j) => (j, true),
-            None => (self.jacobian_fd(&e, &a), false),
+            None => (self.jacobian_fd(e, a), false),
         }
     }
 
