@@ -271,6 +271,24 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
         }
         res(0.5 * (lo + hi), pm).map(|(_, q)| q)
     };
+    // Every sign change of branch `pm` on `n` equal sub-intervals from `from` to `to`
+    // (either order), bisected.
+    let scan = |from: f64, to: f64, n: usize, pm: f64, found: &mut Vec<[f64; 6]>| {
+        let sub = |j: usize| from + (to - from) * j as f64 / n as f64;
+        let mut prev = res(sub(0), pm);
+        for j in 0..n {
+            let next = res(sub(j + 1), pm);
+            if let (Some((x, _)), Some((y, _))) = (prev, next) {
+                if x * y <= 0.0 {
+                    let (l, h) = (sub(j).min(sub(j + 1)), sub(j).max(sub(j + 1)));
+                    if let Some(q) = bisect(l, h, pm) {
+                        keep(q, found);
+                    }
+                }
+            }
+            prev = next;
+        }
+    };
     for pm in [1.0, -1.0] {
         let grid: Vec<Option<(f64, [f64; 4])>> = (0..=N).map(|k| res(at(k), pm)).collect();
         for k in 0..N {
@@ -287,20 +305,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
                         .max(if k > 0 { slope(k - 1) } else { 0.0 })
                         .max(if k + 1 < N { slope(k + 1) } else { 0.0 });
                     if ga.abs().min(gb.abs()) < 16.0 * local {
-                        const SUB: usize = 256;
-                        let sub = |j: usize| lo + (hi - lo) * j as f64 / SUB as f64;
-                        let mut prev = res(sub(0), pm);
-                        for j in 0..SUB {
-                            let next = res(sub(j + 1), pm);
-                            if let (Some((x, _)), Some((y, _))) = (prev, next) {
-                                if x * y <= 0.0 {
-                                    if let Some(q) = bisect(sub(j), sub(j + 1), pm) {
-                                        keep(q, &mut found);
-                                    }
-                                }
-                            }
-                            prev = next;
-                        }
+                        scan(lo, hi, 256, pm, &mut found);
                     } else if ga * gb <= 0.0 {
                         if let Some(q) = bisect(lo, hi, pm) {
                             keep(q, &mut found);
@@ -310,7 +315,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
                 // A branch junction inside the cell (the two axis-4 directions meet and
                 // turn complex): find it, then look for a sign change between it and the
                 // defined end.
-                (Some((gv, _)), None) | (None, Some((gv, _))) => {
+                (Some(_), None) | (None, Some(_)) => {
                     let defined_left = grid[k].is_some();
                     let (mut a, mut b) = if defined_left { (lo, hi) } else { (hi, lo) };
                     for _ in 0..80 {
@@ -324,26 +329,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
                     // The defined part of the cell, on 256 sub-points (close pairs next to
                     // a junction), with the junction itself as the last point.
                     let end = if defined_left { lo } else { hi };
-                    const SUB: usize = 256;
-                    let sub = |j: usize| end + (a - end) * j as f64 / SUB as f64;
-                    let mut prev = res(sub(0), pm);
-                    for j in 0..SUB {
-                        let next = res(sub(j + 1), pm);
-                        if let (Some((x, _)), Some((y, _))) = (prev, next) {
-                            if x * y <= 0.0 {
-                                let (l, h) = if sub(j) < sub(j + 1) {
-                                    (sub(j), sub(j + 1))
-                                } else {
-                                    (sub(j + 1), sub(j))
-                                };
-                                if let Some(q) = bisect(l, h, pm) {
-                                    keep(q, &mut found);
-                                }
-                            }
-                        }
-                        prev = next;
-                    }
-                    let _ = gv;
+                    scan(end, a, 256, pm, &mut found);
                 }
                 // Both ends complex: the branch may still be real inside, between two
                 // junctions in this cell; scan it finely when ρ² − cos²θ5 comes near 0.
@@ -351,20 +337,7 @@ fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
                     let (ha, hb) = (h2_at(lo), h2_at(hi));
                     let near = |h: f64| h.is_finite() && h > -1e-3;
                     if near(ha) || near(hb) {
-                        const SUB: usize = 1024;
-                        let sub = |j: usize| lo + (hi - lo) * j as f64 / SUB as f64;
-                        let mut prev = res(sub(0), pm);
-                        for j in 0..SUB {
-                            let next = res(sub(j + 1), pm);
-                            if let (Some((x, _)), Some((y, _))) = (prev, next) {
-                                if x * y <= 0.0 {
-                                    if let Some(q) = bisect(sub(j), sub(j + 1), pm) {
-                                        keep(q, &mut found);
-                                    }
-                                }
-                            }
-                            prev = next;
-                        }
+                        scan(lo, hi, 1024, pm, &mut found);
                     }
                 }
             }
