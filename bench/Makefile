@@ -17,6 +17,8 @@ REF_FPCFLAGS := $(shell sed -n 's/^FPCFLAGS *?= *//p' ../pascal_ref/Makefile)
 O3_FPCFLAGS  := -O3
 RUSTLIB  := ../target/release/librho3_trafo.a
 INC      := -I../include -Ic
+# Every unit of the reference (T35 and the units it uses, T35_MATH among them).
+PAS_SRC  := $(wildcard ../pascal_ref/t35*.pas ../pascal_ref/*.inc)
 
 .PHONY: all clean
 all: $(OUT)/peers_rust $(OUT)/peers_pascal $(OUT)/peers_pascal_o3 $(OUT)/peers_kdl
@@ -28,11 +30,11 @@ $(OUT)/peers_rust: c/peers_t35.c c/peers.h $(RUSTLIB) | $(OUT)
 	$(CC) $(CFLAGS) $(INC) c/peers_t35.c $(RUSTLIB) -lm -lpthread -ldl -o $@
 
 # The Pascal library, once per flag set, each in its own unit directory.
-$(OUT)/pas_ref/libt35_peers_lib.so: pascal/t35_peers_lib.pas ../pascal_ref/t35.pas | $(OUT)
+$(OUT)/pas_ref/libt35_peers_lib.so: pascal/t35_peers_lib.pas $(PAS_SRC) | $(OUT)
 	rm -rf $(OUT)/pas_ref && mkdir -p $(OUT)/pas_ref
 	$(FPC) $(REF_FPCFLAGS) -FU$(OUT)/pas_ref -FE$(OUT)/pas_ref -Fu../pascal_ref pascal/t35_peers_lib.pas
 
-$(OUT)/pas_o3/libt35_peers_lib.so: pascal/t35_peers_lib.pas ../pascal_ref/t35.pas | $(OUT)
+$(OUT)/pas_o3/libt35_peers_lib.so: pascal/t35_peers_lib.pas $(PAS_SRC) | $(OUT)
 	rm -rf $(OUT)/pas_o3 && mkdir -p $(OUT)/pas_o3
 	$(FPC) $(O3_FPCFLAGS) -FU$(OUT)/pas_o3 -FE$(OUT)/pas_o3 -Fu../pascal_ref pascal/t35_peers_lib.pas
 

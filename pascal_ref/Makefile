@@ -12,6 +12,12 @@
 #                                 the CP generator's files (DF_LIN, DF_CIRC, whole
 #                                 CP moves on piap120) through t35_df_golden
 #                                 (deterministic: CI diffs it)
+#   make -C pascal_ref check-x87  fail if an object of the T35 units (build/t35*.o)
+#                                 holds an x87 transcendental instruction or calls
+#                                 the RTL's transcendental routines (check_x87.sh)
+#   make -C pascal_ref math-check the portable math (t35_math.pas) against Rust's
+#                                 libm, bit for bit, on the 1.76 million arguments
+#                                 of ../tests/math/vectors.rs (needs cargo)
 #   make -C pascal_ref clean      remove build/
 #
 # FPC ?= fpc selects the compiler: make -C pascal_ref FPC=/opt/fpc/bin/fpc
@@ -36,7 +42,7 @@ BUILD    := build
 FPCOUT   := -FU$(BUILD) -FE$(BUILD) -Fu$(BUILD)
 
 PROGRAMS := $(BUILD)/t35_layout $(BUILD)/t35_arctan_check $(BUILD)/t35_golden \
-            $(BUILD)/t35_points $(BUILD)/t35_df_golden
+            $(BUILD)/t35_points $(BUILD)/t35_df_golden $(BUILD)/t35_math_check
 
 # The golden files: every machine-data file directly in ../fixtures/md (not
 # ../fixtures/md/invalid or examples), in name order.
@@ -46,7 +52,7 @@ POINTS   := ../fixtures/points
 GOLDEN   := ../fixtures/golden
 LAYOUT   := ../fixtures/layout
 
-.PHONY: all layout arctan check points golden clean
+.PHONY: all layout arctan check points golden clean check-x87 math-check
 
 all: $(BUILD)/t35.ppu $(BUILD)/t35_io.ppu $(BUILD)/t35_df.ppu $(PROGRAMS)
 
@@ -54,10 +60,10 @@ $(BUILD):
 	mkdir -p $(BUILD)
 
 # Unit T35 and the units of every solution and the nearest one, which it uses in
-# its implementation (T35_NEAR -> T35_ALL -> T35_BERN, each using T35): one
-# compilation builds all four. t35_bernstein.inc is generated with the Rust
+# its implementation (T35_NEAR -> T35_ALL -> T35_BERN, each using T35), and the
+# portable math T35_MATH that they all use: one compilation builds all five. t35_bernstein.inc is generated with the Rust
 # constants by ../crates/rho3-t35/src/ik/bernstein_matrix.py (checked in).
-UNITS_SRC := t35.pas t35_near.pas t35_all.pas t35_bern.pas t35_bernstein.inc
+UNITS_SRC := t35.pas t35_near.pas t35_all.pas t35_bern.pas t35_bernstein.inc t35_math.pas
 
 $(BUILD)/t35.ppu: $(UNITS_SRC) | $(BUILD)
 	$(FPC) $(FPCFLAGS) $(FPCOUT) t35.pas
@@ -118,6 +124,21 @@ golden: points layout $(BUILD)/t35_golden $(BUILD)/t35_arctan_check $(BUILD)/t35
 
 clean:
 	rm -rf $(BUILD)
+
+# No object of the T35 units and programs may compute with the x87's
+# transcendental instructions, whose last bits differ between CPU vendors, or
+# call the RTL routines built on them (README.md, "Portable math").
+check-x87: all
+	sh check_x87.sh $(BUILD)
+
+# The portable math against the Rust libm crate, bit for bit: math-vectors
+# (../tests/math/vectors.rs) writes the arguments and libm's results,
+# t35_math_check recomputes every one with T35_MATH.
+MATH_VECTORS := ../target/math_vectors.bin
+
+math-check: $(BUILD)/t35_math_check
+	cargo run --release -q --manifest-path ../Cargo.toml --bin math-vectors -- $(MATH_VECTORS)
+	$(BUILD)/t35_math_check $(MATH_VECTORS)
 
 # ==============================================================================================
 # ffi-harness: the Rust library librho3_trafo.so against this reference, in one process

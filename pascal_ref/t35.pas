@@ -447,7 +447,15 @@ IMPLEMENTATION
 (*T35-REF: RTRANP35 takes the nearest solution (issue 9) from unit T35_NEAR, *)
 (* which builds on this unit's interface: a circular reference through this  *)
 (* implementation section, which FPC allows.                                 *)
-USES MATH, T35_NEAR;
+USES MATH, T35_MATH, T35_NEAR;
+
+(*T35-REF: the seed's PI_ and PI_HALBE are untyped (EXTENDED) constants: in  *)
+(* "ARCTAN (Z/N) + PI_" FPC would add in x87 extended precision and round   *)
+(* once. The Rust core (arctan.rs) adds the Double PI_ = 3.1415927; these   *)
+(* are the bits of exactly that Double (and of PI_HALBE = 1.5707963), so    *)
+(* ARC_TAN rounds as Rust does. ARCTAN is T35_MATH's LM_ATAN (libm's atan). *)
+CONST PI_BITS       :INT64 = $400921FB5A7ED197;   (* 3.1415927 *)
+      PI_HALBE_BITS :INT64 = $3FF921FB4D12D84A;   (* 1.5707963 *)
 
 (*-----*)
 FUNCTION ARC_TAN (Z,N :REAL) :REAL; CDECL; PUBLIC NAME 'ARC_TAN';
@@ -467,18 +475,18 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
       IF N > 0.0
       THEN
         {2.1.1} BEGIN
-          ARC_TAN := ARCTAN (Z/N);
+          ARC_TAN := LM_ATAN (Z/N);
         {2.1.1} END
         ELSE
           {2.1.2} BEGIN
             IF Z > 0.0
             THEN
               {2.1.2.1} BEGIN
-                ARC_TAN := ARCTAN (Z/N) + PI_;
+                ARC_TAN := LM_ATAN (Z/N) + FROM_BITS (PI_BITS);
               {2.1.2.1} END
               ELSE
                 {2.1.2.2} BEGIN   (*T35-REF: seed ".1.2.2}": OCR lost "{2" *)
-                  ARC_TAN := ARCTAN (Z/N) - PI_;
+                  ARC_TAN := LM_ATAN (Z/N) - FROM_BITS (PI_BITS);
                 {2.1.2.2} END;
             {2.1.2} END;
           {2.1} END
@@ -488,8 +496,8 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
             THEN
               {2.2.1} BEGIN
                 IF Z > 0.0
-                THEN ARC_TAN := PI_HALBE
-                ELSE ARC_TAN := -PI_HALBE
+                THEN ARC_TAN := FROM_BITS (PI_HALBE_BITS)
+                ELSE ARC_TAN := -FROM_BITS (PI_HALBE_BITS)
               {2.2.1} END
               ELSE
                 {2.2.2} BEGIN
@@ -501,9 +509,9 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
 (*==========================================================================*)
 (* T35-REF: PROJECT HELPERS. The arithmetic of crates/rho3-t35/src/      *)
 (* frame.rs and dk.rs, operation for operation and in the same order, in   *)
-(* IEEE double (SSE2). SIN, COS and ARCTAN2 return EXTENDED in FPC: every   *)
-(* call goes through SIN_R, COS_R, ATAN2_R, which round the result to a     *)
-(* Double before any further arithmetic, as libm does. SQRT of a Double is *)
+(* IEEE double (SSE2). SIN_R, COS_R and ATAN2_R are libm's sin, cos and     *)
+(* atan2, ported to Pascal in unit T35_MATH (FPC's own SIN, COS, ARCTAN2 are *)
+(* x87 instructions whose last bits depend on the CPU). SQRT of a Double is *)
 (* a Double (sqrtsd). Matrices are TDREH_MATRIX (case 0, MAT[ZEILE,SPALTE]),*)
 (* vectors TPOS_VEKTOR (case 0, VEC), frames THOMO_TRAMA.                   *)
 (*==========================================================================*)
@@ -512,17 +520,17 @@ CONST EPS_ARC = 0.000001;   (*T35-REF: seed "NST" = OCR-truncated "CONST" *)
 
 FUNCTION SIN_R (X :REAL) :REAL;
 BEGIN
-  SIN_R := SIN (X);
+  SIN_R := LM_SIN (X);
 END;
 
 FUNCTION COS_R (X :REAL) :REAL;
 BEGIN
-  COS_R := COS (X);
+  COS_R := LM_COS (X);
 END;
 
 FUNCTION ATAN2_R (Y, X :REAL) :REAL;
 BEGIN
-  ATAN2_R := ARCTAN2 (Y, X);
+  ATAN2_R := LM_ATAN2 (Y, X);
 END;
 
 FUNCTION FINITE_R (X :REAL) :BOOLEAN;

@@ -127,7 +127,7 @@ FUNCTION FRAME_XYZ_OAT (X, Y, Z, O, A, T :REAL) :THOMO_TRAMA;
 VAR F :THOMO_TRAMA;
     D :REAL;
 BEGIN
-  D := PI / 180.0;
+  D := DEG_TO_RAD;
   F.ORI := ROT_OAT (O * D, A * D, T * D);
   F.POS.VEC[1] := X;
   F.POS.VEC[2] := Y;
@@ -140,8 +140,8 @@ FUNCTION ROT_AXIS (CONST K :TPOS_VEKTOR; ANGLE :REAL) :TDREH_MATRIX;
 VAR S, C, V, X, Y, Z :REAL;
     M :TDREH_MATRIX;
 BEGIN
-  S := SIN (ANGLE);
-  C := COS (ANGLE);
+  S := SIN_R (ANGLE);
+  C := COS_R (ANGLE);
   V := 1.0 - C;
   X := K.VEC[1]; Y := K.VEC[2]; Z := K.VEC[3];
   M.MAT[1,1] := X*X*V + C;   M.MAT[1,2] := X*Y*V - Z*S; M.MAT[1,3] := X*Z*V + Y*S;
@@ -167,8 +167,8 @@ BEGIN
   H := SQRT (NA*NA + OA*OA);
   IF H > EPS_DF_AXIS THEN
   BEGIN
-    P.PSI := ARCTAN2 (OA, NA);
-    P.THETA := ARCTAN2 (H, AA);
+    P.PSI := ATAN2_R (OA, NA);
+    P.THETA := ATAN2_R (H, AA);
   END
   ELSE IF AA > 0.0 THEN
   BEGIN
@@ -178,20 +178,20 @@ BEGIN
   ELSE
   BEGIN
     (* HALF TURN: RA(PI) WITH PHI = 0 HAS N1.N2 = -COS 2PSI, O1.N2 = -SIN 2PSI *)
-    P.PSI := 0.5 * ARCTAN2 (-DOT (O1, N2), -DOT (N1, N2));
-    P.THETA := PI;
+    P.PSI := 0.5 * ATAN2_R (-DOT (O1, N2), -DOT (N1, N2));
+    P.THETA := PI_D;
   END;
-  SP := SIN (P.PSI);
-  CP := COS (P.PSI);
-  ST := SIN (P.THETA);
-  CT := COS (P.THETA);
+  SP := SIN_R (P.PSI);
+  CP := COS_R (P.PSI);
+  ST := SIN_R (P.THETA);
+  CT := COS_R (P.THETA);
   V := 1.0 - CT;
   K1 := -SP * CP * V;
   K2 := CP * CP * V + CT;
   K3 := -SP * ST;
   S_PHI := K1 * DOT (N1, N2) + K2 * DOT (O1, N2) + K3 * DOT (A1, N2);
   C_PHI := K1 * DOT (N1, O2) + K2 * DOT (O1, O2) + K3 * DOT (A1, O2);
-  P.PHI := ARCTAN2 (S_PHI, C_PHI);
+  P.PHI := ATAN2_R (S_PHI, C_PHI);
 END;
 
 FUNCTION LIN_LENGTH (CONST P :TLIN_PARAM) :REAL;
@@ -204,13 +204,13 @@ FUNCTION PAUL_ROT (CONST P :TLIN_PARAM; R :REAL) :TDREH_MATRIX;
 VAR SP, CP, SRT, CRT, V, SRF, CRF :REAL;
     N, O, A :TPOS_VEKTOR;
 BEGIN
-  SP := SIN (P.PSI);
-  CP := COS (P.PSI);
-  SRT := SIN (R * P.THETA);
-  CRT := COS (R * P.THETA);
+  SP := SIN_R (P.PSI);
+  CP := COS_R (P.PSI);
+  SRT := SIN_R (R * P.THETA);
+  CRT := COS_R (R * P.THETA);
   V := 1.0 - CRT;
-  SRF := SIN (R * P.PHI);
-  CRF := COS (R * P.PHI);
+  SRF := SIN_R (R * P.PHI);
+  CRF := COS_R (R * P.PHI);
   O.VEC[1] := -SRF * (SP*SP*V + CRT) + CRF * (-SP*CP*V);
   O.VEC[2] := -SRF * (-SP*CP*V) + CRF * (CP*CP*V + CRT);
   O.VEC[3] := -SRF * (-CP*SRT) + CRF * (-SP*SRT);
@@ -240,8 +240,8 @@ VAR D :TPOS_VEKTOR;
     A :REAL;
 BEGIN
   D := VEC_SUB (Q, C);
-  A := ARCTAN2 (DOT (W, D), DOT (U, D));
-  IF A < 0.0 THEN A := A + 2.0 * PI;
+  A := ATAN2_R (DOT (W, D), DOT (U, D));
+  IF A < 0.0 THEN A := A + 2.0 * PI_D;
   ANGLE_OF := A;
 END;
 
@@ -304,8 +304,8 @@ PROCEDURE CIRC_POSE (CONST C :TCIRC_PARAM; R :REAL; VAR T :THOMO_TRAMA);
 VAR S, K :REAL;
     I :INTEGER;
 BEGIN
-  S := SIN (R * C.ANGLE);
-  K := COS (R * C.ANGLE);
+  S := SIN_R (R * C.ANGLE);
+  K := COS_R (R * C.ANGLE);
   FOR I := 1 TO 3 DO
     T.POS.VEC[I] := C.CENTER.VEC[I] + C.RADIUS * (K * C.U.VEC[I] + S * C.W.VEC[I]);
   IF C.ORI = ORI_PATH THEN

@@ -15,7 +15,7 @@
 (*============================================================================*)
 PROGRAM T35_DF_GOLDEN;
 
-USES SYSUTILS, MATH, T35, T35_IO, T35_DF;
+USES SYSUTILS, MATH, T35, T35_MATH, T35_IO, T35_DF;
 
 CONST
   TWO_M53 = 1.0 / 9007199254740992.0;
@@ -182,7 +182,7 @@ VAR A, B :ARRAY [0..5] OF REAL;
       K :INTEGER;
   BEGIN
     FOR K := 1 TO 3 DO
-      P.VEC[K] := CEN.VEC[K] + RAD * (COS (ANG) * U.VEC[K] + SIN (ANG) * V.VEC[K]);
+      P.VEC[K] := CEN.VEC[K] + RAD * (COS_R (ANG) * U.VEC[K] + SIN_R (ANG) * V.VEC[K]);
     ON_CIRCLE := P;
   END;
 
@@ -197,7 +197,7 @@ BEGIN
     (* a random plane: normal from two angles, u and v orthonormal in it *)
     TH := UNI (0.0, PI);
     PH := UNI (-PI, PI);
-    N := VEC3 (SIN (TH) * COS (PH), SIN (TH) * SIN (PH), COS (TH));
+    N := VEC3 (SIN_R (TH) * COS_R (PH), SIN_R (TH) * SIN_R (PH), COS_R (TH));
     IF ABS (N.VEC[3]) < 0.9 THEN U := VEC3 (-N.VEC[2], N.VEC[1], 0.0)
     ELSE U := VEC3 (0.0, -N.VEC[3], N.VEC[2]);
     L := SQRT (U.VEC[1]*U.VEC[1] + U.VEC[2]*U.VEC[2] + U.VEC[3]*U.VEC[3]);

@@ -471,7 +471,16 @@ BEGIN
     BEGIN
       (* The report's tool angles: R = Rz(NUT)*Rx(PREC)*Rz(OBR), converted  *)
       (* to O, A, T near 0 with EPS_CA of [limits] (default DEFAULT_EPS_CA), *)
-      (* as rho3-md zxz_to_oat_deg does.                                    *)
+      (* as rho3-md zxz_to_oat_deg does. Like rho3-md (validate.rs), angles *)
+      (* beyond the input domain are refused first: the trigonometry is only  *)
+      (* defined for the domain (T35_MATH, README.md "Portable math").       *)
+      FOR I := 1 TO 3 DO
+        IF NOT (ABS (AV ('tool.zxz_deg', I)) <= ANGLE_MAX_DEG) THEN
+          BEGIN
+            LNO := WERTE[IDX ('tool.zxz_deg')].ZEILE;
+            FULL := 'tool.zxz_deg';
+            ERR ('outside the input domain (|angle| <= 1e6 degrees)');
+          END;
       R := ROT_ZXZ (AV ('tool.zxz_deg', 1) * DEG_TO_RAD,
                     AV ('tool.zxz_deg', 2) * DEG_TO_RAD,
                     AV ('tool.zxz_deg', 3) * DEG_TO_RAD);

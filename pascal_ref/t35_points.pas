@@ -35,7 +35,7 @@
 (*============================================================================*)
 PROGRAM T35_POINTS;
 
-USES SYSUTILS, MATH, T35, T35_IO, T35_ALL, T35_NEAR;
+USES SYSUTILS, MATH, T35, T35_MATH, T35_IO, T35_ALL, T35_NEAR;
 
 CONST
   SEED0 :QWORD = QWORD ($7435000000000003);   (* documented in README.md     *)
@@ -115,7 +115,7 @@ END;
 
 FUNCTION LOGUNI (A, B :REAL) :REAL;     (* log-uniform in [A, B], A, B > 0 *)
 BEGIN
-  LOGUNI := EXP (UNI (LN (A), LN (B)));
+  LOGUNI := LM_EXP (UNI (LM_LOG (A), LM_LOG (B)));
 END;
 
 (*--------------------------------------------------------------------------*)
@@ -182,8 +182,10 @@ END;
 
 (* An RTRAN case is kept only if its answer is defined to well below the     *)
 (* golden tolerance (README.md, "Point sets"). Near a singularity the IK's  *)
-(* answer can hang on the last bits of the arithmetic, and then the x87 and *)
-(* libm roundings of the two implementations pick different answers:       *)
+(* answer can hang on the last bits of the arithmetic, and then two         *)
+(* implementations that round differently pick different answers (the     *)
+(* Rust core rounds as this reference since issue 14; the filter keeps the *)
+(* files fair for any that does not):                                      *)
 (*  1. nudging every old MK by +-NUDGE_BIG_DEG must give the same TRANS_ERR  *)
 (*     (a failing Newton must not be chaotic);                              *)
 (*  2. nudging them by +-NUDGE_DEG must give the same TRANS_ERR, iteration   *)
@@ -191,8 +193,8 @@ END;
 (*  3. a successful case solved again to TOL_FINE_MM must give MK within    *)
 (*     STABLE_DEG (the answer must not depend on where in the TOL_POS ball  *)
 (*     Newton stopped: near G5 = 0 that moves G4 by |dq|/|sin G5|);         *)
-(*  4. nudging every coordinate of the pose by one ulp, either way (the x87 *)
-(*     and libm roundings make the two implementations' flange frames differ *)
+(*  4. nudging every coordinate of the pose by one ulp, either way (another *)
+(*     rounding of the trigonometry moves an implementation's flange frame  *)
 (*     by about that), must give the same TRANS_ERR. Neither the MK (near a *)
 (*     singularity they legitimately move under a nudge of the pose) nor    *)
 (*     the iteration count are compared: after a fallback the count adds    *)
@@ -499,14 +501,14 @@ VAR C :REAL;
 BEGIN
   WITH TRAFO_GLOBAL[1], ARM DO
   BEGIN
-    (* RHO = L3 - L2*S2 + L56*COS(G2+G3+GAMMA) *)
-    C := (RHO - L3 + L2*SIN (G2)) / L56;
+    (* RHO = L3 - L2*S2 + L56*COS_R (G2+G3+GAMMA) *)
+    C := (RHO - L3 + L2*SIN_R (G2)) / L56;
     IF ABS (C) > 0.999 THEN
       BEGIN
         G3_FOR_RHO := FALSE;
         EXIT;
       END;
-    G3 := SIGNR * ARCCOS (C) - GAMMA - G2;
+    G3 := SIGNR * LM_ACOS (C) - GAMMA - G2;
     G3 := UNWRAP_NEAR (G3, 0.0);
     G3_FOR_RHO := TRUE;
   END;
@@ -518,9 +520,9 @@ VAR S1, C1, S2, C2, S23, C23, RHO :REAL;
 BEGIN
   WITH TRAFO_GLOBAL[1], ARM DO
   BEGIN
-    S1 := SIN (G[0]); C1 := COS (G[0]);
-    S2 := SIN (G[1]); C2 := COS (G[1]);
-    S23 := SIN (G[1] + G[2]); C23 := COS (G[1] + G[2]);
+    S1 := SIN_R (G[0]); C1 := COS_R (G[0]);
+    S2 := SIN_R (G[1]); C2 := COS_R (G[1]);
+    S23 := SIN_R (G[1] + G[2]); C23 := COS_R (G[1] + G[2]);
     RHO := L3 - L2*S2 - L4*S23 + L5*C23;
     W.VEC[1] := -S1*RHO; W.VEC[2] := C1*RHO;
     W.VEC[3] := L1 + L2*C2 + L4*C23 + L5*S23;
@@ -533,7 +535,7 @@ FUNCTION RHO_W (CONST G :ARRAY OF REAL) :REAL;
 VAR O1, W :TPOS_VEKTOR;
 BEGIN
   O1_W (G, O1, W);
-  RHO_W := -SIN (G[0]) * W.VEC[1] + COS (G[0]) * W.VEC[2];
+  RHO_W := -SIN_R (G[0]) * W.VEC[1] + COS_R (G[0]) * W.VEC[2];
 END;
 
 (* RK with the position moved by X mm along the direction O1 -> W of G      *)
@@ -626,7 +628,8 @@ BEGIN
   END;
   (* G5 = +-1E-3, +-1E-4 rad: VTRAN and RTRAN; +-1E-5 rad: VTRAN only. In  *)
   (* RTRAN, G4 and G6 there hang on the rounding of R3_6 amplified by       *)
-  (* 1/|SIN G5| = 1E5: x87 against libm gives up to 3E-9 deg (README.md).   *)
+  (* 1/|SIN G5| = 1E5: before issue 14, x87 against libm gave up to 3E-9 deg *)
+(* (README.md).                                                             *)
   FOR I := 1 TO 375 DO
   BEGIN
     RAND_G (G, 0.0);
@@ -857,12 +860,12 @@ BEGIN
       MK_OF_G (G, MK);
       IF NOT POSE (MK, RK) THEN CONTINUE;
       O1_W (G, O1, W);
-      C23 := COS (G[1] + G[2]);
+      C23 := COS_R (G[1] + G[2]);
       WITH TRAFO_GLOBAL[1], ARM DO
       BEGIN
-        P.VEC[1] := W.VEC[1] - L7*SIN (G[0])*C23;
-        P.VEC[2] := W.VEC[2] + L7*COS (G[0])*C23;
-        P.VEC[3] := W.VEC[3] + L7*SIN (G[1] + G[2]);
+        P.VEC[1] := W.VEC[1] - L7*SIN_R (G[0])*C23;
+        P.VEC[2] := W.VEC[2] + L7*COS_R (G[0])*C23;
+        P.VEC[3] := W.VEC[3] + L7*SIN_R (G[1] + G[2]);
       END;
       (* A RANDOM DIRECTION, 0..0.9*ROOM FROM (0, 0, L1) *)
       REPEAT
@@ -1055,7 +1058,7 @@ BEGIN
     IF NOT UNTIED (A0[K], A0[K + 1], ALT) THEN BEGIN INC (WHY_ALL[3]); EXIT; END;
   WITH TRAFO_GLOBAL[1] DO
     FOR K := 1 TO N0 DO
-      IF NOT (ABS (SIN (PM_1 * (A0[K][5] + KOPPL.F1*A0[K][4]) * DEG_TO_RAD)) >= SIN5_MIN) THEN
+      IF NOT (ABS (SIN_R (PM_1 * (A0[K][5] + KOPPL.F1*A0[K][4]) * DEG_TO_RAD)) >= SIN5_MIN) THEN
         BEGIN
           INC (WHY_ALL[4]);
           EXIT;
