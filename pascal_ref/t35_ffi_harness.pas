@@ -45,10 +45,10 @@ PROGRAM T35_FFI_HARNESS;
 
 {$PACKRECORDS C}
 
-USES SYSUTILS, MATH, T35, T35_IO;
+USES SYSUTILS, MATH, T35, T35_MATH, T35_IO;
 
 CONST RLIB = 'rho3_trafo';
-      TOL = 1.0E-9;            (* golden comparison, mm and degrees           *)
+
       TOL_INIT = 1.0E-12;      (* TRAFO_INIT35 fields, relative               *)
       MAX_PRINT = 20;
 
@@ -94,6 +94,13 @@ FUNCTION SAME_REAL (A, B :REAL) :BOOLEAN;   (* NaN = NaN, Inf = Inf *)
 BEGIN
   IF ISNAN (A) OR ISNAN (B) THEN SAME_REAL := ISNAN (A) AND ISNAN (B)
   ELSE SAME_REAL := A = B;
+END;
+
+(* The same double, bit for bit (NaN = NaN).                                *)
+FUNCTION SAME_BITS (P, R :REAL) :BOOLEAN;
+BEGIN
+  IF ISNAN (P) OR ISNAN (R) THEN SAME_BITS := ISNAN (P) AND ISNAN (R)
+  ELSE SAME_BITS := COMPAREBYTE (P, R, SIZEOF (REAL)) = 0;
 END;
 
 FUNCTION SAME_FELD (CONST A, B :REALFELD) :BOOLEAN;  (* bit for bit *)
@@ -297,7 +304,7 @@ BEGIN
   CHECK (R_TRAFO_GLOBAL[3].AXANZ = 8, 'Rust AXANZ = 8 read from Pascal');
   CHECK (R_TRAFO_GLOBAL[3].RKSYS.POS.VEC[1] = 1200.0, 'Rust RKSYS.POS read from Pascal');
   CHECK (R_TRAFO_GLOBAL[3].G_MATRIX.POS.V3 = 210.0, 'Rust G_MATRIX.POS read from Pascal');
-  CHECK (ABS (R_TRAFO_GLOBAL[3].GAMMA - ARCTAN2 (41.0, 1200.0)) < 1E-15,
+  CHECK (ABS (R_TRAFO_GLOBAL[3].GAMMA - LM_ATAN2 (41.0, 1200.0)) < 1E-15,
          'Rust GAMMA read from Pascal');
   CHECK (R_TRAFO_GLOBAL[3].MAX_ITER = 30, 'Rust MAX_ITER read from Pascal');
   (* invalid records: 10 on both sides, slot 3 untouched on both sides *)
@@ -395,8 +402,8 @@ BEGIN
   BEGIN
     P := T35.ARC_TAN (ZS[I], NS[I]);
     R := R_ARC_TAN (ZS[I], NS[I]);
-    (* t35.pas computes in Extended, Rust in Double: 1 ulp (README.md) *)
-    CHECK (ABS (P - R) <= 1.0E-15, 'ARC_TAN (' + F (ZS[I]) + ', ' + F (NS[I]) + '): Pascal '
+    (* both add the Double PI_ to libm's atan: bit for bit (README.md) *)
+    CHECK (SAME_BITS (P, R), 'ARC_TAN (' + F (ZS[I]) + ', ' + F (NS[I]) + '): Pascal '
            + F (P) + ', Rust ' + F (R));
   END;
 END;
@@ -448,39 +455,13 @@ BEGIN
   CMP_SLOT (MD, 1);
 END;
 
-(* Share of RTRAN rows with equal IK_ITER (as tests/golden.rs): the counts are    *)
-(* informational; after a fallback to every solution they add the Newton         *)
-(* evaluations of every polished root, which the x87 and libm roundings move by 1 *)
-(* on about 1 % of the far-start rows.                                          *)
-CONST ITER_AGREEMENT = 0.98;
-
+(* The reference and the Rust library compute with the same operations and the *)
+(* same trigonometry (T35_MATH is libm's, issue 14): every result and every      *)
+(* IK_ITER is compared for equality, bit for bit (NaN = NaN).                    *)
 TYPE TSTATS = RECORD
-       CASES, BAD, ITER_TOTAL, ITER_EQUAL :LONGINT;
-       MAXDEV :ARRAY [1..MAX_ACHS] OF REAL;
+       CASES, BAD, ITER_TOTAL, ITER_EQUAL, VALUES, DIFFER :LONGINT;
      END;
 
-FUNCTION DEV (P, R :REAL; ANGLE :BOOLEAN) :REAL;   (* -1: differ in kind *)
-VAR D :REAL;
-BEGIN
-  IF ISNAN (P) OR ISNAN (R) THEN
-    BEGIN
-      IF ISNAN (P) AND ISNAN (R) THEN DEV := 0.0 ELSE DEV := -1.0;
-      EXIT;
-    END;
-  IF ISINFINITE (P) OR ISINFINITE (R) THEN
-    BEGIN
-      IF P = R THEN DEV := 0.0 ELSE DEV := -1.0;
-      EXIT;
-    END;
-  D := R - P;
-  IF ANGLE THEN
-    BEGIN
-      D := D - 360.0 * INT (D / 360.0);            (* -360 < D < 360 *)
-      IF D > 180.0 THEN D := D - 360.0
-      ELSE IF D < -180.0 THEN D := D + 360.0;
-    END;
-  DEV := ABS (D);
-END;
 
 PROCEDURE RUN_POINTS (CONST PATH :ANSISTRING; IS_V :BOOLEAN; CONST LABEL_ :ANSISTRING);
 VAR FIN :TEXT;
@@ -490,7 +471,7 @@ VAR FIN :TEXT;
     KIN64 :INT64;
     KIN :BYTE;
     A, B, PA, PB, RA, RB :REALFELD;
-    X, D :REAL;
+    X :REAL;
     OK, HDR :BOOLEAN;
     ST :TSTATS;
 BEGIN
@@ -592,36 +573,30 @@ BEGIN
       END;
     FOR I := 1 TO N DO
     BEGIN
-      IF I >= 7 THEN                   (* external axes are copied: exactly *)
+      INC (ST.VALUES);
+      IF NOT SAME_BITS (PB[I], RB[I]) THEN
         BEGIN
-          IF SAME_REAL (PB[I], RB[I]) THEN D := 0.0 ELSE D := -1.0;
-        END
-      ELSE D := DEV (PB[I], RB[I], IS_V AND (I >= 4) AND (I <= 6));
-      IF (D < 0.0) OR (D > TOL) THEN
-        BEGIN
+          INC (ST.DIFFER);
           IF PRINTED < MAX_PRINT THEN
             WRITELN ('FAIL ', LABEL_, ' ', FS[0], ' (kin ', KIN64, ', TRANS_ERR ', P_ERR, '): ',
                      'column ', I, ' Pascal ', F (PB[I]), ', Rust ', F (RB[I]));
           INC (PRINTED);
           OK := FALSE;
-        END
-      ELSE IF (P_ERR = 0) AND (D > ST.MAXDEV[I]) THEN ST.MAXDEV[I] := D;
+        END;
     END;
     IF NOT OK THEN INC (ST.BAD);
   END;
   CLOSE (FIN);
   IF PRINTED > MAX_PRINT THEN
     WRITELN ('  ... ', PRINTED - MAX_PRINT, ' more mismatches in ', LABEL_);
-  WRITE (LABEL_, ': ', ST.CASES, ' cases, ', ST.BAD, ' mismatches; max deviation');
-  FOR I := 1 TO N DO WRITE (' ', I, ':', FORMATFLOAT ('0.0E+00', ST.MAXDEV[I]));
-  WRITELN;
+  WRITELN (LABEL_, ': ', ST.CASES, ' cases, ', ST.BAD, ' mismatches; ', ST.VALUES,
+           ' values, ', ST.DIFFER, ' not bit-identical');
   IF NOT IS_V THEN
     BEGIN
       WRITELN ('  ', LABEL_, ': IK_ITER equal in ', ST.ITER_EQUAL, ' of ', ST.ITER_TOTAL, ' rows');
-      IF ST.ITER_EQUAL < ITER_AGREEMENT * ST.ITER_TOTAL THEN
+      IF ST.ITER_EQUAL <> ST.ITER_TOTAL THEN
         BEGIN
-          WRITELN ('FAIL ', LABEL_, ': IK_ITER agrees in fewer than ', ITER_AGREEMENT * 100.0:0:1,
-                   ' % of the rows');
+          WRITELN ('FAIL ', LABEL_, ': ', ST.ITER_TOTAL - ST.ITER_EQUAL, ' IK_ITER differ');
           INC (ST.BAD);
         END;
     END;

@@ -1,6 +1,7 @@
 //! Parity of the CP generator with the Pascal reference: every row of the golden files that
 //! `pascal_ref/t35_df_golden.pas` writes (`make -C pascal_ref golden`) recomputed by the Rust
-//! core, within [`TOL`]:
+//! core, **bit for bit** (issue 14: the same operations in the same order, and `libm`'s
+//! trigonometry on both sides; [`rho3_t35_tests::bits`]):
 //!
 //! - `df_lin.csv`: Paul's parameters and DF_LIN(r) of random and degenerate segments;
 //! - `df_circ.csv`: the circle (centre, radius, angles), DF_CIRC(r), and the refusal codes;
@@ -8,7 +9,9 @@
 //!   r, target pose and the axes RTRANP35 gives seeded with the previous cycle's.
 //!
 //! A mismatch prints the case id, the column, the expected (Pascal) and the actual (Rust)
-//! value. `--nocapture` prints the largest deviation per file.
+//! value with their bits. `--nocapture` prints per file the values compared, how many are
+//! not bit-identical (0) and the largest difference in ulps (0). Angles are compared as
+//! they are, not modulo a turn: both sides normalise them with the same operations.
 
 use rho3_t35::consts::DEG_TO_RAD;
 use rho3_t35::cp::{cp_step, AxisLimits, AxisState, CpLimits, CpMove, Dyn};
@@ -17,16 +20,16 @@ use rho3_t35::df_lin::{df_lin, lin_params, Ori};
 use rho3_t35::frame::Frame;
 use rho3_t35::timelaw::Profile;
 use rho3_t35::{REALFELD, T35, TTRAN};
+use rho3_t35_tests::bits::{mismatch, Parity};
 use rho3_t35_tests::csv::{self, parse_f64};
 use rho3_t35_tests::repo_root;
 
-/// Largest deviation allowed (mm, rad, deg, or dimensionless matrix entries).
-const TOL: f64 = 1e-9;
+/// Mismatches printed per file at most.
+const SHOW_MAX: usize = 20;
 
 struct Cmp {
     file: &'static str,
-    max: f64,
-    at: String,
+    parity: Parity,
     bad: Vec<String>,
 }
 
@@ -34,38 +37,21 @@ impl Cmp {
     fn new(file: &'static str) -> Cmp {
         Cmp {
             file,
-            max: 0.0,
-            at: String::new(),
+            parity: Parity::default(),
             bad: Vec::new(),
         }
     }
 
-    /// Compares one value; `turn` > 0 compares modulo that period.
-    fn num(&mut self, id: &str, col: &str, exp: f64, act: f64, turn: f64) {
-        let mut d = (exp - act).abs();
-        if turn > 0.0 {
-            let m = d % turn;
-            d = m.min(turn - m);
-        }
-        if !d.is_finite() {
-            d = f64::INFINITY;
-        }
-        if d > self.max {
-            self.max = d;
-            self.at = format!("{id} {col}");
-        }
-        if d > TOL && self.bad.len() < 20 {
-            self.bad.push(format!(
-                "{id}: {col}: expected (Pascal) {exp:e}, actual (Rust) {act:e}, |d| {d:e}"
-            ));
+    /// Compares one value bit for bit.
+    fn num(&mut self, id: &str, col: &str, exp: f64, act: f64) {
+        let at = format!("{id} {col}");
+        if !self.parity.see(exp, act, &at) && self.bad.len() < SHOW_MAX {
+            self.bad.push(mismatch(&at, exp, act));
         }
     }
 
     fn finish(self, rows: usize) {
-        println!(
-            "{}: {rows} rows, max deviation {:e} at {}",
-            self.file, self.max, self.at
-        );
+        println!("{}: {rows} rows, {}", self.file, self.parity.summary());
         assert!(
             self.bad.is_empty(),
             "{}: mismatches:\n{}",
@@ -119,12 +105,11 @@ fn cmp_df(c: &mut Cmp, id: &str, row: &[String], from: usize, d: &Frame) {
                 &format!("d{}{}", i + 1, j + 1),
                 exp[3 * i + j],
                 d.r[i][j],
-                0.0,
             );
         }
     }
     for (i, name) in ["dx", "dy", "dz"].iter().enumerate() {
-        c.num(id, name, exp[9 + i], d.p[i], 0.0);
+        c.num(id, name, exp[9 + i], d.p[i]);
     }
 }
 
@@ -139,19 +124,18 @@ fn df_lin_matches_the_pascal_reference() {
         let v = nums(row, 2, 12);
         let p = lin_params(&frame(&v[..6]), &frame(&v[6..]));
         let exp = nums(row, p_col, 6);
-        let tau = std::f64::consts::TAU;
-        for (k, (name, act, turn)) in [
-            ("p_x", p.x, 0.0),
-            ("p_y", p.y, 0.0),
-            ("p_z", p.z, 0.0),
-            ("p_psi", p.psi, tau),
-            ("p_theta", p.theta, 0.0),
-            ("p_phi", p.phi, tau),
+        for (k, (name, act)) in [
+            ("p_x", p.x),
+            ("p_y", p.y),
+            ("p_z", p.z),
+            ("p_psi", p.psi),
+            ("p_theta", p.theta),
+            ("p_phi", p.phi),
         ]
         .into_iter()
         .enumerate()
         {
-            c.num(id, name, exp[k], act, turn);
+            c.num(id, name, exp[k], act);
         }
         let r = nums(row, r_col, 1)[0];
         cmp_df(&mut c, id, row, d_col, &df_lin(&p, ori(&row[1]), r));
@@ -198,7 +182,7 @@ fn df_circ_matches_the_pascal_reference() {
         .into_iter()
         .enumerate()
         {
-            c.num(id, name, exp[k], act, 0.0);
+            c.num(id, name, exp[k], act);
         }
         let r = nums(row, r_col, 1)[0];
         cmp_df(&mut c, id, row, d_col, &df_circ(&p, r));
@@ -295,17 +279,10 @@ fn whole_cp_moves_match_the_pascal_reference() {
             let code: i16 = row[1].parse().unwrap();
             assert_eq!(step.cycle.trans_err, code, "{id}: trans_err");
             let e = nums(row, 3, 13);
-            c.num(id, "r", e[0], step.cycle.r, 0.0);
+            c.num(id, "r", e[0], step.cycle.r);
             for i in 0..6 {
-                let turn = if i >= 3 { 360.0 } else { 0.0 };
-                c.num(
-                    id,
-                    &format!("rk{}", i + 1),
-                    e[1 + i],
-                    step.cycle.target[i],
-                    turn,
-                );
-                c.num(id, &format!("mk{}", i + 1), e[7 + i], step.cycle.mk[i], 0.0);
+                c.num(id, &format!("rk{}", i + 1), e[1 + i], step.cycle.target[i]);
+                c.num(id, &format!("mk{}", i + 1), e[7 + i], step.cycle.mk[i]);
             }
         }
     }

@@ -7,17 +7,20 @@
 //!
 //! - `trans_err` must be identical;
 //! - on failure the output must equal the incoming array, in the golden file and in Rust;
-//! - on success every number must agree within [`TOL`] (mm or degrees; the O, A, T columns of
-//!   VTRAN modulo 360°, the MK columns plainly), and copied external axes exactly;
-//! - the RTRAN iteration counts must agree on at least [`ITER_AGREEMENT`] of the cases.
+//! - on success every number must be **bit-identical** (issue 14: both sides use the same
+//!   operations in the same order and the same `libm` trigonometry, `pascal_ref/t35_math.pas`
+//!   being its port; [`rho3_t35_tests::bits`]);
+//! - every RTRAN iteration count must be equal.
 //!
 //! For every `<md>_all.csv` (RTRANP35_ALL, `t35_golden all`) every pose goes through
 //! `T35::rtranp35_all`: the same `trans_err`, the same number of solutions in the same order
-//! (nearest first), the same configuration bytes, and every axis within [`TOL`].
+//! (nearest first), the same configuration bytes, and every axis bit-identical.
 //!
-//! Every run prints (use `--nocapture`) the maximum deviation per column and per category and
-//! the iteration-count agreement; a failure prints the case id, the column, the expected
-//! (Pascal) and the actual (Rust) value.
+//! No case needs an ulp bound: every value of every file is bit-identical
+//! (`pascal_ref/README.md`, "Parity"). Every run prints (use `--nocapture`) per file, per
+//! category and per column the values compared, how many are not bit-identical and the
+//! largest difference in ulps, and the iteration counts that differ; a failure prints the
+//! case id, the column, the expected (Pascal) and the actual (Rust) value with their bits.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -25,19 +28,11 @@ use std::path::{Path, PathBuf};
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
 use rho3_t35::{rtran_path, set_limits, set_zero_offsets, Limits, RtranPath, REALFELD, T35, TTRAN};
+use rho3_t35_tests::bits::{identical, mismatch, Parity};
 use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
 use rho3_t35_tests::md::{self, Md, ToolOri};
 use rho3_t35_tests::repo_root;
 
-/// Largest deviation allowed between the Pascal reference and the core (mm or degrees).
-const TOL: f64 = 1e-9;
-/// Share of RTRAN cases whose iteration counts must agree. The counts are informational:
-/// after a fallback to every solution they add the Newton evaluations of every polished
-/// root, whose closed-form starts have position residuals near `TOL_POS`, so the x87 and
-/// libm roundings move them by ±1 on about 1 % of the far-start cases and on 13 % of the
-/// `w5z` cases (θ5 = 0 exactly). The fast path alone agreed on 99.99 %; a porting error
-/// of it shows on nearly every row.
-const ITER_AGREEMENT: f64 = 0.98;
 /// Fewest cases a point file must have (issue 3).
 const MIN_ROWS: usize = 5000;
 
@@ -85,56 +80,20 @@ fn install(m: &Md) -> T35 {
     t35
 }
 
-/// `true` when both are NaN, or equal (the sign of zero ignored).
-fn same(a: f64, b: f64) -> bool {
-    (a.is_nan() && b.is_nan()) || a == b
-}
-
-/// `true` when the bits are equal (any NaN equals any NaN: the files spell them `NaN`).
-fn bits_same(a: f64, b: f64) -> bool {
-    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
-}
-
-/// The deviation of `act` from `exp`; modulo 360 for angles. NaN against a number is ∞.
-fn dev(exp: f64, act: f64, angle: bool) -> f64 {
-    if same(exp, act) {
-        return 0.0;
-    }
-    if !exp.is_finite() || !act.is_finite() {
-        return f64::INFINITY;
-    }
-    let d = (exp - act).abs();
-    if angle {
-        let m = d % 360.0;
-        m.min(360.0 - m)
-    } else {
-        d
-    }
-}
-
+/// Per category: cases, the parity of their values, iteration counts that differ.
 #[derive(Default)]
-struct Max {
-    dev: f64,
-    id: String,
-}
-
-impl Max {
-    fn see(&mut self, d: f64, id: &str) {
-        if d > self.dev || (self.id.is_empty() && d == 0.0) {
-            if d > self.dev {
-                self.dev = d;
-            }
-            self.id = id.to_string();
-        }
-    }
+struct Category {
+    cases: usize,
+    parity: Parity,
+    iter_differ: usize,
 }
 
 struct FileReport {
     name: String,
     rows: usize,
     failures: Vec<String>,
-    columns: Vec<(String, Max)>,
-    categories: BTreeMap<String, (usize, Max, usize)>,
+    columns: Vec<(String, Parity)>,
+    categories: BTreeMap<String, Category>,
     /// RTRAN successes per category by the path that gave them: fast (Kantorovich), local
     /// chart, fallback.
     paths: BTreeMap<String, [usize; 3]>,
@@ -179,7 +138,7 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
         rows: points.rows.len(),
         failures: Vec::new(),
         columns: (1..=n)
-            .map(|i| (format!("{gb}{i}"), Max::default()))
+            .map(|i| (format!("{gb}{i}"), Parity::default()))
             .collect(),
         categories: BTreeMap::new(),
         paths: BTreeMap::new(),
@@ -242,11 +201,8 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
             }
         };
         *rep.codes.entry(g_code).or_default() += 1;
-        let cat = rep
-            .categories
-            .entry(category(id))
-            .or_insert_with(|| (0, Max::default(), 0));
-        cat.0 += 1;
+        let cat = rep.categories.entry(category(id)).or_default();
+        cat.cases += 1;
         if code != g_code {
             rep.failures.push(format!(
                 "{name}: {id}: trans_err: expected {g_code}, actual {code}"
@@ -258,14 +214,17 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
             if iter == g_iter {
                 rep.iter_equal += 1;
             } else {
-                cat.2 += 1;
+                cat.iter_differ += 1;
                 rep.iter_diff.push(format!("{id}: {g_iter} vs {iter}"));
+                rep.failures.push(format!(
+                    "{name}: {id}: iterations: expected (Pascal) {g_iter}, actual (Rust) {iter}"
+                ));
             }
         }
         if code != 0 {
             // The output array must be untouched, in the reference and here.
             for i in 0..n {
-                if !bits_same(g_out[i], b_in[i]) {
+                if !identical(g_out[i], b_in[i]) {
                     rep.failures.push(format!(
                         "{name}: {id}: {gb}{}: Pascal changed the output on failure: in {}, out {}",
                         i + 1,
@@ -273,7 +232,7 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
                         fmt_f64(g_out[i])
                     ));
                 }
-                if !bits_same(b[i], b_in[i]) {
+                if !identical(b[i], b_in[i]) {
                     rep.failures.push(format!(
                         "{name}: {id}: {gb}{}: Rust changed the output on failure: in {}, out {}",
                         i + 1,
@@ -288,25 +247,11 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
             continue;
         }
         for i in 0..n {
-            let d = if i >= 6 {
-                // External axes are copied: exactly.
-                if bits_same(g_out[i], b[i]) {
-                    0.0
-                } else {
-                    f64::INFINITY
-                }
-            } else {
-                dev(g_out[i], b[i], vtran && (3..6).contains(&i))
-            };
-            rep.columns[i].1.see(d, id);
-            cat.1.see(d, id);
-            if d > TOL || d.is_nan() {
-                rep.failures.push(format!(
-                    "{name}: {id}: {gb}{}: expected {}, actual {}, deviation {d:.3e}",
-                    i + 1,
-                    fmt_f64(g_out[i]),
-                    fmt_f64(b[i])
-                ));
+            let at = format!("{id} {gb}{}", i + 1);
+            rep.columns[i].1.see(g_out[i], b[i], &at);
+            if !cat.parity.see(g_out[i], b[i], &at) {
+                rep.failures
+                    .push(format!("{name}: {}", mismatch(&at, g_out[i], b[i])));
             }
         }
     }
@@ -392,8 +337,17 @@ fn every_machine_data_file_has_its_golden_files() {
     );
 }
 
-/// One every-solution file: (poses, solutions, failures, max deviation per column).
-fn run_all_file(root: &Path, md_name: &str) -> (usize, usize, Vec<String>, Vec<Max>) {
+/// One every-solution file: (poses, solutions, failures, parity per column, parity per
+/// category).
+type AllReport = (
+    usize,
+    usize,
+    Vec<String>,
+    Vec<Parity>,
+    BTreeMap<String, Parity>,
+);
+
+fn run_all_file(root: &Path, md_name: &str) -> AllReport {
     let name = format!("{md_name}_all");
     let m = md::load(&root.join("fixtures/md").join(format!("{md_name}.toml")))
         .unwrap_or_else(|e| panic!("{e}"));
@@ -415,7 +369,8 @@ fn run_all_file(root: &Path, md_name: &str) -> (usize, usize, Vec<String>, Vec<M
             .unwrap_or_else(|_| panic!("{name}:{line}: not an integer: `{s}`"))
     };
     let mut failures = Vec::new();
-    let mut cols: Vec<Max> = (0..n).map(|_| Max::default()).collect();
+    let mut cols: Vec<Parity> = (0..n).map(|_| Parity::default()).collect();
+    let mut cats: BTreeMap<String, Parity> = BTreeMap::new();
     let (mut poses, mut solutions) = (0usize, 0usize);
     let mut g = golden.rows.iter().peekable();
     let mut out = [[0.0; 20]; rho3_t35::ik::MAX_SOLUTIONS];
@@ -459,7 +414,7 @@ fn run_all_file(root: &Path, md_name: &str) -> (usize, usize, Vec<String>, Vec<M
         if count == 0 {
             for (i, f) in rows[0].1[5..].iter().enumerate() {
                 let x = num(f, rows[0].0);
-                if !bits_same(x, b[i]) {
+                if !identical(x, b[i]) {
                     failures.push(format!(
                         "{name}: {id}: mk{}: Pascal changed the old values on failure",
                         i + 1
@@ -484,32 +439,19 @@ fn run_all_file(root: &Path, md_name: &str) -> (usize, usize, Vec<String>, Vec<M
                     cfg[k]
                 ));
             }
+            let cat = cats.entry(category(id)).or_default();
             for i in 0..n {
                 let e = num(&gr[5 + i], *gl);
-                let d = if i >= 6 {
-                    if bits_same(e, out[k][i]) {
-                        0.0
-                    } else {
-                        f64::INFINITY
-                    }
-                } else {
-                    dev(e, out[k][i], false)
-                };
-                cols[i].see(d, id);
-                if d > TOL || d.is_nan() {
-                    failures.push(format!(
-                        "{name}: {id}: solution {}: mk{}: expected {}, actual {}, deviation {d:.3e}",
-                        k + 1,
-                        i + 1,
-                        fmt_f64(e),
-                        fmt_f64(out[k][i])
-                    ));
+                let at = format!("{id} solution {} mk{}", k + 1, i + 1);
+                cols[i].see(e, out[k][i], &at);
+                if !cat.see(e, out[k][i], &at) {
+                    failures.push(format!("{name}: {}", mismatch(&at, e, out[k][i])));
                 }
             }
         }
     }
     assert!(g.next().is_none(), "{name}: golden rows beyond the points");
-    (poses, solutions, failures, cols)
+    (poses, solutions, failures, cols, cats)
 }
 
 #[test]
@@ -518,20 +460,21 @@ fn golden_all_solutions_agree_with_the_pascal_reference() {
     let files = all_files(&root);
     assert!(!files.is_empty(), "no fixtures/golden/*_all.csv");
     let mut failures = Vec::new();
+    let mut total = Parity::default();
     for m in &files {
-        let (poses, solutions, f, cols) = run_all_file(&root, m);
-        let c: Vec<String> = cols
-            .iter()
-            .enumerate()
-            .map(|(i, x)| format!("mk{} {:.2e} ({})", i + 1, x.dev, x.id))
-            .collect();
-        eprintln!(
-            "== {m}_all: {poses} poses, {solutions} solutions; max deviation {}",
-            c.join(", ")
-        );
+        let (poses, solutions, f, cols, cats) = run_all_file(&root, m);
+        eprintln!("== {m}_all: {poses} poses, {solutions} solutions");
+        for (i, x) in cols.iter().enumerate() {
+            eprintln!("   mk{:<3} {}", i + 1, x.summary());
+            total.merge(x);
+        }
+        for (c, x) in &cats {
+            eprintln!("   {c:<6} {}", x.summary());
+        }
         assert!(poses >= 250, "{m}_all: only {poses} poses");
         failures.extend(f);
     }
+    eprintln!("== every-solution files: {}", total.summary());
     for f in failures.iter().take(60) {
         eprintln!("FAIL {f}");
     }
@@ -549,7 +492,8 @@ fn golden_cases_agree_with_the_pascal_reference() {
     assert!(!files.is_empty(), "no golden files under fixtures/golden");
     let mut failures = Vec::new();
     let (mut it_total, mut it_equal) = (0usize, 0usize);
-    let mut overall: BTreeMap<String, Max> = BTreeMap::new();
+    let mut overall: BTreeMap<String, Parity> = BTreeMap::new();
+    let mut by_category: BTreeMap<String, Category> = BTreeMap::new();
     let mut small = Vec::new();
     for (m, vt) in &files {
         let rep = run_file(&root, m, *vt);
@@ -563,23 +507,25 @@ fn golden_cases_agree_with_the_pascal_reference() {
                 .collect::<Vec<_>>()
                 .join(", ")
         );
-        let cols: Vec<String> = rep
-            .columns
-            .iter()
-            .map(|(c, x)| format!("{c} {:.2e} ({})", x.dev, x.id))
-            .collect();
-        eprintln!("   max deviation per column: {}", cols.join(", "));
-        for (c, (k, x, di)) in &rep.categories {
+        for (c, x) in &rep.columns {
+            eprintln!("   {c:<6} {}", x.summary());
+        }
+        for (c, x) in &rep.categories {
             eprintln!(
-                "   {c:<6} {k:>5} cases, max deviation {:.2e} ({}){}",
-                x.dev,
-                x.id,
-                if *di > 0 {
-                    format!(", {di} iteration counts differ")
-                } else {
+                "   {c:<6} {:>5} cases, {}{}",
+                x.cases,
+                x.parity.summary(),
+                if *vt {
                     String::new()
+                } else {
+                    format!(", {} iteration counts differ", x.iter_differ)
                 }
             );
+            let key = format!("{} {c}", if *vt { "vtran" } else { "rtran" });
+            let o = by_category.entry(key).or_default();
+            o.cases += x.cases;
+            o.parity.merge(&x.parity);
+            o.iter_differ += x.iter_differ;
         }
         if !*vt {
             let shares: Vec<String> = rep
@@ -610,18 +556,16 @@ fn golden_cases_agree_with_the_pascal_reference() {
             }
             it_total += rep.iter_total;
             it_equal += rep.iter_equal;
-            if (rep.iter_equal as f64) < ITER_AGREEMENT * rep.iter_total as f64 {
-                failures.push(format!(
-                    "{}: iteration counts equal on only {} of {}",
-                    rep.name, rep.iter_equal, rep.iter_total
-                ));
-            }
         }
         for (c, x) in rep.columns {
-            let o = overall
+            let mut x = x;
+            if !x.worst.is_empty() {
+                x.worst = format!("{}: {}", rep.name, x.worst);
+            }
+            overall
                 .entry(format!("{}{}", if *vt { "vtran " } else { "rtran " }, c))
-                .or_default();
-            o.see(x.dev, &format!("{}: {}", rep.name, x.id));
+                .or_default()
+                .merge(&x);
         }
         if rep.rows < MIN_ROWS {
             small.push(format!(
@@ -631,10 +575,28 @@ fn golden_cases_agree_with_the_pascal_reference() {
         }
         failures.extend(rep.failures);
     }
-    eprintln!("\n== all files: maximum deviation per column");
-    for (c, x) in &overall {
-        eprintln!("   {c:<10} {:.3e}  ({})", x.dev, x.id);
+    eprintln!("\n== all files, per category (bit identity; RTRAN iteration counts)");
+    let mut cases = 0;
+    for (c, x) in &by_category {
+        cases += x.cases;
+        eprintln!(
+            "   {c:<12} {:>6} cases, {}{}",
+            x.cases,
+            x.parity.summary(),
+            if c.starts_with("rtran") {
+                format!(", {} iteration counts differ", x.iter_differ)
+            } else {
+                String::new()
+            }
+        );
     }
+    eprintln!("\n== all files, per column");
+    let mut total = Parity::default();
+    for (c, x) in &overall {
+        eprintln!("   {c:<10} {}", x.summary());
+        total.merge(x);
+    }
+    eprintln!("== {cases} cases: {}", total.summary());
     eprintln!(
         "== RTRAN iteration counts equal: {it_equal} of {it_total} ({:.3} %)",
         100.0 * it_equal as f64 / it_total.max(1) as f64

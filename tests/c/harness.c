@@ -591,31 +591,19 @@ static int next_row(FILE *f, char *buf, char **tok, int *ntok, long *lineno)
     return 0;
 }
 
-/* |a - e| (for an angle: modulo 360), or -1 when they differ in kind (NaN, infinities). */
-static double deviation(double e, double a, int angle)
+/* 1 when e and a are the same double (any NaN equals any NaN: the files spell them NaN). The
+ * golden values are compared bit for bit: the Pascal reference computes with the same
+ * operations and libm's trigonometry (pascal_ref/t35_math.pas, issue 14), and strtod reads its
+ * correctly rounded 17 digits back to exactly its double. */
+static int same_double(double e, double a)
 {
-    double d;
-    if (isnan(e) || isnan(a)) return (isnan(e) && isnan(a)) ? 0.0 : -1.0;
-    if (isinf(e) || isinf(a)) return e == a ? 0.0 : -1.0;
-    d = a - e;
-    if (angle) {
-        d = fmod(d, 360.0);
-        if (d > 180.0) d -= 360.0;
-        if (d < -180.0) d += 360.0;
-    }
-    return fabs(d);
+    if (isnan(e) || isnan(a)) return isnan(e) && isnan(a);
+    return memcmp(&e, &a, sizeof e) == 0;
 }
 
 struct golden_stats {
-    long cases, bad, iter_total, iter_equal;
-    double maxdev[MAX_ACHS];
+    long cases, bad, iter_total, iter_equal, values, differ;
 };
-
-/* Share of RTRAN rows whose iteration count must equal the golden file's (as tests/golden.rs):
- * the counts are informational; after a fallback to every solution they add the Newton
- * evaluations of every polished root, which the x87 and libm roundings move by 1 on about 1 %
- * of the far-start rows. */
-#define ITER_AGREEMENT 0.98
 
 /* One golden file pair. vtran: 1 for VTRANP35 (input MK, output RK), 0 for RTRANP35. */
 static int run_golden(const char *points, const char *golden, int vtran, const char *label)
@@ -735,23 +723,16 @@ static int run_golden(const char *points, const char *golden, int vtran, const c
             if (act_iter == exp_iter) st.iter_equal++;
         }
         for (j = 0; j < n; j++) {
-            double d;
-            if (exp_err != 0) {
-                /* Failure: the golden row is the incoming array, exactly (as the Rust test). */
-                d = (gout[j] == b0[j] || (isnan(gout[j]) && isnan(b0[j]))) ? 0.0 : -1.0;
-            } else if (j >= 6) {
-                /* External axes are copied: exactly. */
-                d = (gout[j] == b[j] || (isnan(gout[j]) && isnan(b[j]))) ? 0.0 : -1.0;
-            } else {
-                d = deviation(gout[j], b[j], vtran && j >= 3 && j <= 5);
-            }
-            if (d < 0 || d > TOL) {
+            /* Failure: the golden row is the incoming array; success: the result, bit for
+             * bit (as tests/golden.rs). */
+            int same = same_double(gout[j], exp_err != 0 ? b0[j] : b[j]);
+            st.values++;
+            if (!same) {
+                st.differ++;
                 if (printed++ < MAX_PRINT)
                     printf("FAIL %s %s (kin %ld, trans_err %d): %s%d expected %.17g, actual "
                            "%.17g\n", label, tp[0], kin, act_err, out_name, j + 1, gout[j], b[j]);
                 ok = 0;
-            } else if (exp_err == 0 && d > st.maxdev[j]) {
-                st.maxdev[j] = d;
             }
         }
         if (!ok) st.bad++;
@@ -759,15 +740,13 @@ static int run_golden(const char *points, const char *golden, int vtran, const c
     fclose(fp);
     fclose(fg);
     if (printed > MAX_PRINT) printf("  ... %d more mismatches in %s\n", printed - MAX_PRINT, label);
-    printf("%s: %ld cases, %ld mismatches; max deviation", label, st.cases, st.bad);
-    for (j = 0; j < n; j++) printf(" %s%d %.1e", out_name, j + 1, st.maxdev[j]);
-    printf("\n");
+    printf("%s: %ld cases, %ld mismatches; %ld values, %ld not bit-identical\n", label,
+           st.cases, st.bad, st.values, st.differ);
     if (!vtran) {
         printf("  %s: iteration counts equal in %ld of %ld rows\n", label, st.iter_equal,
                st.iter_total);
-        if ((double)st.iter_equal < ITER_AGREEMENT * (double)st.iter_total) {
-            printf("FAIL %s: iteration counts agree in fewer than %.1f%% of the rows\n", label,
-                   100.0 * ITER_AGREEMENT);
+        if (st.iter_equal != st.iter_total) {
+            printf("FAIL %s: %ld iteration counts differ\n", label, st.iter_total - st.iter_equal);
             st.bad++;
         }
     }

@@ -8,5 +8,6 @@ pub fn repo_root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+pub mod bits;
 pub mod csv;
 pub mod md;
