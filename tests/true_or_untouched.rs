@@ -10,6 +10,9 @@
 //! Fixed seed, no regression files. Two slots: the coupled piap_ext record and piap120.
 //! 30,000 cases with `cargo test --release -p rho3-t35-tests --test true_or_untouched`,
 //! 10,000 in the debug suite.
+// Test code: std's float methods check the core against an independent evaluation
+// (clippy.toml refuses them in the numerics, issue 14).
+#![allow(clippy::disallowed_methods)]
 
 use proptest::prelude::*;
 use rho3_bench::oracle::{rot_oat_deg, Model};

@@ -1,5 +1,8 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Benches, the soak's independent oracle and its random numbers judge results within
+// tolerances; std's float methods are allowed here (clippy.toml, issue 14).
+#![allow(clippy::disallowed_methods)]
 //! # rho3-bench: measurement tools of rho3-t35 that do not belong in CI's default path
 //!
 //! - [`poses`]: the pinned pose set of `bench/peers.sh` (fixed seed, one binary file that the

@@ -11,6 +11,9 @@
 //!
 //! The numbers behind them are printed too. Deterministic (fixed seeds).
 
+// Figures of calibration statistics: std's float methods are allowed (clippy.toml).
+#![allow(clippy::disallowed_methods)]
+
 use std::path::PathBuf;
 
 use rho3_calib::fit::{self, calibrate, Stats};

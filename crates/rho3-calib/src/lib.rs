@@ -1,5 +1,8 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Calibration's results are statistics of noisy fits, not golden or CSV bits: std's float
+// methods are allowed here (clippy.toml refuses them where bits must match every CPU).
+#![allow(clippy::disallowed_methods)]
 // Index loops over parameter and joint numbers read as the formulas do.
 #![allow(clippy::needless_range_loop)]
 //! # rho3-calib: kinematic calibration of the PIAP 120/150 kg robot

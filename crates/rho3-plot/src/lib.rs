@@ -1,5 +1,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Pictures only: std's float methods are allowed here (clippy.toml, issue 14).
+#![allow(clippy::disallowed_methods)]
 //! # rho3-plot: pictures of a motion run
 //!
 //! One figure of six panels for a [`rho3_motion::Run`]: the axis angles MK1..MK6 over time,

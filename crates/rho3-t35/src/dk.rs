@@ -214,6 +214,8 @@ pub fn dk(arm: &Arm, th: &[f64; 6]) -> (Frame, ArmSinCos) {
 }
 
 #[cfg(test)]
+// Test code: std's float methods as an independent check (clippy.toml).
+#[allow(clippy::disallowed_methods)]
 #[allow(clippy::needless_range_loop)]
 pub(crate) mod tests {
     use super::*;

@@ -251,6 +251,8 @@ pub fn oat_from_rot(r: &Mat3, old: [f64; 3], eps_ca: f64) -> Option<Oat> {
 }
 
 #[cfg(test)]
+// Test code: std's float methods as an independent check (clippy.toml).
+#[allow(clippy::disallowed_methods)]
 #[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;

@@ -11,6 +11,9 @@
 //!
 //! Run with `--nocapture` for the count histogram quoted in docs/kinematics.md.
 #![allow(clippy::needless_range_loop)]
+// Test code: std's float methods check the core against an independent evaluation
+// (clippy.toml refuses them in the numerics, issue 14).
+#![allow(clippy::disallowed_methods)]
 
 use core::f64::consts::PI;
 

@@ -1,6 +1,9 @@
 //! Convergence statistics of the IK over 20,000 random poses per noise level, with bounds.
 //! Run with `--nocapture` to see the histograms (the figures in docs/kinematics.md).
 #![allow(clippy::needless_range_loop)]
+// Test code: std's float methods check the core against an independent evaluation
+// (clippy.toml refuses them in the numerics, issue 14).
+#![allow(clippy::disallowed_methods)]
 
 use rho3_t35::dk::dk;
 use rho3_t35::ik::{solve, IkParams};

@@ -1,5 +1,8 @@
 //! Property and targeted tests of VTRANP35 / RTRANP35 through the module API.
 #![allow(clippy::needless_range_loop)]
+// Test code: std's float methods check the core against an independent evaluation
+// (clippy.toml refuses them in the numerics, issue 14).
+#![allow(clippy::disallowed_methods)]
 
 use proptest::prelude::*;
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};

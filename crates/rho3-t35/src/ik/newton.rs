@@ -671,6 +671,8 @@ impl Problem<'_> {
 }
 
 #[cfg(test)]
+// Test code: std's float methods as an independent check (clippy.toml).
+#[allow(clippy::disallowed_methods)]
 #[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
