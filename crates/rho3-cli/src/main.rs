@@ -447,6 +447,16 @@ enum MdCmd {
         #[arg(value_name = "FILE")]
         file: Option<PathBuf>,
     },
+    /// Write the machine data as C to stdout: a TTRAN initialiser and an init function for
+    /// firmware without a file system (docs/ffi.md, "Firmware").
+    ExportC {
+        /// The file.
+        #[arg(value_name = "FILE")]
+        file: PathBuf,
+        /// The C name: RHO3_MD_<NAME> and rho3_md_init_<name> [default: the file stem].
+        #[arg(long)]
+        name: Option<String>,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -529,6 +539,12 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
         }),
         Cmd::Md(MdCmd::Show { file }) => {
             print(&cmd_md::show(file.as_ref())?).map(|()| ExitCode::SUCCESS)
+        }
+        Cmd::Md(MdCmd::ExportC { file, name }) => {
+            let stem = file.file_stem().map(|s| s.to_string_lossy().into_owned());
+            let name = name.or(stem).unwrap_or_default();
+            let c = rho3_md::load_file(&file)?.to_c(&name, &file.display().to_string())?;
+            print(&c).map(|()| ExitCode::SUCCESS)
         }
         Cmd::Diff(a) => {
             let o = diff::DiffOpts {

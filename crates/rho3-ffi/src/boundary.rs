@@ -61,6 +61,20 @@ fn halt(_: &core::panic::PanicInfo) -> ! {
     }
 }
 
+/// The personality routine that the precompiled `core` of a hosted target (built for
+/// unwinding, e.g. `x86_64-unknown-linux-gnu`) names in its unwind tables. Nothing unwinds in
+/// this build (`panic = "abort"`, no unwinder linked), so it is never called; it only spares
+/// the firmware a symbol of the Rust runtime (docs/ffi.md, "Firmware"). Bare-metal targets
+/// (`target_os = "none"`) ship a `core` built for `abort` that does not name it, and get none,
+/// so that two Rust libraries in one image do not both define it.
+#[cfg(all(not(feature = "std"), not(test), not(target_os = "none")))]
+#[no_mangle]
+pub extern "C" fn rust_eh_personality() -> ! {
+    loop {
+        core::hint::spin_loop();
+    }
+}
+
 /// The code of a core result.
 pub(crate) fn code_of<T>(r: &Result<T, TransErr>) -> i16 {
     match r {

@@ -25,6 +25,8 @@
 //! - Lines and columns are 1-based; columns count characters.
 //! - The key-by-key reference, with units, defaults and Pascal fields, is
 //!   `docs/machine-data.md`.
+//! - [`MachineData::to_c`] writes the data as a C `TTRAN` initialiser and init function for
+//!   firmware without a file system (`rho3 md export-c`, docs/ffi.md "Firmware").
 //!
 //! ## Example
 //! ```
@@ -55,6 +57,7 @@
 mod convert;
 mod dynamics;
 mod error;
+mod export_c;
 mod schema;
 pub mod tree;
 mod validate;
@@ -66,6 +69,7 @@ pub use dynamics::{
     DynamicsSection, DEFAULT_ACCEL_DEG_S2, DEFAULT_JERK_DEG_S3, DEFAULT_SPEED_DEG_S,
 };
 pub use error::{Loc, MdError};
+pub use export_c::c_ident;
 pub use schema::{
     Arm, Base, Coupling, Joints, LimitsSection, MachineData, Robot, Tool, ToolOrientation, Zero,
     SECTIONS,
