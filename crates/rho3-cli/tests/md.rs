@@ -1,4 +1,4 @@
-//! `rho3 md check` and `rho3 md show` on the fixtures, and the table of invalid files: one
+//! `rho3 md check`, `rho3 md show` and `rho3 md export-c` on the fixtures, and the table of invalid files: one
 //! per rule, each with its exact message (file, line, column, key path, rule, value).
 
 mod common;
@@ -216,4 +216,45 @@ fn demo_runs() {
     let s = stdout(&out);
     assert!(s.contains("round trip: max |MK - MK_in| = "), "{s}");
     assert!(s.contains("TRANS_ERR 2"), "{s}");
+}
+
+#[test]
+fn export_c_writes_the_initialiser_or_the_error() {
+    let out = rho3()
+        .args(["md", "export-c", "fixtures/md/piap_ext.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let s = stdout(&out);
+    for want in [
+        "static const TTRAN RHO3_MD_PIAP_EXT = {",
+        ".RESERV1_BYTE = -1, /* PM_1 */",
+        ".RESERV2_BYTE = 8, /* AXANZ */",
+        "static inline int16_t rho3_md_init_piap_ext(int8_t kin)",
+        "rho3_md_load_toml(kin, \"fixtures/md/piap_ext.toml\")",
+    ] {
+        assert!(s.contains(want), "`{want}` missing in\n{s}");
+    }
+    let out = rho3()
+        .args([
+            "md",
+            "export-c",
+            "--name",
+            "arm 2",
+            "fixtures/md/piap120.toml",
+        ])
+        .output()
+        .unwrap();
+    assert!(stdout(&out).contains("RHO3_MD_ARM_2 ="), "{}", stdout(&out));
+    let out = rho3()
+        .args(["md", "export-c", "fixtures/md/invalid/pm_1_two.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stdout(&out).is_empty());
+    assert!(
+        stderr(&out).contains("pm_1_two.toml:9:8: robot.pm_1"),
+        "{}",
+        stderr(&out)
+    );
 }
