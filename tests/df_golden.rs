@@ -259,7 +259,7 @@ fn whole_cp_moves_match_the_pascal_reference() {
         let mut rk: REALFELD = [0.0; 20];
         t35.vtranp35(&mk, &mut rk, 1).unwrap();
         let t1 = frame(&rk[..6]);
-        let g1 = &mut t35.TRAFO_GLOBAL[0];
+        let g1 = t35.slot_mut(1).unwrap();
         let aux3 = [aux[0], aux[1], aux[2]];
         let mv = CpMove::plan(
             g1,

@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{rtran_path, set_limits, set_zero_offsets, Limits, RtranPath, REALFELD, T35, TTRAN};
+use rho3_t35::{Limits, RtranPath, REALFELD, T35, TTRAN};
 use rho3_t35_tests::csv::{self, fmt_f64, parse_f64};
 use rho3_t35_tests::md::{self, Md, ToolOri};
 use rho3_t35_tests::repo_root;
@@ -80,8 +80,9 @@ fn install(m: &Md) -> T35 {
     t.FLANSCH_KORR[3..].copy_from_slice(&oat);
     let mut t35 = T35::default();
     t35.trafo_init35(&t, 1).expect("trafo_init35");
-    set_limits(&mut t35.TRAFO_GLOBAL[0], &lim).expect("set_limits");
-    set_zero_offsets(&mut t35.TRAFO_GLOBAL[0], &m.zero_deg).expect("set_zero_offsets");
+    let g = t35.slot_mut(1).expect("KIN 1");
+    g.set_limits(&lim).expect("set_limits");
+    g.set_zero_offsets(&m.zero_deg).expect("set_zero_offsets");
     t35
 }
 
@@ -212,7 +213,7 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
 
         let b_in = b;
         if !vtran && kin == 1 {
-            if let Ok((_, _, path)) = rtran_path(&t35.TRAFO_GLOBAL[0], &a, &b) {
+            if let Ok((_, _, path)) = t35.slot(1).expect("KIN 1").rtran_path(&a, &b) {
                 let k = match path {
                     RtranPath::Fast => 0,
                     RtranPath::LocalRoot => 1,
@@ -231,12 +232,8 @@ fn run_file(root: &Path, md_name: &str, vtran: bool) -> FileReport {
                 };
                 let code = r.map_or_else(|e| e.code(), |_| 0);
                 assert_eq!(code, t35.TRANS_ERR, "{name}: {id}: global TRANS_ERR");
-                if (1..=10).contains(&k) {
-                    assert_eq!(
-                        code,
-                        t35.TRAFO_GLOBAL[k as usize - 1].TRANS_ERR,
-                        "{name}: {id}: slot TRANS_ERR"
-                    );
+                if let Ok(slot) = t35.slot(k) {
+                    assert_eq!(code, slot.TRANS_ERR, "{name}: {id}: slot TRANS_ERR");
                 }
                 (code, r.unwrap_or(0))
             }

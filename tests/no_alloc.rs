@@ -14,7 +14,7 @@ use rho3_t35::cp::{cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, D
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::Frame;
 use rho3_t35::timelaw::Profile;
-use rho3_t35::{rtran_iteration_bound, set_limits, Limits, TransErr, REALFELD, T35, TTRAN};
+use rho3_t35::{rtran_iteration_bound, Limits, TransErr, REALFELD, T35, TTRAN};
 
 /// The piap_ext fixture's record: coupling, PM_1 = −1, base, tool, 8 axes.
 fn slot() -> T35 {
@@ -107,7 +107,7 @@ fn the_iteration_bound_is_hit_and_reported() {
             },
             ..Limits::default()
         };
-        set_limits(&mut t35.TRAFO_GLOBAL[0], &lim).unwrap();
+        t35.slot_mut(1).unwrap().set_limits(&lim).unwrap();
         let mut out = old;
         let r = t35.rtranp35(&rk, &mut out, 1);
         (r, out)
@@ -184,7 +184,7 @@ fn one_interpolation_cycle_allocates_nothing() {
         ori1: d(90.0, 200.0),
         ori2: d(90.0, 200.0),
     };
-    let g = &mut t35.TRAFO_GLOBAL[0];
+    let g = t35.slot_mut(1).unwrap();
     let moves = [
         (None, Ori::Var),
         (None, Ori::Constant),

@@ -141,7 +141,7 @@ fn kin_out_of_range_and_not_loaded() {
             Err(TransErr::NotInitialised)
         );
         assert_eq!(rk, [1.0; 20]);
-        assert_eq!(t35.TRAFO_GLOBAL[kin as usize - 1].TRANS_ERR, 9);
+        assert_eq!(t35.slot(kin).unwrap().TRANS_ERR, 9);
     }
 }
 
@@ -149,7 +149,7 @@ fn kin_out_of_range_and_not_loaded() {
 #[test]
 fn machine_data_beyond_the_domain() {
     let (mut t35, _) = piap120();
-    let before = t35.TRAFO_GLOBAL[0].ARM.l().L2;
+    let before = t35.slot(1).unwrap().ARM.l().L2;
     let mut t = TTRAN::t35(
         [0.0, 1e300, 350.0, 41.0, 1200.0, 120.0, 0.0],
         [0.0; 4],
@@ -160,7 +160,7 @@ fn machine_data_beyond_the_domain() {
     t.ACHS_LANG.vec_mut()[1] = 1150.0;
     t.KOPPL_FAKTOR.vec_mut()[0] = 11.0;
     assert_eq!(t35.trafo_init35(&t, 1), Err(TransErr::OutOfDomain));
-    assert_eq!(t35.TRAFO_GLOBAL[0].ARM.l().L2, before);
+    assert_eq!(t35.slot(1).unwrap().ARM.l().L2, before);
 }
 
 /// Rows: truncated TOML (every prefix of a fixture), garbage bytes, an empty file: never a

@@ -31,9 +31,9 @@ fuzz_target!(|data: &[u8]| {
         Ok(md) => {
             let tran = md.to_ttran();
             let mut g = TTRAFO_GLOBAL::new_zeroed();
-            rho3_t35::trafo_init35(&tran, &mut g)
+            g.trafo_init35(&tran)
                 .unwrap_or_else(|e| panic!("accepted machine data refused by the core: {e}"));
-            rho3_t35::set_limits(&mut g, &md.limits())
+            g.set_limits(&md.limits())
                 .unwrap_or_else(|e| panic!("accepted limits refused by the core: {e}"));
             let again = rho3_md::parse_str(&md.to_toml(), "again.toml")
                 .unwrap_or_else(|e| panic!("written machine data does not parse: {e}"));

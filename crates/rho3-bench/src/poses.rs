@@ -32,15 +32,8 @@ pub const POSES_MAGIC: &[u8; 8] = b"RHO3PSE1";
 pub const SEED: u64 = 0x7435_0000_0000_0010;
 /// Old values lie within ± this of the solution, per axis (degrees; 0.01 rad).
 pub const OLD_MAX_DEG: f64 = 0.573;
-/// Joint ranges of axes 1..6 the set is drawn from (degrees).
-pub const MK_RANGES_DEG: [(f64, f64); 6] = [
-    (-170.0, 170.0),
-    (-60.0, 60.0),
-    (-80.0, 70.0),
-    (-170.0, 170.0),
-    (-120.0, 120.0),
-    (-170.0, 170.0),
-];
+/// Joint ranges of axes 1..6 the set is drawn from (degrees): the core's working ranges.
+pub const MK_RANGES_DEG: [(f64, f64); 6] = rho3_t35::fixtures::WORKING_RANGES_DEG;
 /// Smallest |axis 5| of the set (degrees): away from the wrist singularity θ5 = 0.
 pub const WRIST_MIN_DEG: f64 = 3.0;
 /// f64 values per pose record.

@@ -92,7 +92,7 @@ fn slots(t35: &mut T35) -> Vec<Slot> {
             Slot {
                 model: Model::new(&tran).with_zero(md.zero.offset_deg),
                 axes: md.robot.axes as usize,
-                max_iter: t35.TRAFO_GLOBAL[kin as usize - 1].VAR.v34().MAX_ITER,
+                max_iter: t35.slot(kin).expect("KIN 1..10").VAR.v34().MAX_ITER,
             }
         })
         .collect()

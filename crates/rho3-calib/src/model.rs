@@ -605,13 +605,12 @@ impl Model {
     }
 }
 
-/// The DH table of spec §2 as absolute values: d_i, a_i (mm), α_i (deg).
+/// The DH table of spec §2 ([`rho3_t35::dk::Arm::dh_table`]) as absolute values: d_i, a_i
+/// (mm), α_i (deg).
 pub fn dh_nominal(l: &[f64; 7]) -> ([f64; 6], [f64; 6], [f64; 6]) {
-    (
-        [l[0], 0.0, 0.0, l[4], 0.0, l[6]],
-        [l[2], l[1], l[3], l[5], -l[5], 0.0],
-        [90.0, 0.0, 90.0, 90.0, -90.0, 0.0],
-    )
+    let arm = rho3_t35::dk::Arm::from_array([l[0], l[1], l[2], l[3], l[4], l[5], l[6], 0.0]);
+    let t = arm.dh_table();
+    (t.map(|r| r.d), t.map(|r| r.a), t.map(|r| r.alpha_deg))
 }
 
 /// `Rz(a)·Ry(b)·Rx(c)`, degrees.

@@ -17,7 +17,7 @@ use nalgebra::DMatrix;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rho3_md::MachineData;
-use rho3_t35::{REALFELD, T35};
+use rho3_t35::{TransErr, REALFELD, T35};
 
 use crate::error::CalibError;
 use crate::ident;
@@ -88,10 +88,10 @@ pub fn candidates(md: &MachineData, o: &CandidateOpts) -> Result<Vec<[f64; 6]>, 
     let mut foot = md.clone();
     foot.base.xyz_mm = [0.0; 3];
     foot.base.oat_deg = [0.0; 3];
+    let bad = |e: TransErr| CalibError::Poses(format!("the machine data does not install: {e:?}"));
     let mut t35 = T35::default();
-    foot.install(&mut t35, 1)
-        .map_err(|e| CalibError::Poses(format!("the machine data does not install: {e:?}")))?;
-    let v = t35.TRAFO_GLOBAL[0].VAR.v34();
+    foot.install(&mut t35, 1).map_err(|e| bad(e.trans_err()))?;
+    let v = *t35.slot(1).map_err(bad)?.VAR.v34();
     let (pm, z) = (v.PM_1 as f64, v.ZERO_OFS.map(f64::to_degrees));
     let f1 = md.coupling.f1;
     let mut rng = ChaCha8Rng::seed_from_u64(o.seed);

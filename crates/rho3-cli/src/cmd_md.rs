@@ -30,9 +30,9 @@ pub fn check(files: &[PathBuf], all: bool) -> bool {
                     "{name}: ok ({}, {} axes, PM_1 {:+})",
                     md.robot.name, md.robot.axes, md.robot.pm_1
                 ),
-                Err(err) => {
+                Err(e) => {
                     ok = false;
-                    eprintln!("{}", rho3_md::MdError::Core { file: name, err });
+                    eprintln!("{e}");
                 }
             },
             Err(errs) => {
@@ -69,12 +69,7 @@ fn frame(s: &mut String, name: &str, what: &str, h: &THOMO_TRAMA) {
 pub fn show(file: Option<&PathBuf>) -> Result<String, CliError> {
     let (md, name) = crate::cmd_trafo::load_md(file.map(PathBuf::as_path))?;
     let mut slot = TTRAFO_GLOBAL::zeroed();
-    md.init_slot(&mut slot).map_err(|err| {
-        CliError::Md(rho3_md::MdError::Core {
-            file: name.clone(),
-            err,
-        })
-    })?;
+    md.init_slot(&mut slot)?;
     Ok(render(&md, &name, &slot))
 }
 

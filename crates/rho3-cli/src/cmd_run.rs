@@ -18,7 +18,7 @@ use rho3_motion::run::median_max;
 use rho3_motion::{Move, MoveKind, Program, Run};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S};
-use rho3_t35::{rtran, REALFELD};
+use rho3_t35::REALFELD;
 
 use crate::cmd_trafo::load_md;
 use crate::csvio::Output;
@@ -103,7 +103,7 @@ pub fn run_program(path: Option<&Path>, o: &OutOpts) -> Result<bool, CliError> {
 
 /// `rho3 lin` / `rho3 circ`.
 pub fn run_one(m: &OneMove, o: &OutOpts) -> Result<bool, CliError> {
-    let (md, md_name) = load_md(o.md.as_deref())?;
+    let (md, _) = load_md(o.md.as_deref())?;
     let circ = m.via.is_some();
     let ori = match &m.ori {
         None if circ => Ori::Path,
@@ -160,17 +160,12 @@ pub fn run_one(m: &OneMove, o: &OutOpts) -> Result<bool, CliError> {
         (Some(a), None) => a,
         (None, Some(p)) => {
             // The solution nearest all-zero axes.
-            let mut t35 = rho3_t35::T35::default();
-            md.install(&mut t35, 1).map_err(|err| {
-                CliError::Md(rho3_md::MdError::Core {
-                    file: md_name.clone(),
-                    err,
-                })
-            })?;
+            let mut slot = rho3_t35::TTRAFO_GLOBAL::zeroed();
+            md.init_slot(&mut slot)?;
             let mut rk: REALFELD = [0.0; 20];
             rk[..6].copy_from_slice(&p);
             let mut mk: REALFELD = [0.0; 20];
-            rtran(&mut t35.TRAFO_GLOBAL[0], &rk, &mut mk).map_err(|e| {
+            slot.rtran(&rk, &mut mk).map_err(|e| {
                 CliError::Usage(format!(
                     "--from: the pose has no solution: TRANS_ERR {} ({e})",
                     e.code()

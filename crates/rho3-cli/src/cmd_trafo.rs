@@ -115,12 +115,7 @@ fn progress(size: Option<u64>, quiet: bool) -> ProgressBar {
 pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
     let (md, md_name) = load_md(o.md.as_deref())?;
     let mut t35 = T35::default();
-    md.install(&mut t35, o.kin).map_err(|err| {
-        CliError::Md(rho3_md::MdError::Core {
-            file: md_name.clone(),
-            err,
-        })
-    })?;
+    md.install(&mut t35, o.kin)?;
 
     let (mut r, size) = CsvReader::open(o.input.as_deref())?;
     let (given, old) = dir.prefixes();
@@ -360,12 +355,7 @@ pub fn demo() -> Result<String, CliError> {
     use std::fmt::Write as _;
     let md = rho3_md::piap120();
     let mut t35 = T35::default();
-    md.install(&mut t35, 1).map_err(|err| {
-        CliError::Md(rho3_md::MdError::Core {
-            file: rho3_md::PIAP120_NAME.into(),
-            err,
-        })
-    })?;
+    md.install(&mut t35, 1)?;
     let mut s = String::new();
     let _ = writeln!(
         s,

@@ -209,16 +209,7 @@ pub(crate) fn load_toml(slot: Slot, path: &[u8]) -> i16 {
             let _ = writeln!(std::io::stderr(), "rho3_md_load_toml: {e}");
             e.code()
         }
-        Ok(md) => {
-            let tran = md.to_ttran();
-            let limits = md.limits();
-            let zero = md.zero.offset_deg;
-            slot.init(|g| {
-                rho3_t35::trafo_init35(&tran, g)?;
-                rho3_t35::set_limits(g, &limits)?;
-                rho3_t35::set_zero_offsets(g, &zero)
-            })
-        }
+        Ok(md) => slot.init(|g| md.init_slot(g).map_err(|e| e.trans_err())),
     }
 }
 

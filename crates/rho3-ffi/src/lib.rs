@@ -253,7 +253,7 @@ pub unsafe extern "C" fn VTRANP35(mk: *mut REALFELD, rk: *mut REALFELD, kin: i8)
                 // to 20 readable doubles; read_unaligned copies them before anything is
                 // written, so `mk == rk` is fine.
                 let (mk_in, mut rk_io) = unsafe { (mk.read_unaligned(), rk.read_unaligned()) };
-                let r = slot.run(|g| rho3_t35::vtran(g, &mk_in, &mut rk_io));
+                let r = slot.run(|g| g.vtran(&mk_in, &mut rk_io));
                 if r == RHO3_TRANS_OK {
                     // SAFETY: `rk` is non-NULL and writable for 20 doubles (contract).
                     unsafe { rk.write_unaligned(rk_io) };
@@ -287,7 +287,7 @@ pub unsafe extern "C" fn RTRANP35(rk: *mut REALFELD, mk: *mut REALFELD, kin: i8)
                 // SAFETY: both pointers are non-NULL and point to 20 readable doubles
                 // (contract); both are copied before anything is written.
                 let (rk_in, mut mk_io) = unsafe { (rk.read_unaligned(), mk.read_unaligned()) };
-                let r = slot.run(|g| rho3_t35::rtran(g, &rk_in, &mut mk_io).map(drop));
+                let r = slot.run(|g| g.rtran(&rk_in, &mut mk_io).map(drop));
                 if r == RHO3_TRANS_OK {
                     // SAFETY: `mk` is non-NULL and writable for 20 doubles (contract).
                     unsafe { mk.write_unaligned(mk_io) };
@@ -357,7 +357,7 @@ pub unsafe extern "C" fn rho3_rtran_all(
                 let mut cfg = [rho3_t35::ik::Config::from_byte(0); rho3_t35::ik::MAX_SOLUTIONS];
                 let mut n = 0usize;
                 let code = slot.run(|g| {
-                    n = rho3_t35::rtran_all(g, &rk_in, &old, &mut out, &mut cfg)?;
+                    n = g.rtran_all(&rk_in, &old, &mut out, &mut cfg)?;
                     Ok(())
                 });
                 if code == RHO3_TRANS_OK {
@@ -402,7 +402,7 @@ pub unsafe extern "C" fn TRAFO_INIT35(tran: *const TTRAN, kin: i8) -> i16 {
                 // SAFETY: non-NULL and readable for a TTRAN (contract); every bit pattern is
                 // a valid TTRAN (integers, doubles and unions of doubles).
                 let t = unsafe { tran.read_unaligned() };
-                slot.init(|g| rho3_t35::trafo_init35(&t, g))
+                slot.init(|g| g.trafo_init35(&t))
             }
         };
         boundary::set_trans_err(code);

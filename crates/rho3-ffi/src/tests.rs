@@ -40,8 +40,9 @@ fn slot(kin: i8) -> TTRAFO_GLOBAL {
 }
 
 fn sema_ptr(kin: i8) -> *mut u8 {
-    // SAFETY: in bounds (kin 1..10).
-    unsafe { (&raw mut TRAFO_GLOBAL[kin as usize - 1].SEMA_TRAFO).cast::<u8>() }
+    let k = rho3_t35::kin_index(kin).expect("kin 1..10");
+    // SAFETY: in bounds (kin_index).
+    unsafe { (&raw mut TRAFO_GLOBAL[k].SEMA_TRAFO).cast::<u8>() }
 }
 
 fn piap() -> TTRAN {
@@ -98,7 +99,7 @@ fn c_abi_matches_the_safe_api_bit_for_bit() {
     assert_eq!(rk_c[6], 123.5, "external axis copied");
     assert_eq!(
         slot(2).SINCOS_EXPORT.sc().WIN1,
-        t35.TRAFO_GLOBAL[1].SINCOS_EXPORT.sc().WIN1
+        t35.slot(2).unwrap().SINCOS_EXPORT.sc().WIN1
     );
 
     let old = field([11.0, 19.0, -31.0, 41.0, 49.0, 61.0, 0.0]);
@@ -359,7 +360,7 @@ fn invalid_md_gives_rho3_md_code_and_keeps_the_slot() {
         let want = rho3_md::load_file(&f)
             .map(|md| {
                 md.init_slot(&mut TTRAFO_GLOBAL::zeroed())
-                    .map_err(TransErr::code)
+                    .map_err(|e| e.code())
             })
             .map_err(|e| e.code());
         let want = match want {

@@ -99,10 +99,9 @@ fn c_abi_equals_the_safe_api_on_every_golden_input() {
                 assert_eq!(cnt, t35.TRF_CNT, "{name} {id}: TRF_CNT");
                 assert_eq!(bits(&ca), bits(&a), "{name} {id}: input");
                 assert_eq!(bits(&cb), bits(&b), "{name} {id}: output");
-                if (1..=10).contains(&kin) {
-                    // SAFETY: in bounds; a typed copy (SEMA_TRAFO is 0).
-                    let g = unsafe { slot(kin as usize - 1).read() };
-                    let s = &t35.TRAFO_GLOBAL[kin as usize - 1];
+                if let (Ok(k), Ok(s)) = (rho3_t35::kin_index(kin), t35.slot(kin)) {
+                    // SAFETY: in bounds (kin_index); a typed copy (SEMA_TRAFO is 0).
+                    let g = unsafe { slot(k).read() };
                     assert_eq!(g.TRANS_ERR, s.TRANS_ERR, "{name} {id}: slot TRANS_ERR");
                     assert_eq!(
                         g.VAR.v34().IK_ITER,

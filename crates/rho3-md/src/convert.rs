@@ -5,10 +5,7 @@ use std::fmt::Write as _;
 
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{oat_from_rot, rot_zxz};
-use rho3_t35::{
-    kin_index, set_limits, set_zero_offsets, trafo_init35, Limits, TransErr, T35, TTRAFO_GLOBAL,
-    TTRAN,
-};
+use rho3_t35::{Limits, TransErr, T35, TTRAFO_GLOBAL, TTRAN};
 
 use crate::error::{Loc, MdError};
 use crate::schema::{
@@ -106,6 +103,7 @@ impl MachineData {
         let o = &t.RK_OFFSET;
         let k = &t.FLANSCH_KORR;
         let md = MachineData {
+            file: "TTRAN".into(),
             robot: Robot {
                 name: name.to_string(),
                 rtyp: t.RTYP as i64,
@@ -152,25 +150,37 @@ impl MachineData {
 
     /// Initialises one slot: `TRAFO_INIT35` with [`MachineData::to_ttran`], then `set_limits`
     /// with [`MachineData::limits`] and `set_zero_offsets` with `[zero]`. The slot is written
-    /// only when all three succeed.
-    pub fn init_slot(&self, slot: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
+    /// only when all three succeed; a rejection is [`MdError::Core`] naming
+    /// [`MachineData::file`].
+    pub fn init_slot(&self, slot: &mut TTRAFO_GLOBAL) -> Result<(), MdError> {
+        self.core_init(slot).map_err(|err| self.core_error(err))
+    }
+
+    fn core_init(&self, slot: &mut TTRAFO_GLOBAL) -> Result<(), TransErr> {
         let mut s = TTRAFO_GLOBAL::zeroed();
-        trafo_init35(&self.to_ttran(), &mut s)?;
-        set_limits(&mut s, &self.limits())?;
-        set_zero_offsets(&mut s, &self.zero.offset_deg)?;
+        s.trafo_init35(&self.to_ttran())?;
+        s.set_limits(&self.limits())?;
+        s.set_zero_offsets(&self.zero.offset_deg)?;
         *slot = s;
         Ok(())
     }
 
+    fn core_error(&self, err: TransErr) -> MdError {
+        MdError::Core {
+            file: self.file.clone(),
+            err,
+        }
+    }
+
     /// Initialises slot `kin` (1..10) of `t35` as [`MachineData::init_slot`] does and sets
-    /// `t35.TRANS_ERR` to 0 or the code.
-    pub fn install(&self, t35: &mut T35, kin: i8) -> Result<(), TransErr> {
-        let r = kin_index(kin).and_then(|k| self.init_slot(&mut t35.TRAFO_GLOBAL[k]));
+    /// `t35.TRANS_ERR` to 0 or the code (8 for a `kin` outside 1..10).
+    pub fn install(&self, t35: &mut T35, kin: i8) -> Result<(), MdError> {
+        let r = t35.slot_mut(kin).and_then(|g| self.core_init(g));
         t35.TRANS_ERR = match r {
             Ok(()) => 0,
             Err(e) => e.code(),
         };
-        r
+        r.map_err(|err| self.core_error(err))
     }
 
     /// The machine data as TOML, in the subset the Pascal reference reads: `[section]` lines,
@@ -360,14 +370,24 @@ mod tests {
         md.robot.axes = 256 + 6;
         assert_eq!(md.to_ttran().RESERV2_BYTE, 0);
         let mut t35 = T35::default();
-        assert_eq!(md.install(&mut t35, 1), Err(TransErr::InvalidMachineData));
+        let e = md.install(&mut t35, 1).unwrap_err();
+        assert_eq!(e.trans_err(), TransErr::InvalidMachineData);
+        assert_eq!(
+            e.to_string(),
+            "<embedded piap120.toml>: the core rejected the machine data: TRANS_ERR 10: invalid \
+             machine data"
+        );
         assert_eq!(t35.TRANS_ERR, 10);
-        assert_eq!(t35.TRAFO_GLOBAL[0].RTYP, 0, "slot untouched");
+        assert_eq!(t35.slot(1).unwrap().RTYP, 0, "slot untouched");
         md.robot.axes = 6;
         md.limits.max_iter = Some(70000);
         assert_eq!(md.limits().max_iter, 0);
-        assert_eq!(md.install(&mut t35, 1), Err(TransErr::InvalidMachineData));
-        assert_eq!(t35.TRAFO_GLOBAL[0].RTYP, 0, "slot untouched");
+        let e = md.install(&mut t35, 1).unwrap_err();
+        assert_eq!(e.trans_err(), TransErr::InvalidMachineData);
+        assert_eq!(t35.slot(1).unwrap().RTYP, 0, "slot untouched");
+        let mut g = TTRAFO_GLOBAL::zeroed();
+        assert_eq!(md.init_slot(&mut g).unwrap_err().code(), 10);
+        assert_eq!(g.RTYP, 0, "slot untouched");
     }
 
     #[test]
@@ -384,10 +404,11 @@ mod tests {
         md.zero.offset_deg = [0.5, -0.25, 0.0, 1.0, -2.0, 0.125];
         let mut t35 = T35::default();
         md.install(&mut t35, 3).unwrap();
-        let v = t35.TRAFO_GLOBAL[2].VAR.v34();
+        let v = t35.slot(3).unwrap().VAR.v34();
         assert_eq!((v.MAX_ITER, v.TOL_POS), (12, 1e-7));
         assert_eq!(v.ZERO_OFS[4], -2.0 * DEG_TO_RAD);
-        assert_eq!(md.install(&mut t35, 11), Err(TransErr::KinOutOfRange));
+        let e = md.install(&mut t35, 11).unwrap_err();
+        assert_eq!((e.trans_err(), t35.TRANS_ERR), (TransErr::KinOutOfRange, 8));
         let text = md.to_toml();
         let back = crate::parse_str(&text, "w.toml").unwrap();
         assert_eq!(back, md);

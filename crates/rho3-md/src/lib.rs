@@ -120,14 +120,10 @@ pub fn load_file(path: impl AsRef<Path>) -> Result<MachineData, MdError> {
 }
 
 /// Loads a machine-data file and installs it into slot `kin` (1..10) of `t35`
-/// ([`MachineData::install`]); returns the data. A core rejection becomes [`MdError::Core`].
+/// ([`MachineData::install`]); returns the data.
 pub fn load_into(t35: &mut T35, kin: i8, path: impl AsRef<Path>) -> Result<MachineData, MdError> {
-    let path = path.as_ref();
     let md = load_file(path)?;
-    md.install(t35, kin).map_err(|err| MdError::Core {
-        file: path.display().to_string(),
-        err,
-    })?;
+    md.install(t35, kin)?;
     Ok(md)
 }
 
@@ -160,8 +156,10 @@ mod tests {
         ] {
             let mut t35 = T35::default();
             let md = load_into(&mut t35, 2, dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
-            assert_eq!(t35.TRAFO_GLOBAL[1].RTYP, 35, "{f}");
-            assert_eq!(t35.TRAFO_GLOBAL[1].AXANZ as i64, md.robot.axes);
+            let slot = t35.slot(2).unwrap();
+            assert_eq!(slot.RTYP, 35, "{f}");
+            assert_eq!(slot.AXANZ as i64, md.robot.axes);
+            assert_eq!(md.file, dir.join(f).display().to_string());
         }
         let dynamics = load_file(dir.join("examples/piap120_dynamics.toml")).unwrap();
         assert_eq!(

@@ -37,8 +37,13 @@ const ZERO_KEYS: &[&str] = &["offset_deg"];
 ///
 /// The fields are public so that programs can build or edit machine data; such data is
 /// checked by [`MachineData::validate`], and by `TRAFO_INIT35` when it is installed.
-#[derive(Clone, Debug, PartialEq)]
+/// Equality compares the data, not [`MachineData::file`].
+#[derive(Clone, Debug)]
 pub struct MachineData {
+    /// The file name messages about this data use (an installation the core rejects): the
+    /// name it was read under ([`crate::parse_str`], [`crate::load_file`]), `TTRAN` for
+    /// [`MachineData::from_ttran`]. Not machine data: [`MachineData::to_toml`] omits it.
+    pub file: String,
     /// `[robot]`.
     pub robot: Robot,
     /// `[arm]`: `TTRAN.ACHS_LANG`.
@@ -57,6 +62,36 @@ pub struct MachineData {
     pub dynamics: DynamicsSection,
     /// `[zero]` (optional): the axis zero offsets, case 34 of the slot (`ZERO_OFS`).
     pub zero: Zero,
+}
+
+impl PartialEq for MachineData {
+    fn eq(&self, o: &MachineData) -> bool {
+        // Destructured without `..`: a new field must be decided on here.
+        let MachineData {
+            file: _,
+            robot,
+            arm,
+            coupling,
+            base,
+            tool,
+            limits,
+            joints,
+            dynamics,
+            zero,
+        } = self;
+        (robot, arm, coupling, base, tool, limits, joints, dynamics, zero)
+            == (
+                &o.robot,
+                &o.arm,
+                &o.coupling,
+                &o.base,
+                &o.tool,
+                &o.limits,
+                &o.joints,
+                &o.dynamics,
+                &o.zero,
+            )
+    }
 }
 
 /// `[zero]`: the zero offsets z1..z6 of axes 1..6 (degrees). The DH joint variables use
@@ -89,49 +124,8 @@ pub struct Robot {
     pub pm_1: i64,
 }
 
-/// `[arm]`: the arm lengths L1..L8 (mm), `TTRAN.ACHS_LANG.L1..L8`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Arm {
-    /// Base height along axis 1.
-    pub l1: f64,
-    /// Lower arm, axis 2 to axis 3 (> 0).
-    pub l2: f64,
-    /// Shoulder offset, axis 1 to axis 2.
-    pub l3: f64,
-    /// Forearm offset along x3.
-    pub l4: f64,
-    /// Forearm length along axis 4.
-    pub l5: f64,
-    /// Eccentricity of axis 5 (0: spherical wrist).
-    pub l6: f64,
-    /// Flange distance along axis 6.
-    pub l7: f64,
-    /// Unused; optional in the file, must be 0.
-    pub l8: f64,
-}
-
-impl Arm {
-    /// L1..L8 in `ACHS_LANG` order.
-    pub fn to_array(&self) -> [f64; 8] {
-        [
-            self.l1, self.l2, self.l3, self.l4, self.l5, self.l6, self.l7, self.l8,
-        ]
-    }
-
-    /// From L1..L8.
-    pub fn from_array(l: [f64; 8]) -> Arm {
-        Arm {
-            l1: l[0],
-            l2: l[1],
-            l3: l[2],
-            l4: l[3],
-            l5: l[4],
-            l6: l[5],
-            l7: l[6],
-            l8: l[7],
-        }
-    }
-}
+/// `[arm]`: the arm lengths L1..L8 (mm), `TTRAN.ACHS_LANG.L1..L8`: the core's arm type.
+pub use rho3_t35::dk::Arm;
 
 /// `[coupling]`: the coupling factors F1..F4 (dimensionless), `TTRAN.KOPPL_FAKTOR.F1..F4`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -573,6 +567,7 @@ pub(crate) fn read(src: &Source<'_>, root: &Table) -> Result<(MachineData, Spans
             None => None,
         };
         Some(MachineData {
+            file: src.name.to_string(),
             robot: Robot {
                 name: name?,
                 rtyp: rtyp?,

@@ -331,6 +331,6 @@ mod tests {
         md.base.oat_deg = [1e6, 0.0, -1e6];
         assert!(msgs(&md).is_empty());
         let mut g = rho3_t35::TTRAFO_GLOBAL::zeroed();
-        assert_eq!(rho3_t35::trafo_init35(&md.to_ttran(), &mut g), Ok(()));
+        assert_eq!(g.trafo_init35(&md.to_ttran()), Ok(()));
     }
 }

@@ -16,12 +16,9 @@ use rho3_t35::cp::{
 };
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::{Frame, Vec3};
-use rho3_t35::{rtran, vtran, TransErr, REALFELD, T35, TTRAFO_GLOBAL};
+use rho3_t35::{TransErr, REALFELD, TTRAFO_GLOBAL};
 
 use crate::program::{Move, MoveKind, Program, PtpTarget};
-
-/// The slot a run uses.
-pub const KIN: i8 = 1;
 
 /// One IPO cycle of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -153,7 +150,7 @@ fn six(v: &[f64]) -> [f64; 6] {
 fn tcp_rk(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &[f64; 3]) -> Result<[f64; 6], TransErr> {
     let mut rk = [0.0; 20];
     rk[RK_O..=RK_T].copy_from_slice(oat);
-    vtran(g, mk, &mut rk)?;
+    g.vtran(mk, &mut rk)?;
     Ok(six(&rk))
 }
 
@@ -163,20 +160,17 @@ enum Planned {
     Ptp(Box<PtpMove>),
 }
 
-/// Runs `program` on `md` (installed into slot [`KIN`] of a fresh `T35`). `progress` is
-/// called after every cycle. Fails only when the core rejects the machine data.
+/// Runs `program` on `md` (installed into a fresh slot). `progress` is called after every
+/// cycle. Fails only when the core rejects the machine data.
 pub fn run(
     program: &Program,
     md: &MachineData,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Run, MdError> {
-    let mut t35 = T35::default();
-    md.install(&mut t35, KIN).map_err(|err| MdError::Core {
-        file: "<machine data>".into(),
-        err,
-    })?;
+    let mut slot = TTRAFO_GLOBAL::zeroed();
+    md.init_slot(&mut slot)?;
     let limits = md.dynamics.axis_limits();
-    let g = &mut t35.TRAFO_GLOBAL[(KIN - 1) as usize];
+    let g = &mut slot;
     let ipo = program.ipo_s;
     let mut out = Run {
         program: program.name.clone(),
@@ -272,7 +266,7 @@ pub fn run(
             let mut scratch = [0.0; 20];
             scratch[RK_O..=RK_T].copy_from_slice(&c.target[3..6]);
             let t1 = Instant::now();
-            let _ = vtran(g, &c.mk, &mut scratch);
+            let _ = g.vtran(&c.mk, &mut scratch);
             let vtran_ns = t1.elapsed().as_nanos() as u64;
             let (dev_mm, dev_deg) = match (&planned, c.trans_err) {
                 (Planned::Cp(m), 0) => cp_deviation(g, m, &c).unwrap_or((f64::NAN, f64::NAN)),
@@ -385,7 +379,7 @@ fn plan(
                 PtpTarget::Pose(p) => {
                     let mut to = st.mk;
                     let rk = realfeld(p);
-                    rtran(g, &rk, &mut to).map_err(|e| {
+                    g.rtran(&rk, &mut to).map_err(|e| {
                         format!(
                             "the PTP target pose has no solution: TRANS_ERR {} ({e})",
                             e.code()

@@ -10,16 +10,14 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use rho3_t35::dk::Arm;
+use rho3_t35::dk::{Arm, ArmModel};
 use rho3_t35::frame::{rot_oat, Frame};
-use rho3_t35::ik::{solve_all, IkParams};
-use rho3_t35::{rtran_path, Limits, RtranPath, REALFELD, T35, TARM_L, TTRAN};
+use rho3_t35::fixtures::WORKING_RANGES_DEG;
+use rho3_t35::ik::solve_all;
+use rho3_t35::{Limits, RtranPath, REALFELD, T35, TTRAN};
 
-#[path = "../tests/common/fixtures.rs"]
-mod fixtures;
 #[path = "../tests/common/lcg.rs"]
 mod lcg;
-use fixtures::WORKING_RANGES_DEG;
 use lcg::Lcg;
 
 const N: usize = 20_000;
@@ -39,17 +37,8 @@ fn p99(v: &mut [f64]) -> f64 {
 fn main() {
     let mut t = T35::default();
     t.trafo_init35(&TTRAN::t35(L, [0.0; 4], 1, 6), 1).unwrap();
-    let arm = Arm::new(&TARM_L {
-        L1: L[0],
-        L2: L[1],
-        L3: L[2],
-        L4: L[3],
-        L5: L[4],
-        L6: L[5],
-        L7: L[6],
-        L8: 0.0,
-    });
-    let par = IkParams::from(&Limits::default());
+    let arm = ArmModel::new(&Arm::from_array([L[0], L[1], L[2], L[3], L[4], L[5], L[6], 0.0]));
+    let par = Limits::default();
     let mut rng = Lcg(2026);
     let mut set = Vec::with_capacity(N);
     while set.len() < N {
@@ -103,7 +92,7 @@ fn main() {
         }
     }
     for (_, rk, near, _, _) in &set {
-        let (_, _, path) = rtran_path(&t.TRAFO_GLOBAL[0], rk, near).unwrap();
+        let (_, _, path) = t.slot(1).unwrap().rtran_path(rk, near).unwrap();
         fallback_share += usize::from(path == RtranPath::Fallback);
     }
     let mv = median(&mut vt);

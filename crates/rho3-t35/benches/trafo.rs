@@ -6,11 +6,9 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rho3_t35::{REALFELD, T35, TTRAN};
 
-#[path = "../tests/common/fixtures.rs"]
-mod fixtures;
 #[path = "../tests/common/lcg.rs"]
 mod lcg;
-use fixtures::WORKING_RANGES_DEG;
+use rho3_t35::fixtures::WORKING_RANGES_DEG;
 use lcg::Lcg;
 
 const N: usize = 1024;

@@ -9,6 +9,19 @@
 //! spherical), `TRAFO_INIT35` and the seed's `ARC_TAN`, over `#[repr(C)]` mirrors of the
 //! Bosch records ([`layout`]) that match Free Pascal 3.2 with `{$PACKRECORDS C}` byte for byte.
 //!
+//! ## Layers
+//! The folders of `src/` are the layers, each built on the ones before:
+//! 1. `record/`, the Pascal records: [`layout`], [`consts`], [`error`].
+//! 2. `kin/`, the kinematics: [`frame`], [`geom`], [`dk`], the axis coupling, [`domain`]; and
+//!    `ik/`, the inverse kinematics ([`ik`]).
+//! 3. `path/`, the continuous path: [`df_lin`], [`df_circ`], [`timelaw`], [`cp`].
+//! 4. `trafo/`, the Pascal entry points over one slot (methods of [`TTRAFO_GLOBAL`]:
+//!    `vtran`, `rtran` with its nearest rule, `trafo_init35`, `set_limits`,
+//!    `set_zero_offsets`), [`ARC_TAN`] and the [`T35`] facade over the ten slots, reached by
+//!    `KIN` ([`T35::slot`]).
+//!
+//! [`fixtures`] holds the reference arms of the tests and benchmarks.
+//!
 //! ## Conventions
 //! - Lengths in mm. Angles in degrees at the interface (`MK`, `RK`), radians inside.
 //! - `MK[0..6]` are the measuring-system values of axes 1–6; with the coupling factors
@@ -17,6 +30,8 @@
 //! - `RK` is X, Y, Z of the TCP in the robot coordinate system (RKS), then O, A, T as
 //!   intrinsic Z-Y'-X'' angles, `R = Rz(O)·Ry(A)·Rx(T)`. The TCP is `RKSYS·T(θ)·G_MATRIX`.
 //! - Indices are 0-based here (Pascal `MK[1]` is `mk[0]`); see [`consts`] for named indices.
+//!   A `KIN` (1..10) reaches its slot only through [`T35::slot`] / [`T35::slot_mut`] (or
+//!   [`kin_index`] for an array of slots of one's own).
 //! - `TRANS_ERR` codes are in [`error`]; on failure the output array is left untouched.
 //! - Every entry point accepts the input domain of [`domain`] (angles within ±1e6°,
 //!   positions within ±1e5 mm) and refuses anything beyond it with code 14.
@@ -50,45 +65,21 @@
 //! }
 //! ```
 
-pub mod arctan;
-pub mod consts;
-pub mod cp;
-pub mod df_circ;
-pub mod df_lin;
-pub mod dk;
-pub mod domain;
-pub mod error;
-pub mod frame;
-pub mod geom;
+pub mod fixtures;
 pub mod ik;
-pub mod layout;
-pub mod timelaw;
-pub mod trafo;
+mod kin;
+mod path;
+mod record;
+mod trafo;
 
-pub use arctan::ARC_TAN;
-pub use error::{trans_err_text, TransErr, TRANS_OK};
-pub use layout::*;
+pub use ik::Limits;
+pub use kin::{dk, domain, frame, geom};
+pub(crate) use kin::coupling;
+pub use path::{cp, df_circ, df_lin, timelaw};
+pub use record::error::{trans_err_text, TransErr, TRANS_OK};
+pub use record::layout::*;
+pub use record::{consts, error, layout};
 pub use trafo::{
-    axis_distance, kin_index, nearer, rtran, rtran_all, rtran_cfg, rtran_iteration_bound,
-    rtran_path, set_limits, set_zero_offsets, trafo_init35, trf_cnt_next, vtran, Limits, RtranPath,
-    T35,
+    axis_distance, kin_index, nearer, rtran_iteration_bound, trf_cnt_next, RtranPath, ARC_TAN,
+    NEAREST_TIE_RAD, T35,
 };
-
-impl TTRAN {
-    /// An all-zero record.
-    pub fn zeroed() -> TTRAN {
-        zerocopy::FromZeros::new_zeroed()
-    }
-
-    /// A T35 record from arm lengths L1..L7 (mm), coupling factors F1..F4, `PM_1` and `AXANZ`,
-    /// with no base offset and no tool.
-    pub fn t35(l: [f64; 7], f: [f64; 4], pm_1: i8, axanz: i8) -> TTRAN {
-        let mut t = TTRAN::zeroed();
-        t.RTYP = consts::RTYP_T35;
-        t.RESERV1_BYTE = pm_1;
-        t.RESERV2_BYTE = axanz;
-        t.ACHS_LANG.vec_mut()[..7].copy_from_slice(&l);
-        t.KOPPL_FAKTOR.vec_mut()[..4].copy_from_slice(&f);
-        t
-    }
-}

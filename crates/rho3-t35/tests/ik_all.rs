@@ -14,23 +14,21 @@
 
 use core::f64::consts::PI;
 
-use rho3_t35::dk::{dk, Arm};
+use rho3_t35::dk::{dk, ArmModel};
 use rho3_t35::frame::{ang_dist, Frame};
-use rho3_t35::ik::{solve, solve_all, IkParams, Solutions};
+use rho3_t35::ik::{solve, solve_all, Solutions};
 use rho3_t35::*;
 
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
-#[path = "common/fixtures.rs"]
-mod fixtures;
-use fixtures::piap_arm as arm;
+use rho3_t35::fixtures::piap_arm as arm;
 
-fn par() -> IkParams {
-    IkParams::from(&Limits::default())
+fn par() -> Limits {
+    Limits::default()
 }
 
-fn all(a: &Arm, f: &Frame) -> Solutions {
+fn all(a: &ArmModel, f: &Frame) -> Solutions {
     solve_all(a, &par(), f, &[0.0; 6], 1.0).expect("the pose of a joint vector has solutions")
 }
 
@@ -44,7 +42,7 @@ fn contains(s: &Solutions, th: &[f64; 6], tol: f64) -> bool {
 }
 
 /// Position (mm) and orientation (max matrix entry) errors of `th` against `f`.
-fn pose_err(a: &Arm, th: &[f64; 6], f: &Frame) -> (f64, f64) {
+fn pose_err(a: &ArmModel, th: &[f64; 6], f: &Frame) -> (f64, f64) {
     let (g, _) = dk(a, th);
     let dp = (0..3).fold(0.0f64, |m, k| m.max((g.p[k] - f.p[k]).abs()));
     let dr = (0..9).fold(0.0f64, |m, k| {
@@ -55,7 +53,7 @@ fn pose_err(a: &Arm, th: &[f64; 6], f: &Frame) -> (f64, f64) {
 
 /// θ2 that puts the wrist point within `rho` mm of axis 1 for a given θ3 (bisection on
 /// ρ(θ2) = L3 − L2·sin θ2 + L56·cos(θ2 + θ3 + γ)), if there is one in (−π/2, π/2).
-fn theta2_for_rho(a: &Arm, t3: f64, rho: f64) -> Option<f64> {
+fn theta2_for_rho(a: &ArmModel, t3: f64, rho: f64) -> Option<f64> {
     let f = |t2: f64| a.l3 - a.l2 * t2.sin() + a.l56 * (t2 + t3 + a.gamma).cos() - rho;
     let (mut lo, mut hi) = (-PI / 2.0, PI / 2.0);
     if f(lo) * f(hi) > 0.0 {
@@ -76,7 +74,7 @@ fn theta2_for_rho(a: &Arm, t3: f64, rho: f64) -> Option<f64> {
 /// distance `eps` from 1e-3 to 0.1 (rad or, for W near axis 1, in metres). Closer in, the
 /// pose's 1e-9 mm no longer fixes θ4 and θ6 to 1e-6° each near θ5 = 0 (only their sum):
 /// `exact_and_near_singular_poses` covers that band.
-fn joint_vector(a: &Arm, rng: &mut Lcg, kind: usize) -> [f64; 6] {
+fn joint_vector(a: &ArmModel, rng: &mut Lcg, kind: usize) -> [f64; 6] {
     let mut th: [f64; 6] = core::array::from_fn(|_| rng.range(-PI, PI));
     let eps = 10f64.powf(rng.range(-3.0, -1.0));
     let sign = if rng.next() < 0.5 { -1.0 } else { 1.0 };
@@ -175,11 +173,11 @@ fn no_solution_outside_the_set() {
 /// again on 256 sub-points (close pairs), cells cut by a branch junction searched from the
 /// junction; each root refined by bisection, completed to six angles and kept when it
 /// reproduces the pose.
-fn count_by_theta1_scan(a: &Arm, f: &Frame) -> usize {
+fn count_by_theta1_scan(a: &ArmModel, f: &Frame) -> usize {
     scan_theta1(a, f).len()
 }
 
-fn scan_theta1(a: &Arm, f: &Frame) -> Vec<[f64; 6]> {
+fn scan_theta1(a: &ArmModel, f: &Frame) -> Vec<[f64; 6]> {
     let z6 = [f.r[0][2], f.r[1][2], f.r[2][2]];
     let o5: [f64; 3] = core::array::from_fn(|i| f.p[i] - a.l7 * z6[i]);
     // Residual for branch `pm` at θ1, and the arm angles θ1..θ3, θ5.

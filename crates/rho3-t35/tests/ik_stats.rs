@@ -3,11 +3,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use rho3_t35::dk::dk;
-use rho3_t35::ik::{solve, IkParams};
+use rho3_t35::ik::solve;
 use rho3_t35::*;
 
-#[path = "common/fixtures.rs"]
-mod fixtures;
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
@@ -22,7 +20,7 @@ struct Stats {
 
 fn run(noise: f64, n: usize) -> Stats {
     let arm = fixtures::piap_arm();
-    let par = IkParams::from(&Limits::default());
+    let par = Limits::default();
     let mut rng = Lcg(42);
     let mut hist = [0usize; 256];
     let (mut fails, mut other) = (0, 0);

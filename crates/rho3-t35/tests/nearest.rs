@@ -103,7 +103,7 @@ fn run(noise_deg: Option<f64>, seed: u64) -> Outcome {
                 "case {case}: solution {k} is nearer"
             );
         }
-        let (_, _, path) = rtran_path(&t.TRAFO_GLOBAL[0], &rk, &old).unwrap();
+        let (_, _, path) = t.slot(1).unwrap().rtran_path(&rk, &old).unwrap();
         match path {
             RtranPath::Fallback => fallbacks += 1,
             RtranPath::LocalRoot => local += 1,

@@ -6,8 +6,6 @@ use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{mat_tmul, rot_oat};
 use rho3_t35::*;
 
-#[path = "common/fixtures.rs"]
-mod fixtures;
 
 /// Deterministic runs: a fixed seed and no regression files.
 fn fixed_seed() -> ProptestConfig {
@@ -147,7 +145,7 @@ proptest! {
     /// The closed-form DK equals the plain DH product (independent nalgebra code) to 1e-12.
     #[test]
     fn dk_equals_dh_product(j in proptest::array::uniform6(-7.0..7.0f64)) {
-        let arm = dk::Arm::new(&TARM_L { L1: 450.0, L2: 1150.0, L3: 350.0, L4: 41.0, L5: 1200.0, L6: 120.0, L7: 80.0, L8: 0.0 });
+        let arm = fixtures::piap_arm();
         let (f, _) = dk::dk(&arm, &j);
         let h = core::f64::consts::FRAC_PI_2;
         let table = [(j[0] + h, 450.0, 350.0, h), (j[1] + h, 0.0, 1150.0, 0.0), (j[2], 0.0, 41.0, h), (j[3] + h, 1200.0, 120.0, h), (j[4], 0.0, -120.0, -h), (j[5], 80.0, 0.0, 0.0)];
@@ -376,17 +374,17 @@ fn failures_leave_outputs_untouched_and_set_codes() {
         tol_pos: 1e-15,
         ..Limits::default()
     };
-    set_limits(&mut t.TRAFO_GLOBAL[0], &lim).unwrap();
+    t.slot_mut(1).unwrap().set_limits(&lim).unwrap();
     let target = realfeld(&[1500.0, 200.0, 1400.0, 10.0, 20.0, 25.0]);
     assert_eq!(t.rtranp35(&target, &mut mk, 1), Err(TransErr::NotConverged));
     assert_eq!(mk, sentinel);
-    set_limits(&mut t.TRAFO_GLOBAL[0], &Limits::default()).unwrap();
+    t.slot_mut(1).unwrap().set_limits(&Limits::default()).unwrap();
     let bad = Limits {
         tol_pos: -1.0,
         ..Limits::default()
     };
     assert_eq!(
-        set_limits(&mut t.TRAFO_GLOBAL[0], &bad),
+        t.slot_mut(1).unwrap().set_limits(&bad),
         Err(TransErr::InvalidMachineData)
     );
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {

@@ -3,8 +3,6 @@
 //! after the decoupling, so that the two round trip with offsets as without.
 #![allow(clippy::needless_range_loop)]
 
-#[path = "common/fixtures.rs"]
-mod fixtures;
 #[path = "common/lcg.rs"]
 mod lcg;
 use lcg::Lcg;
@@ -46,7 +44,7 @@ fn vtran_with_offsets_is_vtran_of_the_shifted_axes() {
     let mut t = T35::default();
     slot(1, &mut t);
     slot(2, &mut t);
-    set_zero_offsets(&mut t.TRAFO_GLOBAL[1], &Z_DEG).unwrap();
+    t.slot_mut(2).unwrap().set_zero_offsets(&Z_DEG).unwrap();
     let v = t.TRAFO_GLOBAL[1].VAR.v34().ZERO_OFS;
     for i in 0..6 {
         assert_eq!(v[i], Z_DEG[i] * consts::DEG_TO_RAD, "ZERO_OFS[{i}]");
@@ -74,7 +72,7 @@ fn vtran_with_offsets_is_vtran_of_the_shifted_axes() {
 fn rtran_removes_the_offsets_and_round_trips() {
     let mut t = T35::default();
     slot(3, &mut t);
-    set_zero_offsets(&mut t.TRAFO_GLOBAL[2], &Z_DEG).unwrap();
+    t.slot_mut(3).unwrap().set_zero_offsets(&Z_DEG).unwrap();
     let mut r = Lcg(12);
     let mut worst: f64 = 0.0;
     for case in 0..1000 {
@@ -110,7 +108,7 @@ fn zero_offsets_change_nothing_and_bad_offsets_are_rejected() {
     let mut t = T35::default();
     slot(1, &mut t);
     let before = t.TRAFO_GLOBAL[0];
-    set_zero_offsets(&mut t.TRAFO_GLOBAL[0], &[0.0; 6]).unwrap();
+    t.slot_mut(1).unwrap().set_zero_offsets(&[0.0; 6]).unwrap();
     assert_eq!(t.TRAFO_GLOBAL[0].VAR.v34().ZERO_OFS, [0.0; 6]);
     for bad in [
         [f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -118,17 +116,17 @@ fn zero_offsets_change_nothing_and_bad_offsets_are_rejected() {
         [0.0, 0.0, 0.0, 0.0, 0.0, 180.5],
     ] {
         let mut g = t.TRAFO_GLOBAL[0];
-        set_zero_offsets(&mut g, &[0.1; 6]).unwrap();
+        g.set_zero_offsets(&[0.1; 6]).unwrap();
         let kept = g;
         assert_eq!(
-            set_zero_offsets(&mut g, &bad),
+            g.set_zero_offsets(&bad),
             Err(TransErr::InvalidMachineData)
         );
         assert_eq!(g.VAR.v34().ZERO_OFS, kept.VAR.v34().ZERO_OFS, "untouched");
     }
     let mut fresh = TTRAFO_GLOBAL::zeroed();
     assert_eq!(
-        set_zero_offsets(&mut fresh, &[0.0; 6]),
+        fresh.set_zero_offsets(&[0.0; 6]),
         Err(TransErr::NotInitialised)
     );
     // With zero offsets VTRAN and RTRAN give exactly what a slot without them gives.

@@ -24,9 +24,10 @@ use core::f64::consts::PI;
 
 use super::bernstein::{self, Bern, Kind, NCOEF, NODES};
 use super::config::Config;
-use super::newton::{IkParams, Problem};
+use super::newton::Problem;
+use super::Limits;
 use super::univariate::{arm_angles, branches, h_value, phi_residual, wrist_distance2, Target};
-use crate::dk::Arm;
+use crate::dk::ArmModel;
 use crate::error::TransErr;
 use crate::frame::{ang_dist, normalise, Frame};
 
@@ -199,8 +200,8 @@ impl Chart {
 /// when roots were found but none could be polished within `MAX_ITER` (or more candidates
 /// or charts were needed than the fixed capacities hold; never seen).
 pub fn solve_all(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
     pm: f64,
@@ -320,7 +321,7 @@ const REFINE_STEPS: usize = 3;
 /// polynomial's root (accurate to its coefficients), keeping a step only when it lowers
 /// |P_σ|. Returns the half-angle coordinates and the branch there.
 fn refine_theta5(
-    arm: &Arm,
+    arm: &ArmModel,
     tg: &Target,
     lam: f64,
     mu: f64,
@@ -369,8 +370,8 @@ fn push(
 /// Branches vanishing at `c`, θ1..θ3 from each, polished; converged ones go into `out`.
 #[allow(clippy::too_many_arguments)]
 fn polish_candidate(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
     tg: &Target,
@@ -436,7 +437,7 @@ fn polish_candidate(
 }
 
 /// Labels (flags with the machine's sign of axis 5, branch indices) and orders `out`.
-fn label(arm: &Arm, pm: f64, out: &mut Solutions) {
+fn label(arm: &ArmModel, pm: f64, out: &mut Solutions) {
     let n = out.len;
     for s in &mut out.list[..n] {
         s.config = Config::flags(arm, &s.theta, pm);
@@ -464,7 +465,7 @@ fn label(arm: &Arm, pm: f64, out: &mut Solutions) {
 /// Why a pose without solutions has none: code 3 when every wrist point the orientation
 /// allows (sampled over θ5 and the branches) lies nearer axis 2 than `|L2 − L56|`, code 2
 /// otherwise (beyond reach, or reachable only with another orientation).
-fn classify_empty(arm: &Arm, tg: &Target) -> TransErr {
+fn classify_empty(arm: &ArmModel, tg: &Target) -> TransErr {
     let inner = arm.l2 - arm.l56;
     let inner2 = inner * inner;
     for j in 0..48 {
@@ -487,10 +488,11 @@ fn classify_empty(arm: &Arm, tg: &Target) -> TransErr {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dk::{dk, tests::piap120};
+    use crate::dk::dk;
+    use crate::fixtures::piap_arm as piap120;
 
-    fn par() -> IkParams {
-        IkParams::from(&crate::trafo::Limits::default())
+    fn par() -> Limits {
+        Limits::default()
     }
 
     #[test]

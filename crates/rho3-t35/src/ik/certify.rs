@@ -30,9 +30,10 @@
 use core::f64::consts::PI;
 
 use super::bernstein::{self, Kind, NCOEF, NODES};
-use super::newton::{IkParams, IkSolution, Problem, FD_STEP_RAD};
+use super::newton::{IkSolution, Problem, FD_STEP_RAD};
+use super::Limits;
 use super::univariate::{h_value, Target};
-use crate::dk::{small_sincos, Arm, SMALL_ANGLE_MAX_RAD};
+use crate::dk::{small_sincos, ArmModel, SMALL_ANGLE_MAX_RAD};
 use crate::frame::{normalise, Frame, Mat3};
 
 /// `|ż3| ≤ A_Z3·|Δq|` in the plain norm (dimensionless): √3.
@@ -53,7 +54,7 @@ const RADIUS_SAFETY: f64 = 0.9;
 /// ±180° (or is too wide for the small-angle formulas). No libm call: the range of θ5
 /// follows by angle addition. With `w < 1` axis 1 counts less, which suits poses with W
 /// near axis 1 (small ρ), where the residual changes little with θ1.
-pub(crate) fn hessian_bound(arm: &Arm, rho: f64, sc5: (f64, f64), r: f64, w: f64) -> Option<f64> {
+pub(crate) fn hessian_bound(arm: &ArmModel, rho: f64, sc5: (f64, f64), r: f64, w: f64) -> Option<f64> {
     // |ż3| ≤ |Δ1| + |Δ2+Δ3| ≤ a·|DΔ| and |z̈3| ≤ (5/4)(|Δ1| + |Δ2+Δ3|)² ≤ b·|DΔ|².
     let a2 = 1.0 / (w * w) + 2.0;
     let a = libm::sqrt(a2);
@@ -138,7 +139,7 @@ const OTHER_ROOT_SLACK_RAD: f64 = 1e-6;
 /// of it, and every other certified root in that window gives arm angles outside the box on
 /// all four branches.
 pub(crate) fn local_root_unique(
-    arm: &Arm,
+    arm: &ArmModel,
     tg: &Target,
     q: &[f64; 3],
     t5: f64,
@@ -208,8 +209,8 @@ pub(crate) fn local_root_unique(
 /// Whether `sol` (from `Problem` for `target` and `old`) is the only solution in the box of
 /// half-widths `h` (DH, rad) around it, and by which test.
 pub fn prove_unique(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
     sol: &IkSolution,
@@ -230,8 +231,8 @@ pub fn prove_unique(
 /// Whether `sol` (from `Problem` for `target` and `old`) is the only solution in the box of
 /// half-widths `h` (DH, rad) around it, by the Newton–Kantorovich bound alone.
 pub fn unique_in_box(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
     sol: &IkSolution,
@@ -286,7 +287,7 @@ const CERT_WEIGHTS: [f64; 3] = [1.0, 0.3, 0.1];
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dk::tests::piap120;
+    use crate::fixtures::piap_arm as piap120;
     use crate::dk::{flange_from_wrist, r03, wrist_point, ArmSinCos};
     use crate::frame::mat_vec;
 
@@ -305,7 +306,7 @@ mod tests {
     }
 
     /// The residual with the wrist held on its flip, straight from the DK pieces.
-    fn residual(arm: &Arm, r: &Mat3, q: &[f64; 3], flip: f64) -> [f64; 3] {
+    fn residual(arm: &ArmModel, r: &Mat3, q: &[f64; 3], flip: f64) -> [f64; 3] {
         let a = ArmSinCos::new(q[0], q[1], q[2]);
         let r3 = r03(&a);
         let m = crate::frame::mat_tmul(&r3, r);

@@ -201,7 +201,7 @@ impl core::str::FromStr for Config {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dk::tests::piap120;
+    use crate::fixtures::piap_arm as piap120;
 
     #[test]
     fn home_pose_is_front_up_pos() {

@@ -24,28 +24,10 @@
 
 use core::f64::consts::PI;
 
-use crate::dk::{flange_from_wrist, r03, wrist_point, Arm, ArmSinCos};
+use crate::dk::{flange_from_wrist, r03, wrist_point, ArmModel, ArmSinCos};
+use super::Limits;
 use crate::error::TransErr;
 use crate::frame::{ang_dist, mat_mul, mat_tmul, mat_tvec, mat_vec, Frame, Mat3, Vec3};
-
-/// Tolerances and bound of the IK, from case 34 of the slot.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkParams {
-    /// Stop when the flange position error is at most this (mm).
-    pub tol_pos: f64,
-    /// |sin θ5| at or below which θ4 keeps its old value (dimensionless).
-    pub eps_wrist: f64,
-    /// Distance of W from axis 1 at or below which the start keeps θ1 old (mm).
-    pub eps_axis1: f64,
-    /// Distance of W from axis 2 at or below which the call fails with code 4 (mm).
-    pub eps_axis2: f64,
-    /// Reach tolerance on the elbow sine at the stretched arm (dimensionless).
-    pub eps_stretched: f64,
-    /// Reach tolerance on the elbow sine at the folded arm (dimensionless).
-    pub eps_folded: f64,
-    /// Bound on the outer iterations.
-    pub max_iter: i16,
-}
 
 /// A converged solution.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,8 +99,8 @@ struct Eval {
 
 /// Everything the evaluations share.
 pub(crate) struct Problem<'a> {
-    arm: &'a Arm,
-    par: &'a IkParams,
+    arm: &'a ArmModel,
+    par: &'a Limits,
     target: &'a Frame,
     /// Old θ1..θ6 (rad).
     old: &'a [f64; 6],
@@ -183,8 +165,8 @@ impl<'a> Problem<'a> {
     /// The problem of reaching `target` from the old DH joint variables `old` (rad), with the
     /// wrist flip `flip` held fixed (`Some(±1.0)`) or chosen nearest the old values (`None`).
     pub(crate) fn new(
-        arm: &'a Arm,
-        par: &'a IkParams,
+        arm: &'a ArmModel,
+        par: &'a Limits,
         target: &'a Frame,
         old: &'a [f64; 6],
         flip: Option<f64>,
@@ -460,8 +442,8 @@ fn solve_dls(j: &Mat3, b: &Vec3) -> Vec3 {
 /// The closed-form arm angles for the wrist point `w` (level 1), with the shoulder and elbow
 /// branches nearest the old θ1, θ3. `None` when W lies within `eps_axis2` of axis 2.
 fn arm_from_wrist(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     w: &Vec3,
     old: &[f64; 6],
 ) -> Option<([f64; 3], ArmSinCos)> {
@@ -541,7 +523,7 @@ pub const FAR_TURN_TRACE: f64 = 1.0;
 
 /// The quick reject: every wrist point lies within L7 + 2·L6 of the flange; if even the
 /// nearest shoulder position cannot reach that ball, nothing can.
-pub(crate) fn beyond_reach(arm: &Arm, par: &IkParams, target: &Frame) -> bool {
+pub(crate) fn beyond_reach(arm: &ArmModel, par: &Limits, target: &Frame) -> bool {
     let pxy = libm::sqrt(target.p[0] * target.p[0] + target.p[1] * target.p[1]);
     let dz = target.p[2] - arm.l1;
     let dmin = libm::sqrt((pxy - arm.l3) * (pxy - arm.l3) + dz * dz);
@@ -554,8 +536,8 @@ pub(crate) fn beyond_reach(arm: &Arm, par: &IkParams, target: &Frame) -> bool {
 /// Errors: code 2 (beyond reach), 3 (inside the inner limit), 4 (W on axis 2), 6 (no
 /// convergence within `max_iter`).
 pub fn solve(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
 ) -> Result<IkSolution, TransErr> {
@@ -567,8 +549,8 @@ pub fn solve(
 /// certificate practically never holds (docs/kinematics.md) and every solution is computed
 /// anyway.
 pub(crate) fn solve_turn_limited(
-    arm: &Arm,
-    par: &IkParams,
+    arm: &ArmModel,
+    par: &Limits,
     target: &Frame,
     old: &[f64; 6],
     skip_far_turn: bool,
@@ -676,11 +658,11 @@ mod tests {
     use super::*;
     use crate::dk::dk;
 
-    use crate::dk::tests::piap120 as arm;
+    use crate::fixtures::piap_arm as arm;
 
     /// The defaults a freshly initialised slot holds.
-    fn par() -> IkParams {
-        IkParams::from(&crate::trafo::Limits::default())
+    fn par() -> Limits {
+        Limits::default()
     }
 
     #[test]

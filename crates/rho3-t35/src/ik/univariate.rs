@@ -21,7 +21,7 @@
 //! divided by `(1 + cos θ5)²`, which the homogeneous coordinates remove). Every IK solution
 //! is a root of H, so there are at most 12. `docs/kinematics.md` derives it.
 
-use crate::dk::Arm;
+use crate::dk::ArmModel;
 use crate::frame::{Frame, Vec3};
 
 /// The flange pose in the form the branch functions need.
@@ -37,7 +37,7 @@ pub(crate) struct Target {
 
 impl Target {
     /// From the flange frame in the robot-foot frame.
-    pub fn new(arm: &Arm, f: &Frame) -> Target {
+    pub fn new(arm: &ArmModel, f: &Frame) -> Target {
         let z6 = [f.r[0][2], f.r[1][2], f.r[2][2]];
         let o5 = [
             f.p[0] - arm.l7 * z6[0],
@@ -96,7 +96,7 @@ fn sq(x: f64) -> f64 {
 ///
 /// `None` where the arm plane is undefined (`Q` on axis 1) or z6 is perpendicular to it.
 #[inline]
-pub(crate) fn branches(arm: &Arm, tg: &Target, lam: f64, mu: f64) -> Option<[Branch; 2]> {
+pub(crate) fn branches(arm: &ArmModel, tg: &Target, lam: f64, mu: f64) -> Option<[Branch; 2]> {
     let z6 = &tg.z6;
     let qx = lam * tg.o5[0] + mu * arm.l6 * z6[0];
     let qy = lam * tg.o5[1] + mu * arm.l6 * z6[1];
@@ -200,7 +200,7 @@ pub(crate) fn branches(arm: &Arm, tg: &Target, lam: f64, mu: f64) -> Option<[Bra
 ///
 /// Where a branch is undefined (Q on axis 1) H is 0 with a zero error bound: D vanishes
 /// there, and so does H.
-pub(crate) fn h_value(arm: &Arm, tg: &Target, lam: f64, mu: f64) -> (f64, f64) {
+pub(crate) fn h_value(arm: &ArmModel, tg: &Target, lam: f64, mu: f64) -> (f64, f64) {
     let Some([bp, bm]) = branches(arm, tg, lam, mu) else {
         return (0.0, 0.0);
     };
@@ -227,7 +227,7 @@ pub(crate) const BRANCH_ERR_ULPS: f64 = 16.0;
 /// `e = |V|² − L2²` of the φ branch `pm` (±1) of `b`, and its scale `|V|² + L2²` (mm²),
 /// with r² clipped at 0 (the least-squares point where the two φ branches meet).
 #[inline]
-pub(crate) fn phi_residual(arm: &Arm, b: &Branch, pm: f64) -> (f64, f64) {
+pub(crate) fn phi_residual(arm: &ArmModel, b: &Branch, pm: f64) -> (f64, f64) {
     let r = pm * libm::sqrt(b.r2.max(0.0));
     let x = b.x0 + r * b.xr;
     let y = b.y0 + r * b.yr;
@@ -238,7 +238,7 @@ pub(crate) fn phi_residual(arm: &Arm, b: &Branch, pm: f64) -> (f64, f64) {
 /// The squared distance of the wrist point W from axis 2 in the arm plane (mm²) on the φ
 /// branch `pm` (±1) of `b` at half-angle cosine `lam`: `W − O1 = V + f`, f the forearm
 /// vector `(L5·C − L4·S, L4·C + L5·S)`.
-pub(crate) fn wrist_distance2(arm: &Arm, b: &Branch, lam: f64, pm: f64) -> f64 {
+pub(crate) fn wrist_distance2(arm: &ArmModel, b: &Branch, lam: f64, pm: f64) -> f64 {
     let r = pm * libm::sqrt(b.r2.max(0.0));
     let c = b.c0 + lam * r * b.cd;
     let s = b.s0 + lam * r * b.sd;
@@ -264,7 +264,8 @@ pub(crate) fn arm_angles(b: &Branch, lam: f64, pm: f64) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dk::{dk, tests::piap120};
+    use crate::dk::dk;
+    use crate::fixtures::piap_arm as piap120;
 
     /// Every joint vector's own θ5 is a root of its branch function, on the branch its
     /// θ1 and θ2 + θ3 lie on.

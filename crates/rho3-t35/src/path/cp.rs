@@ -22,7 +22,10 @@
 // Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
 #![allow(clippy::needless_range_loop)]
 
-use crate::consts::{AX4, AX_EXT, DEG_TO_RAD, RAD_TO_DEG, RK_O, RK_T};
+use super::cycle::{failed, finish, tcp};
+pub use super::cycle::{AxisLimits, AxisState, Cycle, Step, Stop, LIMIT_TOL_REL};
+pub use super::ptp::{ptp_step, PtpMove};
+use crate::consts::{AX4, AX_EXT, DEG_TO_RAD, RAD_TO_DEG, RK_O};
 use crate::df_circ::{circ_params, circ_pose, CircError, CircParams};
 use crate::df_lin::{df_lin, lin_params, LinParams, Ori};
 use crate::error::TransErr;
@@ -30,13 +33,6 @@ use crate::frame::{oat_from_rot, rot_oat, Frame, Vec3};
 use crate::geom::{norm, rot_angle_between, sub};
 use crate::layout::{REALFELD, TTRAFO_GLOBAL};
 use crate::timelaw::{Channel, Profile, TimeLaw, TimeLawError};
-use crate::trafo::{rtran, vtran};
-
-/// Relative slack of the axis checks (dimensionless): a speed or acceleration is over its
-/// limit when it exceeds `limit·(1 + LIMIT_TOL_REL)`. It absorbs the rounding of the
-/// backward differences (about 1e-12 relative at 12 ms), so that a move planned exactly at
-/// a limit passes.
-pub const LIMIT_TOL_REL: f64 = 1e-9;
 
 /// Bound on the Newton iterations of a `joint` step (each: 4 VTRAN calls and a 3×3 solve).
 pub const JOINT_MAX_ITER: u32 = 12;
@@ -46,17 +42,6 @@ pub const JOINT_FD_STEP_DEG: f64 = 1e-6;
 
 /// Smallest |det| of the `joint` Jacobian (mm³/deg³) below which the position is singular.
 pub const JOINT_EPS_DET: f64 = 1e-9;
-
-/// Axis speed, acceleration and jerk limits of axes 1–6 (machine data).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AxisLimits {
-    /// Speed (deg/s), each > 0.
-    pub vel: [f64; 6],
-    /// Acceleration (deg/s²), each > 0.
-    pub acc: [f64; 6],
-    /// Jerk (deg/s³), each > 0; used by S-curve PTP and `joint` moves only.
-    pub jerk: [f64; 6],
-}
 
 /// Speed, acceleration, deceleration and jerk of one Cartesian quantity.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -152,120 +137,6 @@ pub struct CpMove {
     pub wrist_to: [f64; 3],
 }
 
-/// The state the next cycle starts from: the previous cycle's axes and speeds.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AxisState {
-    /// MK of the previous cycle (deg): RTRANP35's old values.
-    pub mk: REALFELD,
-    /// Axis speeds of the previous cycle (deg/s).
-    pub vel: [f64; 6],
-    /// O, A, T of the previous target (deg): the old values of the next target's angles.
-    pub oat: [f64; 3],
-}
-
-impl AxisState {
-    /// At rest at `mk`, with `oat` the O, A, T of its TCP (deg).
-    pub fn at_rest(mk: REALFELD, oat: [f64; 3]) -> AxisState {
-        AxisState {
-            mk,
-            vel: [0.0; 6],
-            oat,
-        }
-    }
-}
-
-/// What one cycle produced.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Cycle {
-    /// The path parameter r.
-    pub r: f64,
-    /// The target T_POS(r) as RK: X, Y, Z (mm), O, A, T (deg).
-    pub target: [f64; 6],
-    /// The commanded axes (deg); on an RTRAN failure the previous ones.
-    pub mk: REALFELD,
-    /// Axis speeds (deg/s).
-    pub vel: [f64; 6],
-    /// Axis accelerations (deg/s²).
-    pub acc: [f64; 6],
-    /// IK iterations (RTRAN outer iterations; Newton iterations for `joint`; 0 for PTP).
-    pub iter: i16,
-    /// `TRANS_ERR` of the cycle's transformation (0 on success).
-    pub trans_err: i16,
-}
-
-/// The outcome of one cycle: its record, and the reason the move stops there, if it does.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Step {
-    /// What the cycle produced (on a stop: what it would have commanded, or for a failed
-    /// transformation the previous axes and the code).
-    pub cycle: Cycle,
-    /// `None`: the cycle is done and the state has moved on. `Some`: the move stops here and
-    /// the state is as it was.
-    pub stop: Option<Stop>,
-}
-
-/// Why a move stopped at a cycle.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Stop {
-    /// The transformation failed on the target pose (RK, mm and deg).
-    Trans {
-        /// The code.
-        err: TransErr,
-        /// The pose.
-        pose: [f64; 6],
-    },
-    /// An axis (0-based) would exceed its speed limit (deg/s).
-    AxisSpeed {
-        /// Axis index, 0 for A1.
-        axis: usize,
-        /// The speed it would reach.
-        value: f64,
-        /// Its limit.
-        limit: f64,
-    },
-    /// An axis (0-based) would exceed its acceleration limit (deg/s²).
-    AxisAccel {
-        /// Axis index, 0 for A1.
-        axis: usize,
-        /// The acceleration it would reach (absolute value).
-        value: f64,
-        /// Its limit.
-        limit: f64,
-    },
-}
-
-impl core::fmt::Display for Stop {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            Stop::Trans { err, pose } => write!(
-                f,
-                "transformation failed: TRANS_ERR {} ({err}) at X {:.3} Y {:.3} Z {:.3} O {:.3} A {:.3} T {:.3}",
-                err.code(),
-                pose[0],
-                pose[1],
-                pose[2],
-                pose[3],
-                pose[4],
-                pose[5]
-            ),
-            Stop::AxisSpeed { axis, value, limit } => write!(
-                f,
-                "axis speed exceeded A{}: {:.1} deg/s > {} deg/s",
-                axis + 1,
-                value,
-                limit
-            ),
-            Stop::AxisAccel { axis, value, limit } => write!(
-                f,
-                "axis acceleration exceeded A{}: {:.1} deg/s² > {} deg/s²",
-                axis + 1,
-                value,
-                limit
-            ),
-        }
-    }
-}
-
 fn wrist(mk: &REALFELD) -> [f64; 3] {
     [mk[AX4], mk[AX4 + 1], mk[AX4 + 2]]
 }
@@ -306,7 +177,7 @@ impl CpMove {
                 rk[RK_O + i] = oat.oat[i] * RAD_TO_DEG;
             }
             rk[AX_EXT..].copy_from_slice(&mk1[AX_EXT..]);
-            rtran(g, &rk, &mut goal).map_err(PlanError::Goal)?;
+            g.rtran(&rk, &mut goal).map_err(PlanError::Goal)?;
             wrist_from = wrist(mk1);
             wrist_to = wrist(&goal);
         }
@@ -368,42 +239,6 @@ impl CpMove {
     }
 }
 
-/// Speeds and accelerations of `mk` after `prev` over one cycle, and the first limit broken.
-fn axis_check(
-    prev: &AxisState,
-    mk: &REALFELD,
-    dt: f64,
-    lim: &AxisLimits,
-) -> ([f64; 6], [f64; 6], Option<Stop>) {
-    let mut vel = [0.0; 6];
-    let mut acc = [0.0; 6];
-    for i in 0..6 {
-        vel[i] = (mk[i] - prev.mk[i]) / dt;
-        acc[i] = (vel[i] - prev.vel[i]) / dt;
-    }
-    for i in 0..6 {
-        if libm::fabs(vel[i]) > lim.vel[i] * (1.0 + LIMIT_TOL_REL) {
-            let s = Stop::AxisSpeed {
-                axis: i,
-                value: libm::fabs(vel[i]),
-                limit: lim.vel[i],
-            };
-            return (vel, acc, Some(s));
-        }
-    }
-    for i in 0..6 {
-        if libm::fabs(acc[i]) > lim.acc[i] * (1.0 + LIMIT_TOL_REL) {
-            let s = Stop::AxisAccel {
-                axis: i,
-                value: libm::fabs(acc[i]),
-                limit: lim.acc[i],
-            };
-            return (vel, acc, Some(s));
-        }
-    }
-    (vel, acc, None)
-}
-
 /// The pose as RK, its O, A, T unwrapped near `old` (deg).
 fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr> {
     let o = [
@@ -420,50 +255,6 @@ fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr>
         oat.oat[1] * RAD_TO_DEG,
         oat.oat[2] * RAD_TO_DEG,
     ])
-}
-
-/// Finishes a cycle: the axis checks, then the state moves on unless a limit is broken.
-fn finish(
-    st: &mut AxisState,
-    r: f64,
-    target: [f64; 6],
-    mk: REALFELD,
-    iter: i16,
-    dt: f64,
-    lim: &AxisLimits,
-) -> Step {
-    let (vel, acc, stop) = axis_check(st, &mk, dt, lim);
-    let cycle = Cycle {
-        r,
-        target,
-        mk,
-        vel,
-        acc,
-        iter,
-        trans_err: 0,
-    };
-    if stop.is_none() {
-        st.mk = mk;
-        st.vel = vel;
-        st.oat = [target[3], target[4], target[5]];
-    }
-    Step { cycle, stop }
-}
-
-/// The cycle record of a failed transformation: the previous axes, the code.
-fn failed(st: &AxisState, r: f64, target: [f64; 6], err: TransErr) -> Step {
-    Step {
-        stop: Some(Stop::Trans { err, pose: target }),
-        cycle: Cycle {
-            r,
-            target,
-            mk: st.mk,
-            vel: st.vel,
-            acc: [0.0; 6],
-            iter: 0,
-            trans_err: err.code(),
-        },
-    }
 }
 
 /// One IPO cycle of a CP move: sample `k` (1..=N) from the state of cycle k − 1.
@@ -491,19 +282,10 @@ pub fn cp_step(
     rk[..6].copy_from_slice(&target);
     rk[AX_EXT..].copy_from_slice(&st.mk[AX_EXT..]);
     let mut mk = st.mk;
-    match rtran(g, &rk, &mut mk) {
+    match g.rtran(&rk, &mut mk) {
         Ok(iter) => finish(st, r, target, mk, iter, mv.law.ipo, lim),
         Err(e) => failed(st, r, target, e),
     }
-}
-
-/// TCP position (mm) of `mk`, with `oat` as VTRAN's old O, A, T; the orientation to `oat`.
-fn tcp(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &mut [f64; 3]) -> Result<Vec3, TransErr> {
-    let mut rk: REALFELD = [0.0; 20];
-    rk[RK_O..=RK_T].copy_from_slice(oat);
-    vtran(g, mk, &mut rk)?;
-    oat.copy_from_slice(&rk[RK_O..=RK_T]);
-    Ok([rk[0], rk[1], rk[2]])
 }
 
 /// `joint`: axes 4–6 from the time law, axes 1–3 by Newton on the TCP position.
@@ -609,92 +391,348 @@ pub fn cp_deviation(g: &mut TTRAFO_GLOBAL, mv: &CpMove, c: &Cycle) -> Result<(f6
     Ok((mm, rot_angle_between(&actual, &t.r) * RAD_TO_DEG))
 }
 
-/// A planned PTP move: every axis on one synchronised profile.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PtpMove {
-    /// Start axes (deg).
-    pub from: REALFELD,
-    /// Goal axes (deg).
-    pub to: REALFELD,
-    /// r(t), shared by all axes.
-    pub law: TimeLaw,
-}
-
-impl PtpMove {
-    /// Plans a PTP move from `from` to `to` (axes 1–6 move; external axes are carried).
-    ///
-    /// Synchronised: all axes follow one profile on r, whose limits are the tightest of
-    /// every axis's `pct_vel`·v_i/|Δq_i| and `pct_acc`·a_i/|Δq_i|, so the axis that needs
-    /// longest leads and all arrive together (KUKA PTP, pilz PTP).
-    pub fn plan(
-        from: &REALFELD,
-        to: &REALFELD,
-        axis: &AxisLimits,
-        pct_vel: f64,
-        pct_acc: f64,
-        profile: Profile,
-        ipo_s: f64,
-    ) -> Result<PtpMove, PlanError> {
-        if !(pct_acc > 0.0 && pct_acc <= 100.0) {
-            return Err(PlanError::TimeLaw(TimeLawError::BadOverride));
-        }
-        let f = pct_acc / 100.0;
-        let ch: [Channel; 6] = core::array::from_fn(|i| Channel {
-            extent: libm::fabs(to[i] - from[i]),
-            vel: axis.vel[i],
-            acc: axis.acc[i] * f,
-            dec: axis.acc[i] * f,
-            jerk: axis.jerk[i] * f,
-        });
-        let law = TimeLaw::plan(profile, &ch, pct_vel, ipo_s).map_err(PlanError::TimeLaw)?;
-        let mut to2 = *to;
-        to2[AX_EXT..].copy_from_slice(&from[AX_EXT..]);
-        Ok(PtpMove {
-            from: *from,
-            to: to2,
-            law,
-        })
-    }
-
-    /// The axes at r.
-    pub fn axes(&self, r: f64) -> REALFELD {
-        let mut mk = self.from;
-        for i in 0..6 {
-            mk[i] = if r >= 1.0 {
-                self.to[i]
-            } else {
-                self.from[i] + r * (self.to[i] - self.from[i])
-            };
-        }
-        mk
-    }
-}
-
-/// One IPO cycle of a PTP move: the axes at r(k), VTRANP35 for the TCP (the record's
-/// target), and the axis checks.
-pub fn ptp_step(
-    g: &mut TTRAFO_GLOBAL,
-    mv: &PtpMove,
-    k: u32,
-    st: &mut AxisState,
-    lim: &AxisLimits,
-) -> Step {
-    let r = mv.law.r_sample(k);
-    let mk = mv.axes(r);
-    let mut oat = st.oat;
-    match tcp(g, &mk, &mut oat) {
-        Ok(p) => finish(
-            st,
-            r,
-            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
-            mk,
-            0,
-            mv.law.ipo,
-            lim,
-        ),
-        Err(e) => failed(st, r, [0.0; 6], e),
-    }
-}
 
 #[cfg(test)]
-mod tests;
+mod tests {
+    //! The CP steps on the piap120 arm (no tool).
+    #![allow(clippy::needless_range_loop)]
+
+    extern crate std;
+    use std::vec::Vec;
+
+    use super::*;
+    use crate::frame::mat_mul;
+    use crate::geom::rot_axis;
+    use crate::path::testing::{axes, cart, pose, slot, AXES, WIDE};
+
+
+    /// Runs every cycle; returns the cycles done and the stop, if any.
+    fn run(
+        g: &mut TTRAFO_GLOBAL,
+        mv: &CpMove,
+        mk1: &REALFELD,
+        oat1: [f64; 3],
+        lim: &AxisLimits,
+    ) -> (Vec<Cycle>, Option<(u32, Stop)>) {
+        let mut st = AxisState::at_rest(*mk1, oat1);
+        let mut out = Vec::new();
+        for k in 1..mv.law.samples() {
+            let step = cp_step(g, mv, k, &mut st, lim);
+            out.push(step.cycle);
+            if let Some(s) = step.stop {
+                return (out, Some((k, s)));
+            }
+        }
+        (out, None)
+    }
+
+    #[test]
+    fn lin_var_follows_the_line_to_within_1e_6_mm_and_ends_on_the_target() {
+        let mut g = slot();
+        let mk1 = axes([10.0, 5.0, -10.0, 20.0, 40.0, -30.0]);
+        let mk2 = axes([-35.0, 25.0, 10.0, -30.0, 60.0, 40.0]);
+        let (t1, oat1) = pose(&mut g, &mk1);
+        let (t2, _) = pose(&mut g, &mk2);
+        let mv = CpMove::plan(
+            &mut g,
+            &mk1,
+            &t1,
+            None,
+            &t2,
+            Ori::Var,
+            &cart(1000.0),
+            &AXES,
+            Profile::Trapezoid,
+            100.0,
+            0.012,
+        )
+        .unwrap();
+        let (cycles, stop) = run(&mut g, &mv, &mk1, oat1, &AXES);
+        assert!(stop.is_none(), "{stop:?}");
+        assert_eq!(cycles.len() as u32, mv.law.cycles);
+        for (k, c) in cycles.iter().enumerate() {
+            let (mm, deg) = cp_deviation(&mut g, &mv, c).unwrap();
+            assert!(mm <= 1e-6 && deg <= 1e-6, "cycle {k}: {mm} mm {deg} deg");
+        }
+        let last = cycles.last().unwrap();
+        assert_eq!(last.r, 1.0);
+        for i in 0..6 {
+            assert!(
+                (last.mk[i] - mk2[i]).abs() < 1e-6,
+                "A{}: {} vs {}",
+                i + 1,
+                last.mk[i],
+                mk2[i]
+            );
+        }
+    }
+
+    /// Start and end of a LIN whose midpoint is 0.05° from the singular wrist θ5 = 0: the
+    /// move is a rotation by ±`beta` about a tool axis k ⟂ a, and a translation ±`s` along k.
+    /// (A path exactly through θ5 = 0 along a line can be benign: θ5 changes sign with θ4
+    /// still; passing near it is what makes axes 4 and 6 turn fast.)
+    fn through_singularity(g: &mut TTRAFO_GLOBAL) -> (REALFELD, Frame, [f64; 3], Frame) {
+        let mid = axes([15.0, 10.0, 5.0, 30.0, 0.05, -20.0]);
+        let (tm, _) = pose(g, &mid);
+        let k = [0.6, 0.8, 0.0];
+        let (beta, s) = (15f64.to_radians(), 150.0);
+        let delta = |sign: f64| Frame {
+            r: rot_axis(&k, sign * beta),
+            p: [sign * s * k[0], sign * s * k[1], 0.0],
+        };
+        let ts = tm.mul(&delta(-1.0));
+        let te = tm.mul(&delta(1.0));
+        // The start axes: RTRAN from the singular midpoint's axes, slightly off.
+        let mut mk1 = axes([15.0, 10.0, 5.0, 30.0, 8.0, -20.0]);
+        let rk = pose_rk(&ts, &[0.0; 3], 1e-14).unwrap();
+        let mut rkf = [0.0; 20];
+        rkf[..6].copy_from_slice(&rk);
+        g.rtran(&rkf, &mut mk1).unwrap();
+        (mk1, ts, [rk[3], rk[4], rk[5]], te)
+    }
+
+    #[test]
+    fn lin_through_the_wrist_singularity_stops_under_var_and_passes_under_joint() {
+        let mut g = slot();
+        let (mk1, ts, oat1, te) = through_singularity(&mut g);
+        let plan = |g: &mut TTRAFO_GLOBAL, ori| {
+            CpMove::plan(
+                g,
+                &mk1,
+                &ts,
+                None,
+                &te,
+                ori,
+                &cart(500.0),
+                &AXES,
+                Profile::Trapezoid,
+                100.0,
+                0.012,
+            )
+            .unwrap()
+        };
+        let var = plan(&mut g, Ori::Var);
+        let (cycles, stop) = run(&mut g, &var, &mk1, oat1, &AXES);
+        let (k, s) = stop.expect("var must stop at the wrist singularity");
+        match s {
+            Stop::AxisSpeed { axis, value, limit } | Stop::AxisAccel { axis, value, limit } => {
+                assert!(axis == 3 || axis == 5, "{s}");
+                assert!(value > limit);
+                let msg = std::format!("{s}");
+                assert!(msg.contains(&std::format!("A{}", axis + 1)), "{msg}");
+            }
+            Stop::Trans { .. } => panic!("expected an axis limit, got {s}"),
+        }
+        // It stops near the middle, where θ5 passes 0, and keeps every cycle before.
+        assert!(
+            k > var.law.cycles / 4 && k < 3 * var.law.cycles / 4,
+            "stop at {k}"
+        );
+        assert_eq!(cycles.len() as u32, k);
+
+        let joint = plan(&mut g, Ori::Joint);
+        let (cycles, stop) = run(&mut g, &joint, &mk1, oat1, &AXES);
+        assert!(stop.is_none(), "{stop:?}");
+        let mut crossed = false;
+        for c in &cycles {
+            let (mm, _) = cp_deviation(&mut g, &joint, c).unwrap();
+            assert!(mm <= 1e-6, "{mm}");
+            crossed |= c.mk[4].abs() < 1.0;
+        }
+        assert!(crossed, "the joint move must pass near θ5 = 0");
+        // Axes 4–6 move linearly in r.
+        for c in &cycles {
+            for i in 0..3 {
+                let want = joint.wrist_from[i] + c.r * (joint.wrist_to[i] - joint.wrist_from[i]);
+                assert!((c.mk[3 + i] - want).abs() < 1e-9);
+            }
+        }
+        let end = cycles.last().unwrap();
+        let (te2, _) = pose(&mut g, &end.mk);
+        assert!(norm(&sub(&te2.p, &te.p)) < 1e-6);
+        assert!(rot_angle_between(&te2.r, &te.r) < 1e-9);
+    }
+
+    #[test]
+    fn an_axis_over_its_limit_stops_the_move_and_leaves_the_state() {
+        let mut g = slot();
+        let mk1 = axes([10.0, 5.0, -10.0, 20.0, 40.0, -30.0]);
+        let mk2 = axes([-35.0, 25.0, 10.0, -30.0, 60.0, 40.0]);
+        let (t1, oat1) = pose(&mut g, &mk1);
+        let (t2, _) = pose(&mut g, &mk2);
+        let mut slow = AXES;
+        slow.vel[0] = 20.0;
+        let mv = CpMove::plan(
+            &mut g,
+            &mk1,
+            &t1,
+            None,
+            &t2,
+            Ori::Var,
+            &cart(1500.0),
+            &AXES,
+            Profile::Trapezoid,
+            100.0,
+            0.012,
+        )
+        .unwrap();
+        let mut st = AxisState::at_rest(mk1, oat1);
+        let mut k = 1;
+        let (s, c) = loop {
+            let before = st;
+            let step = cp_step(&mut g, &mv, k, &mut st, &slow);
+            match step.stop {
+                None => k += 1,
+                Some(s) => {
+                    assert_eq!(st, before, "a stop must leave the state");
+                    break (s, step.cycle);
+                }
+            }
+        };
+        match s {
+            Stop::AxisSpeed {
+                axis: 0,
+                value,
+                limit,
+            } => {
+                assert_eq!(limit, 20.0);
+                assert!(value > 20.0 && (value - c.vel[0].abs()).abs() < 1e-12);
+                let msg = std::format!("{s}");
+                assert!(msg.starts_with("axis speed exceeded A1: "), "{msg}");
+                assert!(msg.ends_with("deg/s > 20 deg/s"), "{msg}");
+            }
+            other => panic!("{other}"),
+        }
+        // Every completed cycle was within the limit.
+        assert!(k > 1);
+    }
+
+    #[test]
+    fn no_axis_jumps_more_than_its_limit_allows_between_cycles() {
+        let mut g = slot();
+        let mk1 = axes([10.0, 5.0, -10.0, 20.0, 40.0, -30.0]);
+        let (t1, oat1) = pose(&mut g, &mk1);
+        let aux = [t1.p[0] + 300.0, t1.p[1] + 200.0, t1.p[2] - 100.0];
+        let t2 = Frame {
+            r: mat_mul(&t1.r, &rot_axis(&[0.0, 0.0, 1.0], 0.5)),
+            p: [t1.p[0] + 500.0, t1.p[1] - 100.0, t1.p[2] - 300.0],
+        };
+        for ori in [Ori::Path, Ori::Var, Ori::Constant, Ori::Joint] {
+            for profile in [Profile::Trapezoid, Profile::SCurve] {
+                let mv = CpMove::plan(
+                    &mut g,
+                    &mk1,
+                    &t1,
+                    Some(&aux),
+                    &t2,
+                    ori,
+                    &cart(800.0),
+                    &AXES,
+                    profile,
+                    100.0,
+                    0.012,
+                )
+                .unwrap();
+                let (cycles, stop) = run(&mut g, &mv, &mk1, oat1, &AXES);
+                assert!(stop.is_none(), "{ori:?} {profile:?}: {stop:?}");
+                let mut prev = mk1;
+                for c in &cycles {
+                    for i in 0..6 {
+                        let step = (c.mk[i] - prev[i]).abs();
+                        assert!(
+                            step <= AXES.vel[i] * 0.012 * (1.0 + 1e-9),
+                            "{ori:?} A{}",
+                            i + 1
+                        );
+                    }
+                    prev = c.mk;
+                    let (mm, deg) = cp_deviation(&mut g, &mv, c).unwrap();
+                    assert!(mm <= 1e-6 && deg <= 1e-6, "{ori:?}: {mm} {deg}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn an_rtran_failure_mid_path_keeps_the_cycles_before() {
+        let mut g = slot();
+        let mk1 = axes([0.0, 10.0, 0.0, 0.0, 30.0, 0.0]);
+        let (t1, oat1) = pose(&mut g, &mk1);
+        // Straight out along the arm's direction, far beyond the reach.
+        let t2 = Frame {
+            r: t1.r,
+            p: [t1.p[0], t1.p[1] + 2500.0, t1.p[2]],
+        };
+        let mv = CpMove::plan(
+            &mut g,
+            &mk1,
+            &t1,
+            None,
+            &t2,
+            Ori::Constant,
+            &cart(1000.0),
+            &WIDE,
+            Profile::Trapezoid,
+            100.0,
+            0.012,
+        )
+        .unwrap();
+        let (cycles, stop) = run(&mut g, &mv, &mk1, oat1, &WIDE);
+        let (k, s) = stop.expect("must leave the reach");
+        assert!(
+            matches!(
+                s,
+                Stop::Trans {
+                    err: TransErr::OutOfReach,
+                    ..
+                }
+            ),
+            "{s}"
+        );
+        assert!(k > 10 && k < mv.law.cycles);
+        let last = cycles.last().unwrap();
+        assert_eq!(last.trans_err, 2);
+        assert_eq!(
+            last.mk,
+            cycles[cycles.len() - 2].mk,
+            "a failed cycle repeats the axes"
+        );
+        assert!(std::format!("{s}").starts_with("transformation failed: TRANS_ERR 2"));
+    }
+
+
+    #[test]
+    fn path_on_lin_and_bad_circles_are_refused_at_planning() {
+        let mut g = slot();
+        let mk1 = axes([0.0, 10.0, 0.0, 0.0, 30.0, 0.0]);
+        let (t1, _) = pose(&mut g, &mk1);
+        let t2 = Frame {
+            r: t1.r,
+            p: [t1.p[0] + 100.0, t1.p[1], t1.p[2]],
+        };
+        let plan = |g: &mut TTRAFO_GLOBAL, aux: Option<&Vec3>, ori| {
+            CpMove::plan(
+                g,
+                &mk1,
+                &t1,
+                aux,
+                &t2,
+                ori,
+                &cart(1000.0),
+                &AXES,
+                Profile::Trapezoid,
+                100.0,
+                0.012,
+            )
+        };
+        assert_eq!(
+            plan(&mut g, None, Ori::Path).unwrap_err(),
+            PlanError::PathOnLin
+        );
+        let mid = [t1.p[0] + 50.0, t1.p[1], t1.p[2]];
+        assert_eq!(
+            plan(&mut g, Some(&mid), Ori::Path).unwrap_err(),
+            PlanError::Circ(CircError::Colinear)
+        );
+    }
+}

@@ -352,6 +352,25 @@ pub struct TTRAN {
     pub RESERVE: [i8; 10],
 }
 
+impl TTRAN {
+    /// An all-zero record.
+    pub fn zeroed() -> TTRAN {
+        FromZeros::new_zeroed()
+    }
+
+    /// A T35 record from arm lengths L1..L7 (mm), coupling factors F1..F4, `PM_1` and `AXANZ`,
+    /// with no base offset and no tool.
+    pub fn t35(l: [f64; 7], f: [f64; 4], pm_1: i8, axanz: i8) -> TTRAN {
+        let mut t = TTRAN::zeroed();
+        t.RTYP = crate::consts::RTYP_T35;
+        t.RESERV1_BYTE = pm_1;
+        t.RESERV2_BYTE = axanz;
+        t.ACHS_LANG.vec_mut()[..7].copy_from_slice(&l);
+        t.KOPPL_FAKTOR.vec_mut()[..4].copy_from_slice(&f);
+        t
+    }
+}
+
 /// Case 0 of the `RTYP` part: `LOC_RESERVE[1..64]`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, FromBytes, IntoBytes, KnownLayout, Immutable)]

@@ -19,32 +19,75 @@
 use crate::frame::{Frame, Mat3, Vec3};
 use crate::layout::TARM_L;
 
-/// The arm lengths and the constants derived from them.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The arm lengths L1..L8 (mm): `TTRAN.ACHS_LANG`, the `[arm]` of the machine data.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Arm {
-    /// Base height along axis 1 (mm).
+    /// Base height along axis 1 (spec extension; seed: 0).
     pub l1: f64,
-    /// Lower arm (mm).
+    /// Lower arm, axis 2 to axis 3 (> 0).
     pub l2: f64,
-    /// Shoulder offset (mm).
+    /// Shoulder offset, axis 1 to axis 2.
     pub l3: f64,
-    /// Forearm offset along x3 (mm).
+    /// Forearm offset along x3.
     pub l4: f64,
-    /// Forearm length along axis 4 (mm).
+    /// Forearm length along axis 4.
     pub l5: f64,
-    /// Eccentricity of axis 5 (mm).
+    /// Eccentricity of axis 5 (0: spherical wrist).
     pub l6: f64,
-    /// Flange distance along axis 6 (mm).
+    /// Flange distance along axis 6 (spec extension; seed: 0).
     pub l7: f64,
-    /// `sqrt(L4² + L5²)`, axis 3 to the wrist point (mm).
-    pub l56: f64,
-    /// `atan2(L4, L5)` (rad): the wrist point's angle in the forearm frame.
-    pub gamma: f64,
+    /// Unused; must be 0.
+    pub l8: f64,
 }
 
 impl Arm {
-    /// From the `L1..L7` view of `ACHS_LANG`.
-    pub fn new(l: &TARM_L) -> Arm {
+    /// L1..L8 in `ACHS_LANG` order.
+    pub fn to_array(&self) -> [f64; 8] {
+        [
+            self.l1, self.l2, self.l3, self.l4, self.l5, self.l6, self.l7, self.l8,
+        ]
+    }
+
+    /// From L1..L8.
+    pub fn from_array(l: [f64; 8]) -> Arm {
+        Arm {
+            l1: l[0],
+            l2: l[1],
+            l3: l[2],
+            l4: l[3],
+            l5: l[4],
+            l6: l[5],
+            l7: l[6],
+            l8: l[7],
+        }
+    }
+
+    /// The most the wrist point can lie from the flange origin: `L7 + 2·L6` (mm).
+    pub fn r_wrist(&self) -> f64 {
+        self.l7 + 2.0 * self.l6
+    }
+
+    /// The Denavit–Hartenberg table of this module's doc, joints 1..6.
+    pub fn dh_table(&self) -> [DhRow; 6] {
+        let row = |theta0_deg, d, a, alpha_deg| DhRow {
+            theta0_deg,
+            d,
+            a,
+            alpha_deg,
+        };
+        [
+            row(90.0, self.l1, self.l3, 90.0),
+            row(90.0, 0.0, self.l2, 0.0),
+            row(0.0, 0.0, self.l4, 90.0),
+            row(90.0, self.l5, self.l6, 90.0),
+            row(0.0, 0.0, -self.l6, -90.0),
+            row(0.0, self.l7, 0.0, 0.0),
+        ]
+    }
+}
+
+impl From<&TARM_L> for Arm {
+    fn from(l: &TARM_L) -> Arm {
         Arm {
             l1: l.L1,
             l2: l.L2,
@@ -53,14 +96,57 @@ impl Arm {
             l5: l.L5,
             l6: l.L6,
             l7: l.L7,
-            l56: libm::sqrt(l.L4 * l.L4 + l.L5 * l.L5),
-            gamma: libm::atan2(l.L4, l.L5),
+            l8: l.L8,
+        }
+    }
+}
+
+/// One row of the DH table: `A_i = Rz(θ_i + θ_i0)·Tz(d_i)·Tx(a_i)·Rx(α_i)`. The angles are
+/// whole degrees, so that a table in degrees (the calibration's) is exact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DhRow {
+    /// θ_i0 (degrees).
+    pub theta0_deg: f64,
+    /// d_i (mm).
+    pub d: f64,
+    /// a_i (mm).
+    pub a: f64,
+    /// α_i (degrees).
+    pub alpha_deg: f64,
+}
+
+/// The arm as the kinematics computes with it: the lengths and the constants the closed
+/// forms derive from them, computed once per call. Reads as its [`Arm`] (`Deref`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmModel {
+    /// The lengths.
+    pub arm: Arm,
+    /// `sqrt(L4² + L5²)`, axis 3 to the wrist point (mm).
+    pub l56: f64,
+    /// `atan2(L4, L5)` (rad): the wrist point's angle in the forearm frame.
+    pub gamma: f64,
+}
+
+impl ArmModel {
+    /// The model of `arm`.
+    pub fn new(arm: &Arm) -> ArmModel {
+        ArmModel {
+            arm: *arm,
+            l56: libm::sqrt(arm.l4 * arm.l4 + arm.l5 * arm.l5),
+            gamma: libm::atan2(arm.l4, arm.l5),
         }
     }
 
-    /// The most the wrist point can lie from the flange origin: `L7 + 2·L6` (mm).
-    pub fn r_wrist(&self) -> f64 {
-        self.l7 + 2.0 * self.l6
+    /// The model of the `L1..L8` view of `ACHS_LANG`.
+    pub fn of(l: &TARM_L) -> ArmModel {
+        ArmModel::new(&Arm::from(l))
+    }
+}
+
+impl core::ops::Deref for ArmModel {
+    type Target = Arm;
+    fn deref(&self) -> &Arm {
+        &self.arm
     }
 }
 
@@ -219,17 +305,8 @@ pub(crate) mod tests {
     use super::*;
     use crate::frame::Frame;
 
-    pub(crate) fn piap120() -> Arm {
-        Arm::new(&TARM_L {
-            L1: 450.0,
-            L2: 1150.0,
-            L3: 350.0,
-            L4: 41.0,
-            L5: 1200.0,
-            L6: 120.0,
-            L7: 80.0,
-            L8: 0.0,
-        })
+    fn piap120() -> ArmModel {
+        crate::fixtures::piap_arm()
     }
 
     #[test]
@@ -274,16 +351,12 @@ pub(crate) mod tests {
         }
     }
 
-    pub(crate) fn dk_product(arm: &Arm, th: &[f64; 6]) -> Frame {
-        let h = core::f64::consts::FRAC_PI_2;
-        let a = [
-            dh(th[0] + h, arm.l1, arm.l3, h),
-            dh(th[1] + h, 0.0, arm.l2, 0.0),
-            dh(th[2], 0.0, arm.l4, h),
-            dh(th[3] + h, arm.l5, arm.l6, h),
-            dh(th[4], 0.0, -arm.l6, -h),
-            dh(th[5], arm.l7, 0.0, 0.0),
-        ];
+    /// The product of the six DH transforms of [`Arm::dh_table`].
+    fn dk_product(arm: &Arm, th: &[f64; 6]) -> Frame {
+        let r = crate::consts::DEG_TO_RAD;
+        let t = arm.dh_table();
+        let a: [Frame; 6] =
+            core::array::from_fn(|i| dh(th[i] + t[i].theta0_deg * r, t[i].d, t[i].a, t[i].alpha_deg * r));
         a.iter().skip(1).fold(a[0], |acc, x| acc.mul(x))
     }
 
@@ -317,15 +390,10 @@ pub(crate) mod tests {
     fn seed_equations_16_to_27_with_l1_l7_zero() {
         // The seed's (16)-(27), s3/c3 read as sin/cos(θ2+θ3). Its printed p_x, p_y carry OCR
         // slips; n, o, a and p_z are compared as printed, p_x and p_y rederived.
-        let arm = Arm::new(&TARM_L {
-            L1: 0.0,
-            L2: 1150.0,
-            L3: 350.0,
-            L4: 41.0,
-            L5: 1200.0,
-            L6: 120.0,
-            L7: 0.0,
-            L8: 0.0,
+        let arm = ArmModel::new(&Arm {
+            l1: 0.0,
+            l7: 0.0,
+            ..*piap120()
         });
         let th = [0.3, -0.4, 0.9, 1.2, 0.7, -0.5];
         let (f, _) = dk(&arm, &th);

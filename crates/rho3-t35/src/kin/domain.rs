@@ -118,7 +118,7 @@ mod tests {
     fn slot(f: [f64; 4]) -> TTRAFO_GLOBAL {
         let t = TTRAN::t35([0.0, 1150.0, 350.0, 41.0, 1200.0, 120.0, 0.0], f, 1, 6);
         let mut g = TTRAFO_GLOBAL::zeroed();
-        crate::trafo_init35(&t, &mut g).unwrap();
+        g.trafo_init35(&t).unwrap();
         g
     }
 

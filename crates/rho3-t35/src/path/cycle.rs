@@ -1,0 +1,292 @@
+//! What every IPO cycle of a move shares, CP or PTP: the axis state carried from cycle to
+//! cycle, the cycle's record, the axis speed and acceleration checks against the machine's
+//! limits, and why a move stops.
+
+// Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
+#![allow(clippy::needless_range_loop)]
+
+use crate::consts::{RK_O, RK_T};
+use crate::error::TransErr;
+use crate::frame::Vec3;
+use crate::layout::{REALFELD, TTRAFO_GLOBAL};
+
+/// Relative slack of the axis checks (dimensionless): a speed or acceleration is over its
+/// limit when it exceeds `limit·(1 + LIMIT_TOL_REL)`. It absorbs the rounding of the
+/// backward differences (about 1e-12 relative at 12 ms), so that a move planned exactly at
+/// a limit passes.
+pub const LIMIT_TOL_REL: f64 = 1e-9;
+
+/// Axis speed, acceleration and jerk limits of axes 1–6 (machine data).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisLimits {
+    /// Speed (deg/s), each > 0.
+    pub vel: [f64; 6],
+    /// Acceleration (deg/s²), each > 0.
+    pub acc: [f64; 6],
+    /// Jerk (deg/s³), each > 0; used by S-curve PTP and `joint` moves only.
+    pub jerk: [f64; 6],
+}
+
+/// The state the next cycle starts from: the previous cycle's axes and speeds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AxisState {
+    /// MK of the previous cycle (deg): RTRANP35's old values.
+    pub mk: REALFELD,
+    /// Axis speeds of the previous cycle (deg/s).
+    pub vel: [f64; 6],
+    /// O, A, T of the previous target (deg): the old values of the next target's angles.
+    pub oat: [f64; 3],
+}
+
+impl AxisState {
+    /// At rest at `mk`, with `oat` the O, A, T of its TCP (deg).
+    pub fn at_rest(mk: REALFELD, oat: [f64; 3]) -> AxisState {
+        AxisState {
+            mk,
+            vel: [0.0; 6],
+            oat,
+        }
+    }
+}
+
+/// What one cycle produced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cycle {
+    /// The path parameter r.
+    pub r: f64,
+    /// The target T_POS(r) as RK: X, Y, Z (mm), O, A, T (deg).
+    pub target: [f64; 6],
+    /// The commanded axes (deg); on an RTRAN failure the previous ones.
+    pub mk: REALFELD,
+    /// Axis speeds (deg/s).
+    pub vel: [f64; 6],
+    /// Axis accelerations (deg/s²).
+    pub acc: [f64; 6],
+    /// IK iterations (RTRAN outer iterations; Newton iterations for `joint`; 0 for PTP).
+    pub iter: i16,
+    /// `TRANS_ERR` of the cycle's transformation (0 on success).
+    pub trans_err: i16,
+}
+
+/// The outcome of one cycle: its record, and the reason the move stops there, if it does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    /// What the cycle produced (on a stop: what it would have commanded, or for a failed
+    /// transformation the previous axes and the code).
+    pub cycle: Cycle,
+    /// `None`: the cycle is done and the state has moved on. `Some`: the move stops here and
+    /// the state is as it was.
+    pub stop: Option<Stop>,
+}
+
+/// Why a move stopped at a cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stop {
+    /// The transformation failed on the target pose (RK, mm and deg).
+    Trans {
+        /// The code.
+        err: TransErr,
+        /// The pose.
+        pose: [f64; 6],
+    },
+    /// An axis (0-based) would exceed its speed limit (deg/s).
+    AxisSpeed {
+        /// Axis index, 0 for A1.
+        axis: usize,
+        /// The speed it would reach.
+        value: f64,
+        /// Its limit.
+        limit: f64,
+    },
+    /// An axis (0-based) would exceed its acceleration limit (deg/s²).
+    AxisAccel {
+        /// Axis index, 0 for A1.
+        axis: usize,
+        /// The acceleration it would reach (absolute value).
+        value: f64,
+        /// Its limit.
+        limit: f64,
+    },
+}
+
+impl core::fmt::Display for Stop {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Stop::Trans { err, pose } => write!(
+                f,
+                "transformation failed: TRANS_ERR {} ({err}) at X {:.3} Y {:.3} Z {:.3} O {:.3} A {:.3} T {:.3}",
+                err.code(),
+                pose[0],
+                pose[1],
+                pose[2],
+                pose[3],
+                pose[4],
+                pose[5]
+            ),
+            Stop::AxisSpeed { axis, value, limit } => write!(
+                f,
+                "axis speed exceeded A{}: {:.1} deg/s > {} deg/s",
+                axis + 1,
+                value,
+                limit
+            ),
+            Stop::AxisAccel { axis, value, limit } => write!(
+                f,
+                "axis acceleration exceeded A{}: {:.1} deg/s² > {} deg/s²",
+                axis + 1,
+                value,
+                limit
+            ),
+        }
+    }
+}
+
+/// Speeds and accelerations of `mk` after `prev` over one cycle, and the first limit broken.
+pub(crate) fn axis_check(
+    prev: &AxisState,
+    mk: &REALFELD,
+    dt: f64,
+    lim: &AxisLimits,
+) -> ([f64; 6], [f64; 6], Option<Stop>) {
+    let mut vel = [0.0; 6];
+    let mut acc = [0.0; 6];
+    for i in 0..6 {
+        vel[i] = (mk[i] - prev.mk[i]) / dt;
+        acc[i] = (vel[i] - prev.vel[i]) / dt;
+    }
+    for i in 0..6 {
+        if libm::fabs(vel[i]) > lim.vel[i] * (1.0 + LIMIT_TOL_REL) {
+            let s = Stop::AxisSpeed {
+                axis: i,
+                value: libm::fabs(vel[i]),
+                limit: lim.vel[i],
+            };
+            return (vel, acc, Some(s));
+        }
+    }
+    for i in 0..6 {
+        if libm::fabs(acc[i]) > lim.acc[i] * (1.0 + LIMIT_TOL_REL) {
+            let s = Stop::AxisAccel {
+                axis: i,
+                value: libm::fabs(acc[i]),
+                limit: lim.acc[i],
+            };
+            return (vel, acc, Some(s));
+        }
+    }
+    (vel, acc, None)
+}
+
+/// Finishes a cycle: the axis checks, then the state moves on unless a limit is broken.
+pub(crate) fn finish(
+    st: &mut AxisState,
+    r: f64,
+    target: [f64; 6],
+    mk: REALFELD,
+    iter: i16,
+    dt: f64,
+    lim: &AxisLimits,
+) -> Step {
+    let (vel, acc, stop) = axis_check(st, &mk, dt, lim);
+    let cycle = Cycle {
+        r,
+        target,
+        mk,
+        vel,
+        acc,
+        iter,
+        trans_err: 0,
+    };
+    if stop.is_none() {
+        st.mk = mk;
+        st.vel = vel;
+        st.oat = [target[3], target[4], target[5]];
+    }
+    Step { cycle, stop }
+}
+
+/// The cycle record of a failed transformation: the previous axes, the code.
+pub(crate) fn failed(st: &AxisState, r: f64, target: [f64; 6], err: TransErr) -> Step {
+    Step {
+        stop: Some(Stop::Trans { err, pose: target }),
+        cycle: Cycle {
+            r,
+            target,
+            mk: st.mk,
+            vel: st.vel,
+            acc: [0.0; 6],
+            iter: 0,
+            trans_err: err.code(),
+        },
+    }
+}
+
+/// TCP position (mm) of `mk`, with `oat` as VTRAN's old O, A, T; the orientation to `oat`.
+pub(crate) fn tcp(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &mut [f64; 3]) -> Result<Vec3, TransErr> {
+    let mut rk: REALFELD = [0.0; 20];
+    rk[RK_O..=RK_T].copy_from_slice(oat);
+    g.vtran(mk, &mut rk)?;
+    oat.copy_from_slice(&rk[RK_O..=RK_T]);
+    Ok([rk[0], rk[1], rk[2]])
+}
+
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::string::ToString;
+
+    use super::*;
+    use crate::path::testing::AXES;
+
+    fn state() -> AxisState {
+        let mut mk = [0.0; 20];
+        mk[..6].copy_from_slice(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
+        let mut st = AxisState::at_rest(mk, [1.0, 2.0, 3.0]);
+        st.vel[1] = 100.0;
+        st
+    }
+
+    #[test]
+    fn the_first_axis_over_its_speed_limit_stops_before_any_acceleration() {
+        let st = state();
+        let mut mk = st.mk;
+        mk[1] += 0.012 * 110.0; // A2 at 110 deg/s of 115: its acceleration 833 of 400 deg/s²
+        mk[3] -= 0.012 * 300.0; // A4 at 300 deg/s of 280
+        let (vel, acc, stop) = axis_check(&st, &mk, 0.012, &AXES);
+        assert!((vel[3] + 300.0).abs() < 1e-9 && (acc[1] - 833.33).abs() < 0.01);
+        let Some(Stop::AxisSpeed { axis, value, limit }) = stop else {
+            panic!("{stop:?}")
+        };
+        assert_eq!((axis, limit), (3, 280.0));
+        assert!((value - 300.0).abs() < 1e-9);
+        let s = Stop::AxisSpeed { axis, value, limit };
+        assert_eq!(s.to_string(), "axis speed exceeded A4: 300.0 deg/s > 280 deg/s");
+    }
+
+    #[test]
+    fn a_stop_leaves_the_state_and_a_pass_moves_it_on() {
+        let mut st = state();
+        let before = st;
+        let mut mk = st.mk;
+        mk[0] += 0.012 * 1.2; // 1.2 deg/s, 100 deg/s² from rest
+        let step = finish(&mut st, 0.5, [0.0; 6], mk, 3, 0.012, &AXES);
+        assert!(step.stop.is_some(), "A2 brakes from 100 deg/s at once");
+        assert_eq!(st, before);
+        st.vel[1] = 0.0;
+        let step = finish(&mut st, 0.5, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0], mk, 3, 0.012, &AXES);
+        assert_eq!(step.stop, None);
+        assert_eq!((st.mk, st.oat), (mk, [4.0, 5.0, 6.0]));
+        let f = failed(&st, 0.7, [0.0; 6], TransErr::OutOfReach);
+        assert_eq!((f.cycle.trans_err, f.cycle.mk), (2, st.mk));
+        let e = Stop::Trans {
+            err: TransErr::OutOfReach,
+            pose: [1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+        };
+        assert_eq!(
+            e.to_string(),
+            "transformation failed: TRANS_ERR 2 (TRANS_ERR 2: RTRAN: wrist point beyond the \
+             arm's reach) at X 1.000 Y 2.000 Z 3.000 O 4.000 A 5.000 T 6.000"
+        );
+    }
+}
