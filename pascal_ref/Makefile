@@ -56,7 +56,7 @@ $(BUILD):
 # Unit T35 and the units of every solution and the nearest one, which it uses in
 # its implementation (T35_NEAR -> T35_ALL -> T35_BERN, each using T35): one
 # compilation builds all four. t35_bernstein.inc is generated with the Rust
-# constants by ../crates/rho3-t35/src/ik/bernstein_matrix.py (checked in).
+# constants by ../tools/bernstein_matrix.py (checked in; CI re-runs it and diffs).
 UNITS_SRC := t35.pas t35_near.pas t35_all.pas t35_bern.pas t35_bernstein.inc
 
 $(BUILD)/t35.ppu: $(UNITS_SRC) | $(BUILD)

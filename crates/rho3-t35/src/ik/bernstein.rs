@@ -36,7 +36,8 @@ pub const NODES: [f64; NCOEF] = [
 ];
 
 /// Values at [`NODES`] → Bernstein coefficients on [−1, 1] (the inverse of the 13×13
-/// collocation matrix, computed in 60-digit arithmetic and rounded once).
+/// collocation matrix, computed in 60-digit arithmetic and rounded once by
+/// `tools/bernstein_matrix.py`).
 #[rustfmt::skip]
 pub const VAL_TO_BERN: [[f64; NCOEF]; NCOEF] = include!("bernstein_matrix.in");
 
