@@ -93,31 +93,20 @@ pub enum Geometry {
 }
 
 /// Why a move cannot be planned.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum PlanError {
     /// The three CIRC points give no circle.
+    #[error(transparent)]
     Circ(CircError),
     /// The time law rejected the limits, override or cycle.
+    #[error(transparent)]
     TimeLaw(TimeLawError),
     /// The goal pose has no solution from the start axes (RTRANP35's code).
+    #[error("the target pose has no solution: TRANS_ERR {code} ({0})", code = .0.code())]
     Goal(TransErr),
     /// [`Ori::Path`] on a LIN move.
+    #[error("orientation `path` is for CIRC moves only")]
     PathOnLin,
-}
-
-impl core::fmt::Display for PlanError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            PlanError::Circ(e) => write!(f, "{e}"),
-            PlanError::TimeLaw(e) => write!(f, "{e}"),
-            PlanError::Goal(e) => write!(
-                f,
-                "the target pose has no solution: TRANS_ERR {} ({e})",
-                e.code()
-            ),
-            PlanError::PathOnLin => f.write_str("orientation `path` is for CIRC moves only"),
-        }
-    }
 }
 
 /// A planned CP move (LIN or CIRC).
@@ -733,6 +722,37 @@ mod tests {
         assert_eq!(
             plan(&mut g, Some(&mid), Ori::Path).unwrap_err(),
             PlanError::Circ(CircError::Colinear)
+        );
+    }
+
+    #[test]
+    fn plan_errors_read_as_their_cause() {
+        use std::string::ToString;
+        assert_eq!(
+            PlanError::Goal(TransErr::OutOfReach).to_string(),
+            "the target pose has no solution: TRANS_ERR 2 (TRANS_ERR 2: RTRAN: wrist point \
+             beyond the arm's reach)"
+        );
+        assert_eq!(
+            PlanError::Circ(CircError::Colinear).to_string(),
+            CircError::Colinear.text()
+        );
+        assert_eq!(
+            PlanError::TimeLaw(TimeLawError::BadChannel(3)).to_string(),
+            "time law: channel 3 has a bad extent or a limit that is not finite and > 0"
+        );
+        assert_eq!(
+            PlanError::PathOnLin.to_string(),
+            "orientation `path` is for CIRC moves only"
+        );
+        let e = Stop::AxisAccel {
+            axis: 0,
+            value: 410.04,
+            limit: 400.0,
+        };
+        assert_eq!(
+            e.to_string(),
+            "axis acceleration exceeded A1: 410.0 deg/s² > 400 deg/s²"
         );
     }
 }

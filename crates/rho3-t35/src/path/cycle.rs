@@ -80,9 +80,13 @@ pub struct Step {
 }
 
 /// Why a move stopped at a cycle.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum Stop {
     /// The transformation failed on the target pose (RK, mm and deg).
+    #[error(
+        "transformation failed: TRANS_ERR {} ({err}) at X {:.3} Y {:.3} Z {:.3} O {:.3} A {:.3} T {:.3}",
+        .err.code(), .pose[0], .pose[1], .pose[2], .pose[3], .pose[4], .pose[5]
+    )]
     Trans {
         /// The code.
         err: TransErr,
@@ -90,6 +94,7 @@ pub enum Stop {
         pose: [f64; 6],
     },
     /// An axis (0-based) would exceed its speed limit (deg/s).
+    #[error("axis speed exceeded A{}: {value:.1} deg/s > {limit} deg/s", .axis + 1)]
     AxisSpeed {
         /// Axis index, 0 for A1.
         axis: usize,
@@ -99,6 +104,7 @@ pub enum Stop {
         limit: f64,
     },
     /// An axis (0-based) would exceed its acceleration limit (deg/s²).
+    #[error("axis acceleration exceeded A{}: {value:.1} deg/s² > {limit} deg/s²", .axis + 1)]
     AxisAccel {
         /// Axis index, 0 for A1.
         axis: usize,
@@ -107,38 +113,6 @@ pub enum Stop {
         /// Its limit.
         limit: f64,
     },
-}
-
-impl core::fmt::Display for Stop {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            Stop::Trans { err, pose } => write!(
-                f,
-                "transformation failed: TRANS_ERR {} ({err}) at X {:.3} Y {:.3} Z {:.3} O {:.3} A {:.3} T {:.3}",
-                err.code(),
-                pose[0],
-                pose[1],
-                pose[2],
-                pose[3],
-                pose[4],
-                pose[5]
-            ),
-            Stop::AxisSpeed { axis, value, limit } => write!(
-                f,
-                "axis speed exceeded A{}: {:.1} deg/s > {} deg/s",
-                axis + 1,
-                value,
-                limit
-            ),
-            Stop::AxisAccel { axis, value, limit } => write!(
-                f,
-                "axis acceleration exceeded A{}: {:.1} deg/s² > {} deg/s²",
-                axis + 1,
-                value,
-                limit
-            ),
-        }
-    }
 }
 
 /// Speeds and accelerations of `mk` after `prev` over one cycle, and the first limit broken.

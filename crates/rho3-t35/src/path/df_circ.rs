@@ -38,8 +38,9 @@ pub const EPS_CIRC_REL: f64 = 1e-5;
 /// Absolute floor (mm): three points all within this distance of each other coincide.
 pub const EPS_CIRC_ABS_MM: f64 = 1e-6;
 
-/// Why three points give no circle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// Why three points give no circle. `Display` is [`CircError::text`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{}", self.text())]
 pub enum CircError {
     /// Two of the points (or all three) coincide within the tolerance.
     Coincident,
@@ -58,12 +59,6 @@ impl CircError {
                 "CIRC: start, auxiliary and end point are colinear (within 1e-5 of the largest distance)"
             }
         }
-    }
-}
-
-impl core::fmt::Display for CircError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        f.write_str(self.text())
     }
 }
 

@@ -61,35 +61,21 @@ pub struct Channel {
 }
 
 /// Why a time law cannot be planned.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum TimeLawError {
     /// Channel `i` (0-based) has a non-finite or negative extent, or a limit that is not
     /// finite and > 0.
+    #[error("time law: channel {0} has a bad extent or a limit that is not finite and > 0")]
     BadChannel(usize),
     /// The override is not in 0 < ov ≤ 100 percent.
+    #[error("time law: override must be in 0 < ov <= 100 %")]
     BadOverride,
     /// The IPO cycle is outside [`IPO_MIN_S`]..[`IPO_MAX_S`].
+    #[error("time law: IPO cycle must be 0.1 ms to 100 ms")]
     BadCycle,
     /// The move would take more than [`MAX_CYCLES`] IPO cycles.
+    #[error("time law: the move would take over 1e6 IPO cycles")]
     TooLong,
-}
-
-impl core::fmt::Display for TimeLawError {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        match self {
-            TimeLawError::BadChannel(i) => write!(
-                f,
-                "time law: channel {i} has a bad extent or a limit that is not finite and > 0"
-            ),
-            TimeLawError::BadOverride => {
-                f.write_str("time law: override must be in 0 < ov <= 100 %")
-            }
-            TimeLawError::BadCycle => f.write_str("time law: IPO cycle must be 0.1 ms to 100 ms"),
-            TimeLawError::TooLong => {
-                f.write_str("time law: the move would take over 1e6 IPO cycles")
-            }
-        }
-    }
 }
 
 /// One acceleration ramp (from rest to `v`, or its mirror image to rest).

@@ -2,7 +2,9 @@
 //! never reused.
 
 /// A `TRANS_ERR` code other than 0. `TransErr as i16` is the number firmware sees.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// `Display` is `TRANS_ERR <code>: <text>`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, thiserror::Error)]
+#[error("TRANS_ERR {}: {}", self.code(), self.text())]
 #[repr(i16)]
 pub enum TransErr {
     /// 1, VTRAN: `CA_QUAD < −EPS_M5`, a degenerate orientation matrix.
@@ -103,12 +105,6 @@ pub fn trans_err_text(code: i16) -> &'static str {
     }
 }
 
-impl core::fmt::Display for TransErr {
-    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "TRANS_ERR {}: {}", self.code(), self.text())
-    }
-}
-
 #[cfg(test)]
 #[allow(clippy::needless_range_loop)]
 mod tests {
@@ -126,5 +122,19 @@ mod tests {
         assert_eq!(trans_err_text(999), "unknown TRANS_ERR code");
         assert_eq!(TransErr::OutOfReach.code(), 2);
         assert_eq!(TransErr::ShoulderSingular.code(), 4);
+    }
+
+    #[test]
+    fn display_is_the_code_and_its_text() {
+        extern crate std;
+        use std::string::ToString;
+        assert_eq!(
+            TransErr::OutOfReach.to_string(),
+            "TRANS_ERR 2: RTRAN: wrist point beyond the arm's reach"
+        );
+        for e in TransErr::ALL {
+            assert_eq!(e.to_string(), std::format!("TRANS_ERR {}: {}", e.code(), e.text()));
+        }
+        let _: &dyn core::error::Error = &TransErr::Internal;
     }
 }
