@@ -79,18 +79,19 @@ impl PartialEq for MachineData {
             dynamics,
             zero,
         } = self;
-        (robot, arm, coupling, base, tool, limits, joints, dynamics, zero)
-            == (
-                &o.robot,
-                &o.arm,
-                &o.coupling,
-                &o.base,
-                &o.tool,
-                &o.limits,
-                &o.joints,
-                &o.dynamics,
-                &o.zero,
-            )
+        (
+            robot, arm, coupling, base, tool, limits, joints, dynamics, zero,
+        ) == (
+            &o.robot,
+            &o.arm,
+            &o.coupling,
+            &o.base,
+            &o.tool,
+            &o.limits,
+            &o.joints,
+            &o.dynamics,
+            &o.zero,
+        )
     }
 }
 

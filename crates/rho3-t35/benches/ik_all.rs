@@ -11,8 +11,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use rho3_t35::dk::{Arm, ArmModel};
-use rho3_t35::frame::{rot_oat, Frame};
 use rho3_t35::fixtures::WORKING_RANGES_DEG;
+use rho3_t35::frame::{rot_oat, Frame};
 use rho3_t35::ik::solve_all;
 use rho3_t35::{Limits, RtranPath, REALFELD, T35, TTRAN};
 
@@ -37,7 +37,9 @@ fn p99(v: &mut [f64]) -> f64 {
 fn main() {
     let mut t = T35::default();
     t.trafo_init35(&TTRAN::t35(L, [0.0; 4], 1, 6), 1).unwrap();
-    let arm = ArmModel::new(&Arm::from_array([L[0], L[1], L[2], L[3], L[4], L[5], L[6], 0.0]));
+    let arm = ArmModel::new(&Arm::from_array([
+        L[0], L[1], L[2], L[3], L[4], L[5], L[6], 0.0,
+    ]));
     let par = Limits::default();
     let mut rng = Lcg(2026);
     let mut set = Vec::with_capacity(N);

@@ -8,8 +8,8 @@ use rho3_t35::{REALFELD, T35, TTRAN};
 
 #[path = "../tests/common/lcg.rs"]
 mod lcg;
-use rho3_t35::fixtures::WORKING_RANGES_DEG;
 use lcg::Lcg;
+use rho3_t35::fixtures::WORKING_RANGES_DEG;
 
 const N: usize = 1024;
 

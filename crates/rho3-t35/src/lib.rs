@@ -73,8 +73,8 @@ mod record;
 mod trafo;
 
 pub use ik::Limits;
-pub use kin::{dk, domain, frame, geom};
 pub(crate) use kin::coupling;
+pub use kin::{dk, domain, frame, geom};
 pub use path::{cp, df_circ, df_lin, timelaw};
 pub use record::error::{trans_err_text, TransErr, TRANS_OK};
 pub use record::layout::*;

@@ -6,7 +6,6 @@ use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use rho3_t35::frame::{mat_tmul, rot_oat};
 use rho3_t35::*;
 
-
 /// Deterministic runs: a fixed seed and no regression files.
 fn fixed_seed() -> ProptestConfig {
     ProptestConfig {
@@ -378,7 +377,10 @@ fn failures_leave_outputs_untouched_and_set_codes() {
     let target = realfeld(&[1500.0, 200.0, 1400.0, 10.0, 20.0, 25.0]);
     assert_eq!(t.rtranp35(&target, &mut mk, 1), Err(TransErr::NotConverged));
     assert_eq!(mk, sentinel);
-    t.slot_mut(1).unwrap().set_limits(&Limits::default()).unwrap();
+    t.slot_mut(1)
+        .unwrap()
+        .set_limits(&Limits::default())
+        .unwrap();
     let bad = Limits {
         tol_pos: -1.0,
         ..Limits::default()

@@ -118,10 +118,7 @@ fn zero_offsets_change_nothing_and_bad_offsets_are_rejected() {
         let mut g = t.TRAFO_GLOBAL[0];
         g.set_zero_offsets(&[0.1; 6]).unwrap();
         let kept = g;
-        assert_eq!(
-            g.set_zero_offsets(&bad),
-            Err(TransErr::InvalidMachineData)
-        );
+        assert_eq!(g.set_zero_offsets(&bad), Err(TransErr::InvalidMachineData));
         assert_eq!(g.VAR.v34().ZERO_OFS, kept.VAR.v34().ZERO_OFS, "untouched");
     }
     let mut fresh = TTRAFO_GLOBAL::zeroed();

@@ -31,8 +31,8 @@ use core::f64::consts::PI;
 
 use super::bernstein::{self, Kind, NCOEF, NODES};
 use super::newton::{IkSolution, Problem, FD_STEP_RAD};
-use super::Limits;
 use super::univariate::{h_value, Target};
+use super::Limits;
 use crate::dk::{small_sincos, ArmModel, SMALL_ANGLE_MAX_RAD};
 use crate::frame::{normalise, Frame, Mat3};
 
@@ -54,7 +54,13 @@ const RADIUS_SAFETY: f64 = 0.9;
 /// ±180° (or is too wide for the small-angle formulas). No libm call: the range of θ5
 /// follows by angle addition. With `w < 1` axis 1 counts less, which suits poses with W
 /// near axis 1 (small ρ), where the residual changes little with θ1.
-pub(crate) fn hessian_bound(arm: &ArmModel, rho: f64, sc5: (f64, f64), r: f64, w: f64) -> Option<f64> {
+pub(crate) fn hessian_bound(
+    arm: &ArmModel,
+    rho: f64,
+    sc5: (f64, f64),
+    r: f64,
+    w: f64,
+) -> Option<f64> {
     // |ż3| ≤ |Δ1| + |Δ2+Δ3| ≤ a·|DΔ| and |z̈3| ≤ (5/4)(|Δ1| + |Δ2+Δ3|)² ≤ b·|DΔ|².
     let a2 = 1.0 / (w * w) + 2.0;
     let a = libm::sqrt(a2);
@@ -287,8 +293,8 @@ const CERT_WEIGHTS: [f64; 3] = [1.0, 0.3, 0.1];
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fixtures::piap_arm as piap120;
     use crate::dk::{flange_from_wrist, r03, wrist_point, ArmSinCos};
+    use crate::fixtures::piap_arm as piap120;
     use crate::frame::mat_vec;
 
     #[test]

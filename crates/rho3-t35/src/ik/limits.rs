@@ -96,7 +96,11 @@ mod tests {
         for (k, f) in bad.iter().enumerate() {
             let mut l = Limits::default();
             f(&mut l);
-            assert_eq!(l.validate(), Err(TransErr::InvalidMachineData), "case {k}: {l:?}");
+            assert_eq!(
+                l.validate(),
+                Err(TransErr::InvalidMachineData),
+                "case {k}: {l:?}"
+            );
         }
         let edge = Limits {
             max_iter: MAX_ITER_LIMIT,

@@ -25,6 +25,5 @@ pub use config::Config;
 pub use limits::Limits;
 pub(crate) use newton::solve_turn_limited;
 pub use newton::{
-    solve, IkSolution, DLS_LAMBDA_REL, FAR_TURN_TRACE, FD_STEP_RAD, MAX_STEP_RAD,
-    START_OLD_MAX_MM,
+    solve, IkSolution, DLS_LAMBDA_REL, FAR_TURN_TRACE, FD_STEP_RAD, MAX_STEP_RAD, START_OLD_MAX_MM,
 };

@@ -24,8 +24,8 @@
 
 use core::f64::consts::PI;
 
-use crate::dk::{flange_from_wrist, r03, wrist_point, ArmModel, ArmSinCos};
 use super::Limits;
+use crate::dk::{flange_from_wrist, r03, wrist_point, ArmModel, ArmSinCos};
 use crate::error::TransErr;
 use crate::frame::{ang_dist, mat_mul, mat_tmul, mat_tvec, mat_vec, Frame, Mat3, Vec3};
 

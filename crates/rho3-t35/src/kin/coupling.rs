@@ -87,7 +87,11 @@ mod tests {
 
     #[test]
     fn couple_follows_the_spec_formulas() {
-        let c = coupling(-1.0, [0.1, -0.05, 0.02, 1.0], [0.01, -0.02, 0.03, 0.0, 0.05, -0.06]);
+        let c = coupling(
+            -1.0,
+            [0.1, -0.05, 0.02, 1.0],
+            [0.01, -0.02, 0.03, 0.0, 0.05, -0.06],
+        );
         let mk = [0.3, -0.4, 0.9, 1.2, 0.7, -0.5];
         let m: [f64; 6] = core::array::from_fn(|i| mk[i] + c.z[i]);
         let g = c.couple(&mk);
@@ -106,7 +110,11 @@ mod tests {
 
     #[test]
     fn decouple_inverts_couple_near_the_old_values() {
-        let c = coupling(1.0, [0.1, -0.05, 0.02, 1.0], [0.01, -0.02, 0.03, 0.0, 0.05, -0.06]);
+        let c = coupling(
+            1.0,
+            [0.1, -0.05, 0.02, 1.0],
+            [0.01, -0.02, 0.03, 0.0, 0.05, -0.06],
+        );
         for mk in [
             [0.3, -0.4, 0.9, 1.2, 0.7, -0.5],
             [-3.0, 1.0, -2.5, 3.1, -3.1, 3.0],
@@ -114,7 +122,12 @@ mod tests {
         ] {
             let back = c.decouple(&c.couple(&mk), &mk);
             for i in 0..6 {
-                assert!((back[i] - mk[i]).abs() < 1e-12, "{mk:?} axis {}: {}", i + 1, back[i]);
+                assert!(
+                    (back[i] - mk[i]).abs() < 1e-12,
+                    "{mk:?} axis {}: {}",
+                    i + 1,
+                    back[i]
+                );
             }
         }
     }
@@ -129,7 +142,13 @@ mod tests {
         g[4] += core::f64::consts::TAU;
         let back = c.decouple(&g, &mk);
         for i in 0..6 {
-            assert!((back[i] - mk[i]).abs() < 1e-12, "axis {}: {} vs {}", i + 1, back[i], mk[i]);
+            assert!(
+                (back[i] - mk[i]).abs() < 1e-12,
+                "axis {}: {} vs {}",
+                i + 1,
+                back[i],
+                mk[i]
+            );
         }
     }
 }

@@ -355,8 +355,14 @@ pub(crate) mod tests {
     fn dk_product(arm: &Arm, th: &[f64; 6]) -> Frame {
         let r = crate::consts::DEG_TO_RAD;
         let t = arm.dh_table();
-        let a: [Frame; 6] =
-            core::array::from_fn(|i| dh(th[i] + t[i].theta0_deg * r, t[i].d, t[i].a, t[i].alpha_deg * r));
+        let a: [Frame; 6] = core::array::from_fn(|i| {
+            dh(
+                th[i] + t[i].theta0_deg * r,
+                t[i].d,
+                t[i].a,
+                t[i].alpha_deg * r,
+            )
+        });
         a.iter().skip(1).fold(a[0], |acc, x| acc.mul(x))
     }
 

@@ -380,7 +380,6 @@ pub fn cp_deviation(g: &mut TTRAFO_GLOBAL, mv: &CpMove, c: &Cycle) -> Result<(f6
     Ok((mm, rot_angle_between(&actual, &t.r) * RAD_TO_DEG))
 }
 
-
 #[cfg(test)]
 mod tests {
     //! The CP steps on the piap120 arm (no tool).
@@ -393,7 +392,6 @@ mod tests {
     use crate::frame::mat_mul;
     use crate::geom::rot_axis;
     use crate::path::testing::{axes, cart, pose, slot, AXES, WIDE};
-
 
     /// Runs every cycle; returns the cycles done and the stop, if any.
     fn run(
@@ -688,7 +686,6 @@ mod tests {
         );
         assert!(std::format!("{s}").starts_with("transformation failed: TRANS_ERR 2"));
     }
-
 
     #[test]
     fn path_on_lin_and_bad_circles_are_refused_at_planning() {

@@ -196,14 +196,17 @@ pub(crate) fn failed(st: &AxisState, r: f64, target: [f64; 6], err: TransErr) ->
 }
 
 /// TCP position (mm) of `mk`, with `oat` as VTRAN's old O, A, T; the orientation to `oat`.
-pub(crate) fn tcp(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &mut [f64; 3]) -> Result<Vec3, TransErr> {
+pub(crate) fn tcp(
+    g: &mut TTRAFO_GLOBAL,
+    mk: &REALFELD,
+    oat: &mut [f64; 3],
+) -> Result<Vec3, TransErr> {
     let mut rk: REALFELD = [0.0; 20];
     rk[RK_O..=RK_T].copy_from_slice(oat);
     g.vtran(mk, &mut rk)?;
     oat.copy_from_slice(&rk[RK_O..=RK_T]);
     Ok([rk[0], rk[1], rk[2]])
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -235,7 +238,10 @@ mod tests {
         assert_eq!((axis, limit), (3, 280.0));
         assert!((value - 300.0).abs() < 1e-9);
         let s = Stop::AxisSpeed { axis, value, limit };
-        assert_eq!(s.to_string(), "axis speed exceeded A4: 300.0 deg/s > 280 deg/s");
+        assert_eq!(
+            s.to_string(),
+            "axis speed exceeded A4: 300.0 deg/s > 280 deg/s"
+        );
     }
 
     #[test]
@@ -248,7 +254,15 @@ mod tests {
         assert!(step.stop.is_some(), "A2 brakes from 100 deg/s at once");
         assert_eq!(st, before);
         st.vel[1] = 0.0;
-        let step = finish(&mut st, 0.5, [1.0, 2.0, 3.0, 4.0, 5.0, 6.0], mk, 3, 0.012, &AXES);
+        let step = finish(
+            &mut st,
+            0.5,
+            [1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
+            mk,
+            3,
+            0.012,
+            &AXES,
+        );
         assert_eq!(step.stop, None);
         assert_eq!((st.mk, st.oat), (mk, [4.0, 5.0, 6.0]));
         let f = failed(&st, 0.7, [0.0; 6], TransErr::OutOfReach);

@@ -1,6 +1,9 @@
 //! PTP motion, one IPO cycle at a time: every axis on one synchronised profile, the TCP by
 //! VTRANP35 for the record, the axis checks.
 
+// Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
+#![allow(clippy::needless_range_loop)]
+
 use super::cp::PlanError;
 use super::cycle::{failed, finish, tcp, AxisLimits, AxisState, Step};
 use crate::consts::AX_EXT;
@@ -136,7 +139,9 @@ mod tests {
         }
         assert_eq!(st.mk, to);
         // Some axis reaches its limit (to rounding), none passes it.
-        assert!((0..6).any(|i| peak[i] > 0.97 * AXES.vel[i] || peak[i] > 0.0 && mv.law.cruise == 0.0));
+        assert!(
+            (0..6).any(|i| peak[i] > 0.97 * AXES.vel[i] || peak[i] > 0.0 && mv.law.cruise == 0.0)
+        );
         assert!((0..6).all(|i| peak[i] <= AXES.vel[i] * (1.0 + 1e-9)));
     }
 }

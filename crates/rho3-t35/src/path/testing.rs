@@ -1,10 +1,10 @@
 //! Shared by the unit tests of the path layer: the piap120 arm (no tool) in a slot, and
 //! axis limits.
 
+use crate::consts::DEG_TO_RAD;
 use crate::cp::{AxisLimits, CpLimits, Dyn};
 use crate::frame::Frame;
 use crate::layout::{REALFELD, TTRAFO_GLOBAL, TTRAN};
-use crate::consts::DEG_TO_RAD;
 
 pub(crate) fn slot() -> TTRAFO_GLOBAL {
     let mut g = TTRAFO_GLOBAL::zeroed();

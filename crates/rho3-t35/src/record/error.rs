@@ -133,7 +133,10 @@ mod tests {
             "TRANS_ERR 2: RTRAN: wrist point beyond the arm's reach"
         );
         for e in TransErr::ALL {
-            assert_eq!(e.to_string(), std::format!("TRANS_ERR {}: {}", e.code(), e.text()));
+            assert_eq!(
+                e.to_string(),
+                std::format!("TRANS_ERR {}: {}", e.code(), e.text())
+            );
         }
         let _: &dyn core::error::Error = &TransErr::Internal;
     }

@@ -153,7 +153,6 @@ fn validate_tran(t: &TTRAN) -> Result<(), TransErr> {
     Ok(())
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -168,7 +167,10 @@ mod tests {
         let v = g.VAR.v34();
         assert_eq!(v.PM_1, -1);
         assert_eq!(v.L56, (60.0f64 * 60.0 + 1350.0 * 1350.0).sqrt());
-        assert_eq!((v.L2Q, v.L2_MAL_2, v.R_WRIST), (1250.0 * 1250.0, 2500.0, 90.0 + 300.0));
+        assert_eq!(
+            (v.L2Q, v.L2_MAL_2, v.R_WRIST),
+            (1250.0 * 1250.0, 2500.0, 90.0 + 300.0)
+        );
         assert_eq!(g.limits(), Limits::default());
         // The base frame and its inverse multiply to the identity.
         let i = Frame::from_homo(&g.RKSYS).mul(&Frame::from_homo(&g.I_RKSYS));
@@ -184,12 +186,19 @@ mod tests {
         let mut g = TTRAFO_GLOBAL::zeroed();
         g.trafo_init35(&ext_tran(6)).unwrap();
         let before = g;
-        let cases: [(fn(&mut TTRAN), TransErr); 6] = [
+        type Case = (fn(&mut TTRAN), TransErr);
+        let cases: [Case; 6] = [
             (|t| t.RTYP = 34, TransErr::InvalidMachineData),
             (|t| t.RESERV1_BYTE = 0, TransErr::InvalidMachineData),
             (|t| t.RESERV2_BYTE = 21, TransErr::InvalidMachineData),
-            (|t| t.ACHS_LANG.vec_mut()[1] = 0.0, TransErr::InvalidMachineData),
-            (|t| t.KOPPL_FAKTOR.vec_mut()[5] = 0.5, TransErr::InvalidMachineData),
+            (
+                |t| t.ACHS_LANG.vec_mut()[1] = 0.0,
+                TransErr::InvalidMachineData,
+            ),
+            (
+                |t| t.KOPPL_FAKTOR.vec_mut()[5] = 0.5,
+                TransErr::InvalidMachineData,
+            ),
             (|t| t.RK_OFFSET[0] = 2e5, TransErr::OutOfDomain),
         ];
         for (k, (f, e)) in cases.iter().enumerate() {
@@ -223,7 +232,8 @@ mod tests {
         };
         assert_eq!(g.set_limits(&bad), Err(TransErr::InvalidMachineData));
         assert_eq!(g.limits(), lim, "untouched");
-        g.set_zero_offsets(&[0.0, 90.0, 0.0, 0.0, 0.0, -180.0]).unwrap();
+        g.set_zero_offsets(&[0.0, 90.0, 0.0, 0.0, 0.0, -180.0])
+            .unwrap();
         assert_eq!(g.VAR.v34().ZERO_OFS[1], 90.0 * DEG_TO_RAD);
         assert_eq!(
             g.set_zero_offsets(&[0.0, 0.0, 180.5, 0.0, 0.0, 0.0]),

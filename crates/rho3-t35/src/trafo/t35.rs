@@ -144,9 +144,16 @@ mod tests {
         let mut t = T35::default();
         let (mk, mut rk) = ([0.0; 20], [0.0; 20]);
         assert_eq!(t.vtranp35(&mk, &mut rk, 2), Err(TransErr::NotInitialised));
-        assert_eq!((t.TRANS_ERR, t.TRF_CNT, t.TRAFO_GLOBAL[1].TRANS_ERR), (9, 1, 9));
+        assert_eq!(
+            (t.TRANS_ERR, t.TRF_CNT, t.TRAFO_GLOBAL[1].TRANS_ERR),
+            (9, 1, 9)
+        );
         assert_eq!(t.vtranp35(&mk, &mut rk, 0), Err(TransErr::KinOutOfRange));
-        assert_eq!((t.TRANS_ERR, t.TRF_CNT), (8, 2), "counted before the KIN check");
+        assert_eq!(
+            (t.TRANS_ERR, t.TRF_CNT),
+            (8, 2),
+            "counted before the KIN check"
+        );
         t.trafo_init35(&ext_tran(6), 2).unwrap();
         assert_eq!(t.TRANS_ERR, 0);
         t.vtranp35(&mk, &mut rk, 2).unwrap();

@@ -97,7 +97,11 @@ mod tests {
         let mut rk: REALFELD = [0.0; 20];
         rk[8] = 99.0;
         g.vtran(&mk, &mut rk).unwrap();
-        assert_eq!((rk[6], rk[7], rk[8]), (123.5, -7.25, 99.0), "AXANZ 8: axes 7, 8 only");
+        assert_eq!(
+            (rk[6], rk[7], rk[8]),
+            (123.5, -7.25, 99.0),
+            "AXANZ 8: axes 7, 8 only"
+        );
 
         let keep = rk;
         mk[2] = f64::NAN;
