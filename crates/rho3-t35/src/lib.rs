@@ -73,7 +73,6 @@ mod record;
 mod trafo;
 
 pub use ik::Limits;
-pub(crate) use kin::coupling;
 pub use kin::{dk, domain, frame, geom};
 pub use path::{cp, df_circ, df_lin, timelaw};
 pub use record::error::{trans_err_text, TransErr, TRANS_OK};

@@ -3,5 +3,6 @@
 //! ([`error`]).
 
 pub mod consts;
+mod dump;
 pub mod error;
 pub mod layout;

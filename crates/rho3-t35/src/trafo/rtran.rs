@@ -5,11 +5,11 @@
 
 use super::{all_finite, axanz, check_initialised, rad6, record};
 use crate::consts::*;
-use crate::coupling::Coupling;
 use crate::dk::ArmModel;
 use crate::error::TransErr;
 use crate::frame::{rot_oat, unwrap_near, Frame};
 use crate::ik::{self, Limits};
+use crate::kin::coupling::Coupling;
 use crate::layout::*;
 
 impl TTRAFO_GLOBAL {
@@ -328,5 +328,127 @@ fn nearest_solution_path(
     match best {
         Some((out, _)) => Ok((out, iterations.saturating_add(spent), RtranPath::Fallback)),
         None => Err(TransErr::NotConverged),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fixtures::ext_tran;
+
+    fn slot() -> TTRAFO_GLOBAL {
+        let mut g = TTRAFO_GLOBAL::zeroed();
+        g.trafo_init35(&ext_tran(6)).unwrap();
+        g
+    }
+
+    fn field(v: [f64; 6]) -> REALFELD {
+        let mut f = [0.0; 20];
+        f[..6].copy_from_slice(&v);
+        f
+    }
+
+    const MK: [f64; 6] = [10.0, 20.0, -30.0, 40.0, 50.0, 60.0];
+
+    #[test]
+    fn the_nearest_rule_is_l_infinity_then_the_euclidean_norm() {
+        let old = [0.0; 6];
+        assert_eq!(
+            axis_distance(&[0.3, -0.4, 0.0, 0.0, 0.0, 0.0], &old),
+            (0.4, 0.5)
+        );
+        assert!(nearer((0.1, 9.0), (0.2, 0.2)), "smaller L∞ wins");
+        // Within NEAREST_TIE_RAD the Euclidean norm decides.
+        assert!(nearer((0.2 + 0.5 * NEAREST_TIE_RAD, 0.3), (0.2, 0.4)));
+        assert!(!nearer((0.2, 0.4), (0.2 + 0.5 * NEAREST_TIE_RAD, 0.3)));
+        assert!(!nearer((0.2 + 2.0 * NEAREST_TIE_RAD, 0.1), (0.2, 0.4)));
+        assert_eq!(rtran_iteration_bound(30), (2 + 48) * 30);
+    }
+
+    #[test]
+    fn rtran_inverts_vtran_and_records_its_work() {
+        let mut g = slot();
+        let mut rk = [0.0; 20];
+        g.vtran(&field(MK), &mut rk).unwrap();
+        let mut mk = field(MK.map(|x| x + 2.0));
+        let it = g.rtran(&rk, &mut mk).unwrap();
+        for i in 0..6 {
+            assert!((mk[i] - MK[i]).abs() < 1e-9, "axis {}: {}", i + 1, mk[i]);
+        }
+        let v = g.VAR.v34();
+        assert_eq!((g.TRANS_ERR, v.IK_ITER), (0, it));
+        assert!(it >= 1 && i32::from(it) <= rtran_iteration_bound(v.MAX_ITER));
+        // Without touching the slot, rtran_path gives the same axes.
+        let (deg, it2, _) = g.rtran_path(&rk, &field(MK.map(|x| x + 2.0))).unwrap();
+        assert_eq!((&deg[..], it2), (&mk[..6], it));
+    }
+
+    #[test]
+    fn every_solution_nearest_first_and_the_configured_one() {
+        let mut g = slot();
+        let mut rk = [0.0; 20];
+        g.vtran(&field(MK), &mut rk).unwrap();
+        let old = field(MK.map(|x| x + 1.0));
+        let mut out = [[0.0; 20]; ik::MAX_SOLUTIONS];
+        let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
+        let n = g.rtran_all(&rk, &old, &mut out, &mut cfg).unwrap();
+        assert!(n >= 2, "{n} solutions");
+        let rad = |v: &REALFELD| rad6(v);
+        for k in 1..n {
+            let (a, b) = (
+                axis_distance(&rad(&out[k - 1]), &rad(&old)),
+                axis_distance(&rad(&out[k]), &rad(&old)),
+            );
+            assert!(!nearer(b, a), "rank {k} nearer than rank {}", k - 1);
+        }
+        let mut nearest = old;
+        g.rtran(&rk, &mut nearest).unwrap();
+        for i in 0..6 {
+            // The fast path's Newton and the polished root agree to the IK tolerance.
+            assert!(
+                (nearest[i] - out[0][i]).abs() < 1e-9,
+                "rank 0 is RTRAN's answer"
+            );
+        }
+        // The nearest of another configuration is that configuration's first entry.
+        let other = (1..n).find(|&k| !cfg[k].same_flags(&cfg[0])).unwrap();
+        let mut mk = old;
+        g.rtran_cfg(&rk, &mut mk, cfg[other], false).unwrap();
+        let first = (0..n).find(|&k| cfg[k].same_flags(&cfg[other])).unwrap();
+        assert_eq!(&mk[..6], &out[first][..6]);
+        // A pose out of reach: code 2, the outputs untouched.
+        let mut far = rk;
+        far[0] = 5000.0;
+        let keep = out;
+        assert_eq!(
+            g.rtran_all(&far, &old, &mut out, &mut cfg),
+            Err(TransErr::OutOfReach)
+        );
+        assert_eq!((out, g.TRANS_ERR), (keep, 2));
+        let mut mk = old;
+        assert_eq!(g.rtran(&far, &mut mk), Err(TransErr::OutOfReach));
+        assert_eq!(mk, old);
+    }
+
+    #[test]
+    fn a_configuration_without_solution_is_code_15() {
+        let mut g = slot();
+        let mut rk = [0.0; 20];
+        g.vtran(&field(MK), &mut rk).unwrap();
+        let old = field(MK);
+        let mut out = [[0.0; 20]; ik::MAX_SOLUTIONS];
+        let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
+        let n = g.rtran_all(&rk, &old, &mut out, &mut cfg).unwrap();
+        // A branch index no solution of this pose has.
+        let mut want = cfg[0];
+        want.index = (0..=31u8)
+            .find(|i| cfg[..n].iter().all(|c| c.index != *i))
+            .unwrap();
+        let mut mk = old;
+        assert_eq!(
+            g.rtran_cfg(&rk, &mut mk, want, true),
+            Err(TransErr::ConfigNotFound)
+        );
+        assert_eq!((mk, g.TRANS_ERR), (old, 15));
     }
 }

@@ -3,10 +3,10 @@
 
 use super::{all_finite, axanz, check_initialised, rad6, record};
 use crate::consts::*;
-use crate::coupling::Coupling;
 use crate::dk::{dk, Arm};
 use crate::error::TransErr;
 use crate::frame::{oat_from_rot, Frame};
+use crate::kin::coupling::Coupling;
 use crate::layout::*;
 
 impl TTRAFO_GLOBAL {
