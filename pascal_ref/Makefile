@@ -88,7 +88,7 @@ $(BUILD)/arctan.txt: $(BUILD)/t35_arctan_check
 	$(BUILD)/t35_arctan_check > $@.tmp && mv $@.tmp $@
 
 # The checks of the reference itself: the layout dump must be the checked-in
-# one (the Rust tests compare layout.rs with it), and the ARC_TAN dump must have
+# one (the Rust tests compare record/layout.rs with it), and the ARC_TAN dump must have
 # its 107 cases, each three numbers.
 check: all
 	$(BUILD)/t35_layout > $(BUILD)/layout.txt

@@ -327,7 +327,7 @@ fn a_plus_minus_90_keeps_o_old() {
             let _ = sign;
         }
     }
-    // Direct check of the O, A, T extraction at A = ±90° lives in frame.rs; here the RK
+    // Direct check of the O, A, T extraction at A = ±90° lives in kin/frame.rs; here the RK
     // path: a pose with A = 90° exactly, from RTRAN then VTRAN.
     let rk = realfeld(&[1500.0, 200.0, 1400.0, 10.0, 90.0, 25.0]);
     let mut mk = [0.0; 20];
