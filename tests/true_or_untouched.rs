@@ -86,7 +86,7 @@ proptest! {
         reach in any::<bool>(),
     ) {
         let (mut t35, models) = setup();
-        let m = &models[kin as usize - 1];
+        let m = &models[rho3_t35::kin_index(kin).unwrap()];
         // VTRAN of a, old O, A, T from b.
         let mut out = b;
         let code = t35.vtranp35(&a, &mut out, kin).err().map_or(0, |e| e.code());
@@ -141,7 +141,7 @@ proptest! {
         ext in -1e4..1e4f64,
     ) {
         let (mut t35, models) = setup();
-        let m = &models[kin as usize - 1];
+        let m = &models[rho3_t35::kin_index(kin).unwrap()];
         let mut mk = [ext; 20];
         mk[..6].copy_from_slice(&j);
         let mut rk = [0.0; 20];

@@ -84,8 +84,8 @@ struct Slot {
 
 fn slots(t35: &mut T35) -> Vec<Slot> {
     (1..=10i8)
-        .map(|kin| {
-            let (name, text) = MD_FILES[(kin as usize - 1) % MD_FILES.len()];
+        .zip(MD_FILES.iter().cycle())
+        .map(|(kin, &(name, text))| {
             let md: MachineData = rho3_md::parse_str(text, name).expect("fixture parses");
             md.install(t35, kin).expect("fixture installs");
             let tran: TTRAN = md.to_ttran();

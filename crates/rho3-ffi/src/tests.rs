@@ -28,8 +28,8 @@ fn set_trf_cnt(v: i16) {
 }
 
 fn slot(kin: i8) -> TTRAFO_GLOBAL {
-    let k = kin as usize - 1;
-    // SAFETY: k < 10; a typed copy is fine, the tests never put another value than 0/1 into
+    let k = rho3_t35::kin_index(kin).expect("kin 1..10");
+    // SAFETY: k < 10 (kin_index); a typed copy is fine, the tests never put another value than 0/1 into
     // SEMA_TRAFO.
     unsafe {
         (&raw const TRAFO_GLOBAL)
