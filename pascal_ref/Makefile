@@ -61,8 +61,9 @@ $(BUILD):
 
 # Unit T35 and the units of every solution and the nearest one, which it uses in
 # its implementation (T35_NEAR -> T35_ALL -> T35_BERN, each using T35), and the
-# portable math T35_MATH that they all use: one compilation builds all five. t35_bernstein.inc is generated with the Rust
-# constants by ../crates/rho3-t35/src/ik/bernstein_matrix.py (checked in).
+# portable math T35_MATH that they all use: one compilation builds all five.
+# t35_bernstein.inc is generated with the Rust constants by
+# ../tools/bernstein_matrix.py (checked in; CI re-runs it and diffs).
 UNITS_SRC := t35.pas t35_near.pas t35_all.pas t35_bern.pas t35_bernstein.inc t35_math.pas
 
 $(BUILD)/t35.ppu: $(UNITS_SRC) | $(BUILD)
@@ -94,7 +95,7 @@ $(BUILD)/arctan.txt: $(BUILD)/t35_arctan_check
 	$(BUILD)/t35_arctan_check > $@.tmp && mv $@.tmp $@
 
 # The checks of the reference itself: the layout dump must be the checked-in
-# one (the Rust tests compare layout.rs with it), and the ARC_TAN dump must have
+# one (the Rust tests compare record/layout.rs with it), and the ARC_TAN dump must have
 # its 107 cases, each three numbers.
 check: all
 	$(BUILD)/t35_layout > $(BUILD)/layout.txt

@@ -84,15 +84,15 @@ struct Slot {
 
 fn slots(t35: &mut T35) -> Vec<Slot> {
     (1..=10i8)
-        .map(|kin| {
-            let (name, text) = MD_FILES[(kin as usize - 1) % MD_FILES.len()];
+        .zip(MD_FILES.iter().cycle())
+        .map(|(kin, &(name, text))| {
             let md: MachineData = rho3_md::parse_str(text, name).expect("fixture parses");
             md.install(t35, kin).expect("fixture installs");
             let tran: TTRAN = md.to_ttran();
             Slot {
                 model: Model::new(&tran).with_zero(md.zero.offset_deg),
                 axes: md.robot.axes as usize,
-                max_iter: t35.TRAFO_GLOBAL[kin as usize - 1].VAR.v34().MAX_ITER,
+                max_iter: t35.slot(kin).expect("KIN 1..10").VAR.v34().MAX_ITER,
             }
         })
         .collect()

@@ -64,7 +64,7 @@ impl MachineData {
     /// reports it), so that no initialiser is written that `TRAFO_INIT35` would refuse.
     pub fn to_c(&self, ident: &str, source: &str) -> Result<String, MdError> {
         let mut slot = TTRAFO_GLOBAL::zeroed();
-        self.init_slot(&mut slot).map_err(|err| MdError::Core {
+        self.core_init(&mut slot).map_err(|err| MdError::Core {
             file: source.to_string(),
             err,
         })?;
