@@ -5,7 +5,7 @@
 #   PEERS_N=20000 PEERS_ROUNDS=2 bash bench/peers.sh
 #
 # On a fresh Debian machine it installs what it needs (apt-get: fp-compiler, g++, make,
-# pkg-config, liborocos-kdl-dev, fonts-dejavu-core), then:
+# pkg-config, liborocos-kdl-dev), then:
 #  1. builds the Rust C library (cargo build --release -p rho3-ffi) and rho3-peers;
 #  2. builds the harnesses (bench/Makefile): the Rust staticlib, the Pascal reference twice
 #     (pascal_ref/Makefile's FPCFLAGS, and -O3 without checks), Orocos KDL;
@@ -36,7 +36,6 @@ command -v g++ >/dev/null || need+=(g++)
 command -v make >/dev/null || need+=(make)
 command -v pkg-config >/dev/null || need+=(pkg-config)
 pkg-config --exists orocos-kdl 2>/dev/null || need+=(liborocos-kdl-dev)
-[ -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ] || need+=(fonts-dejavu-core)
 if [ ${#need[@]} -gt 0 ]; then
     say "apt-get install ${need[*]}"
     apt-get update >&2

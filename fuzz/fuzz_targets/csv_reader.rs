@@ -1,17 +1,12 @@
-//! The CSV reader of the `rho3` CLI (`crates/rho3-cli/src/csvio.rs`, with the number parser
-//! of `fmt.rs` it uses) with arbitrary bytes. The CLI is a binary crate, so its two source
-//! files are compiled in here as they are (no copy to drift).
+//! The point-file reader of `rho3-io` (the one CSV layer: the CLI and the calibration read
+//! through it), with the number parser it uses, on arbitrary bytes.
 //!
 //! Checks: every call returns (no panic on any header, line, field or number); a row has
 //! exactly the header's field count or is a `Columns` error; every error has a message that
 //! names the file; a parsed number is what the field says (finite or a spelled NaN/Inf).
 #![no_main]
-#![allow(dead_code)]
 
-#[path = "../../crates/rho3-cli/src/csvio.rs"]
-mod csvio;
-#[path = "../../crates/rho3-cli/src/fmt.rs"]
-mod fmt;
+use rho3_io::points as csvio;
 
 use std::io::Cursor;
 

@@ -2,23 +2,16 @@
 //! implementation, as cumulative curves on a logarithmic time axis (one panel per
 //! operation), so that a 0.5 µs and a 400 µs solver are both readable and the tails show.
 //!
-//! PNG through plotters' bitmap backend with its pure-Rust font renderer; the font is a
-//! TrueType file of the machine (Debian `fonts-dejavu-core`, or `RHO3_PLOT_FONT`).
+//! PNG through plotters' bitmap backend with its pure-Rust font renderer, in the workspace's
+//! one plot style (`rho3-plot`: the embedded DejaVu Sans, one palette).
 
 use std::error::Error;
 use std::path::Path;
 
 use plotters::prelude::*;
-use plotters::style::{register_font, FontStyle};
+use rho3_plot::style::{self, FONT};
 
 use crate::report::Stats;
-
-/// Fonts tried in order when `RHO3_PLOT_FONT` is not set.
-pub const FONT_CANDIDATES: [&str; 3] = [
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
-];
 
 /// Points per curve: quantiles, denser in the tails.
 const CURVE_POINTS: usize = 1200;
@@ -33,29 +26,14 @@ pub struct Curve<'a> {
     pub ns: Vec<f64>,
 }
 
-fn font() -> Result<(), Box<dyn Error>> {
-    let path = std::env::var("RHO3_PLOT_FONT").ok().or_else(|| {
-        FONT_CANDIDATES
-            .iter()
-            .find(|p| Path::new(p).exists())
-            .map(|p| p.to_string())
-    });
-    let path =
-        path.ok_or("no TrueType font: apt-get install fonts-dejavu-core or set RHO3_PLOT_FONT")?;
-    let bytes: &'static [u8] = Box::leak(std::fs::read(&path)?.into_boxed_slice());
-    register_font("sans-serif", FontStyle::Normal, bytes)
-        .map_err(|_| format!("{path}: not a font"))?;
-    Ok(())
-}
-
 /// The colour of an implementation: fixed, so both panels agree.
 fn colour(name: &str) -> RGBColor {
     match name {
-        "rust" => RGBColor(200, 40, 30),
-        "pascal" => RGBColor(30, 90, 200),
-        "pascal_o3" => RGBColor(80, 170, 230),
-        "kdl_nr_jl" => RGBColor(20, 140, 60),
-        _ => RGBColor(150, 60, 170),
+        "rust" => style::RED,
+        "pascal" => style::PALETTE[0],
+        "pascal_o3" => style::PALETTE[7],
+        "kdl_nr_jl" => style::PALETTE[2],
+        _ => style::PALETTE[3],
     }
 }
 
@@ -111,11 +89,11 @@ pub fn plot(
     caption: &str,
     panels: &[(&str, Vec<Curve>)],
 ) -> Result<(), Box<dyn Error>> {
-    font()?;
+    style::register_fonts();
     let w = 760 * panels.len() as u32;
     let root = BitMapBackend::new(path, (w, 620)).into_drawing_area();
     root.fill(&WHITE)?;
-    let root = root.titled(caption, ("sans-serif", 26))?;
+    let root = root.titled(caption, (FONT, 26))?;
     let areas = root.split_evenly((1, panels.len()));
     for ((title, curves), area) in panels.iter().zip(areas.iter()) {
         let mut sorted: Vec<(&Curve, Vec<f64>)> = curves
@@ -138,7 +116,7 @@ pub fn plot(
         let hi = sorted.iter().map(|(_, v)| q(v, 0.999)).fold(0.0, f64::max);
         let (lo, hi) = ((lo / 1.6 / 1000.0).max(0.01), hi * 1.6 / 1000.0);
         let mut chart = ChartBuilder::on(area)
-            .caption(*title, ("sans-serif", 22))
+            .caption(*title, (FONT, 22))
             .margin(18)
             .x_label_area_size(48)
             .y_label_area_size(62)
@@ -152,8 +130,8 @@ pub fn plot(
             .y_desc("fraction of calls at most this long")
             .x_label_formatter(&|x| fmt_tick(*x))
             .y_label_formatter(&|y| format!("{y:.1}"))
-            .label_style(("sans-serif", 16))
-            .axis_desc_style(("sans-serif", 17))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 17))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()?;
         for (c, v) in &sorted {
@@ -175,7 +153,7 @@ pub fn plot(
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::LowerRight)
-            .label_font(("sans-serif", 15))
+            .label_font((FONT, 15))
             .background_style(WHITE.mix(0.9))
             .border_style(RGBColor(160, 160, 160))
             .draw()?;

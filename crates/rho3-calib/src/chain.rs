@@ -192,6 +192,26 @@ pub fn eval(ops: &[Op], nparams: usize) -> ChainEval {
     ChainEval { end: t, dp, dw }
 }
 
+/// `Rz(O)·Ry(A)·Rx(T)` of angles in degrees.
+pub fn rot_oat_deg(oat: [f64; 3]) -> Matrix3<f64> {
+    rot(Axis::Z, oat[0] * rho3_t35::consts::DEG_TO_RAD)
+        * rot(Axis::Y, oat[1] * rho3_t35::consts::DEG_TO_RAD)
+        * rot(Axis::X, oat[2] * rho3_t35::consts::DEG_TO_RAD)
+}
+
+/// O, A, T (degrees) of a rotation, the branch with |A| ≤ 90° (spec §2 with old values 0).
+pub fn oat_deg_of(r: &Matrix3<f64>) -> [f64; 3] {
+    let m = [
+        [r[(0, 0)], r[(0, 1)], r[(0, 2)]],
+        [r[(1, 0)], r[(1, 1)], r[(1, 2)]],
+        [r[(2, 0)], r[(2, 1)], r[(2, 2)]],
+    ];
+    let o = rho3_t35::frame::oat_from_rot(&m, [0.0; 3], rho3_t35::consts::DEFAULT_EPS_CA)
+        .map(|o| o.oat)
+        .unwrap_or([f64::NAN; 3]);
+    o.map(|x| x * rho3_t35::consts::RAD_TO_DEG)
+}
+
 /// The orientation residual of a modelled rotation against a measured one: the axial vector
 /// `½·vee(E − Eᵀ)` of `E = R_model·R_measᵀ`, which is `sin φ · axis` of the error rotation
 /// (rad, device frame).

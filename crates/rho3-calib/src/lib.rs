@@ -19,7 +19,9 @@
 //!   index O1), O1..O4.
 //! - [`sim`]: measurements of a perturbed robot with noise, for planning and tests.
 //! - [`output`]: the calibrated machine data (comments and other keys kept), the
-//!   registration file, the report; [`plot`] the SVG figure.
+//!   registration file, the report; [`plot`] the SVG figure (in `rho3-plot`'s style).
+//! - [`workflow`]: `rho3 calibrate`, `calibrate poses` and `calibrate simulate` as one call
+//!   each ([`workflow::calibrate`] fits both models, chooses one and returns every output).
 //!
 //! ## Conventions
 //! - Lengths in mm, angles in degrees (radians inside the chains).
@@ -64,5 +66,6 @@ pub mod output;
 pub mod plot;
 pub mod poses;
 pub mod sim;
+pub mod workflow;
 
 pub use error::CalibError;

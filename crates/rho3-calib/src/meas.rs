@@ -1,4 +1,4 @@
-//! Measurement and pose files (CSV, read with the `csv` crate).
+//! Measurement and pose files (CSV, read through `rho3-io`, the workspace's one CSV layer).
 //!
 //! The project's CSV conventions: a header line, one row per line, `,` between fields, blanks
 //! around a field and blank lines ignored, ids are tokens `[A-Za-z0-9_.+-]+`.
@@ -9,16 +9,18 @@
 //! - Poses: `id,mk1,…,mk6` (what `rho3 calibrate poses` writes); further columns are ignored,
 //!   so a measurement file is also a pose file.
 //!
-//! Every error names the file and line: a missing or unknown column, a row with the wrong
-//! number of fields, a field that is not a finite number, a bad or duplicate id.
+//! Every error names the file, the line and the data row: a missing or unknown column, a row
+//! with the wrong number of fields, a field that is not a finite number, a bad or duplicate id.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
 use nalgebra::{Matrix3, Vector3};
 
+use rho3_io::{CsvError, CsvReader};
+
+use crate::chain::rot_oat_deg;
 use crate::error::CalibError;
-use crate::model::rot_oat_deg;
 
 /// One measured pose.
 #[derive(Clone, Debug, PartialEq)]
@@ -46,212 +48,147 @@ pub struct PoseRow {
 
 const MK: [&str; 6] = ["mk1", "mk2", "mk3", "mk4", "mk5", "mk6"];
 
-/// `true` for an id token `[A-Za-z0-9_.+-]+`.
-pub fn is_id_token(s: &str) -> bool {
-    !s.is_empty()
-        && s.bytes()
-            .all(|b| b.is_ascii_alphanumeric() || matches!(b, b'_' | b'.' | b'+' | b'-'))
-}
+pub use rho3_io::points::is_id_token;
 
-struct Table {
-    header: Vec<String>,
-    rows: Vec<(usize, Vec<String>)>,
-}
-
-fn read_table(text: &str, file: &str) -> Result<Table, CalibError> {
-    let err = |line: usize, msg: String| CalibError::Csv {
-        file: file.to_string(),
-        line,
-        msg,
-    };
-    let mut rd = csv::ReaderBuilder::new()
-        .has_headers(true)
-        .flexible(true)
-        .trim(csv::Trim::All)
-        .from_reader(text.as_bytes());
-    let header: Vec<String> = rd
-        .headers()
-        .map_err(|e| err(1, format!("header: {e}")))?
-        .iter()
-        .map(str::to_string)
-        .collect();
-    if header.iter().all(String::is_empty) {
-        return Err(err(1, "empty file, no header line".into()));
-    }
-    // The csv crate's line numbers skip blank lines: count from the byte offset instead.
-    // A record's position is where its reading began, before the blank lines it skipped.
-    let line_at = |byte: u64| {
-        let b = text.as_bytes();
-        let mut i = (byte as usize).min(b.len());
-        while i < b.len() && (b[i] == b'\n' || b[i] == b'\r') {
-            i += 1;
-        }
-        1 + b[..i].iter().filter(|&&c| c == b'\n').count()
-    };
-    let mut rows = Vec::new();
-    for rec in rd.records() {
-        let rec = rec.map_err(|e| {
-            let line = e.position().map_or(0, |p| line_at(p.byte()));
-            err(line, e.to_string())
-        })?;
-        let line = rec.position().map_or(0, |p| line_at(p.byte()));
-        if rec.len() != header.len() {
-            return Err(err(
-                line,
-                format!("expected {} fields, got {}", header.len(), rec.len()),
-            ));
-        }
-        rows.push((line, rec.iter().map(str::to_string).collect()));
-    }
-    Ok(Table { header, rows })
-}
-
-fn number(file: &str, line: usize, col: &str, s: &str) -> Result<f64, CalibError> {
-    match s.parse::<f64>() {
-        Ok(x) if x.is_finite() => Ok(x),
-        _ => Err(CalibError::Csv {
-            file: file.to_string(),
-            line,
-            msg: format!("column {col}: not a finite number: `{s}`"),
-        }),
-    }
-}
-
-fn id_of(
+/// Reads every row of `text` with `each`, checking ids (tokens, unique); `what` names the
+/// rows when there are none.
+fn read_rows(
+    text: &str,
     file: &str,
-    line: usize,
-    s: &str,
-    seen: &mut HashMap<String, usize>,
-) -> Result<String, CalibError> {
-    let err = |msg: String| CalibError::Csv {
-        file: file.to_string(),
-        line,
-        msg,
-    };
-    if !is_id_token(s) {
-        return Err(err(format!("column id: not an id token: `{s}`")));
+    check_header: impl FnOnce(&CsvReader) -> Result<(), CsvError>,
+    what: &'static str,
+    mut each: impl FnMut(&CsvReader, String, usize) -> Result<(), CsvError>,
+) -> Result<usize, CsvError> {
+    let mut r = CsvReader::new(file, Box::new(std::io::Cursor::new(text.as_bytes().to_vec())))?;
+    if r.header.iter().all(String::is_empty) {
+        return Err(CsvError::Empty {
+            file: file.to_string(),
+        });
     }
-    if let Some(first) = seen.insert(s.to_string(), line) {
-        return Err(err(format!("duplicate id `{s}` (first on line {first})")));
+    check_header(&r)?;
+    let mut seen: HashMap<String, usize> = HashMap::new();
+    let mut rows = 0;
+    while let Some(pos) = r.next_row()? {
+        let id = r.id_at(0)?.to_string();
+        if let Some(&first) = seen.get(&id) {
+            return Err(r.duplicate_id(&id, Some(first)));
+        }
+        seen.insert(id.clone(), pos.line);
+        each(&r, id, pos.line)?;
+        rows += 1;
     }
-    Ok(s.to_string())
+    if rows == 0 {
+        return Err(CsvError::NoRows {
+            file: file.to_string(),
+            line: r.header_line(),
+            what,
+        });
+    }
+    Ok(rows)
 }
 
 /// Parses a measurement file's text; `file` names it in messages.
 pub fn parse_measurements(text: &str, file: &str) -> Result<Vec<Measurement>, CalibError> {
-    let t = read_table(text, file)?;
     let pos: Vec<&str> = ["id"]
         .into_iter()
         .chain(MK)
         .chain(["x", "y", "z"])
         .collect();
     let full: Vec<&str> = pos.iter().copied().chain(["o", "a", "t"]).collect();
-    let h: Vec<&str> = t.header.iter().map(String::as_str).collect();
-    let is_full = if h == full {
-        true
-    } else if h == pos {
-        false
-    } else {
-        let want = if h.len() > pos.len() { &full } else { &pos };
-        let missing: Vec<&str> = want.iter().copied().filter(|c| !h.contains(c)).collect();
-        let unknown: Vec<&str> = h.iter().copied().filter(|c| !full.contains(c)).collect();
-        let mut msg = format!(
-            "header: expected `{}` or `{}`",
-            pos.join(","),
-            full.join(",")
-        );
-        if !missing.is_empty() {
-            let _ = write!(msg, "; missing column(s) {}", missing.join(", "));
-        }
-        if !unknown.is_empty() {
-            let _ = write!(msg, "; unknown column(s) {}", unknown.join(", "));
-        }
-        return Err(CalibError::Csv {
-            file: file.to_string(),
-            line: 1,
-            msg,
-        });
-    };
-    let mut seen = HashMap::new();
-    let mut out = Vec::with_capacity(t.rows.len());
-    for (line, row) in &t.rows {
-        let line = *line;
-        let id = id_of(file, line, &row[0], &mut seen)?;
-        let mut v = [0.0; 12];
-        for (i, x) in v.iter_mut().enumerate().take(row.len() - 1) {
-            *x = number(file, line, h[i + 1], &row[i + 1])?;
-        }
-        out.push(Measurement {
-            id,
-            line,
-            mk: [v[0], v[1], v[2], v[3], v[4], v[5]],
-            p: Vector3::new(v[6], v[7], v[8]),
-            r: is_full.then(|| rot_oat_deg([v[9], v[10], v[11]])),
-        });
-    }
-    if out.is_empty() {
-        return Err(CalibError::Csv {
-            file: file.to_string(),
-            line: 1,
-            msg: "no measurement rows after the header".into(),
-        });
-    }
+    let mut is_full = false;
+    let mut out = Vec::new();
+    read_rows(
+        text,
+        file,
+        |r| {
+            let h: Vec<&str> = r.header.iter().map(String::as_str).collect();
+            if h == full {
+                is_full = true;
+                return Ok(());
+            }
+            if h == pos {
+                return Ok(());
+            }
+            let want = if h.len() > pos.len() { &full } else { &pos };
+            Err(CsvError::HeaderColumns {
+                file: file.to_string(),
+                line: r.header_line(),
+                expected: format!("`{}` or `{}`", pos.join(","), full.join(",")),
+                missing: want
+                    .iter()
+                    .filter(|c| !h.contains(c))
+                    .map(|c| c.to_string())
+                    .collect(),
+                unknown: h
+                    .iter()
+                    .filter(|c| !full.contains(c))
+                    .map(|c| c.to_string())
+                    .collect(),
+            })
+        },
+        "measurement",
+        |r, id, line| {
+            let mut v = [0.0; 12];
+            for (i, x) in v.iter_mut().enumerate().take(r.header.len() - 1) {
+                *x = r.finite_at(i + 1)?;
+            }
+            out.push(Measurement {
+                id,
+                line,
+                mk: [v[0], v[1], v[2], v[3], v[4], v[5]],
+                p: Vector3::new(v[6], v[7], v[8]),
+                r: (r.header.len() == full.len()).then(|| rot_oat_deg([v[9], v[10], v[11]])),
+            });
+            Ok(())
+        },
+    )?;
     Ok(out)
 }
 
-/// Reads a measurement file.
-pub fn read_measurements(path: &std::path::Path) -> Result<Vec<Measurement>, CalibError> {
+fn read_text(path: &std::path::Path) -> Result<(String, String), CalibError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| CalibError::Io {
         file: name.clone(),
         source,
     })?;
+    Ok((text, name))
+}
+
+/// Reads a measurement file.
+pub fn read_measurements(path: &std::path::Path) -> Result<Vec<Measurement>, CalibError> {
+    let (text, name) = read_text(path)?;
     parse_measurements(&text, &name)
 }
 
 /// Parses a pose file's text: the columns `id,mk1..mk6` first, others ignored.
 pub fn parse_poses(text: &str, file: &str) -> Result<Vec<PoseRow>, CalibError> {
-    let t = read_table(text, file)?;
     let want: Vec<&str> = ["id"].into_iter().chain(MK).collect();
-    let h: Vec<&str> = t.header.iter().map(String::as_str).collect();
-    if h.len() < 7 || h[..7] != want[..] {
-        return Err(CalibError::Csv {
-            file: file.to_string(),
-            line: 1,
-            msg: format!(
-                "header: expected the columns `{}` first, got `{}`",
-                want.join(","),
-                h.join(",")
-            ),
-        });
-    }
-    let mut seen = HashMap::new();
     let mut out = Vec::new();
-    for (line, row) in &t.rows {
-        let id = id_of(file, *line, &row[0], &mut seen)?;
-        let mut mk = [0.0; 6];
-        for i in 0..6 {
-            mk[i] = number(file, *line, MK[i], &row[i + 1])?;
-        }
-        out.push(PoseRow { id, mk });
-    }
-    if out.is_empty() {
-        return Err(CalibError::Csv {
-            file: file.to_string(),
-            line: 1,
-            msg: "no pose rows after the header".into(),
-        });
-    }
+    read_rows(
+        text,
+        file,
+        |r| {
+            if r.header.len() < 7 || r.header[..7] != want[..] {
+                return Err(r.header_error(format!("the columns `{}` first", want.join(","))));
+            }
+            Ok(())
+        },
+        "pose",
+        |r, id, _| {
+            let mut mk = [0.0; 6];
+            for (i, x) in mk.iter_mut().enumerate() {
+                *x = r.finite_at(i + 1)?;
+            }
+            out.push(PoseRow { id, mk });
+            Ok(())
+        },
+    )?;
     Ok(out)
 }
 
 /// Reads a pose file.
 pub fn read_poses(path: &std::path::Path) -> Result<Vec<PoseRow>, CalibError> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| CalibError::Io {
-        file: name.clone(),
-        source,
-    })?;
+    let (text, name) = read_text(path)?;
     parse_poses(&text, &name)
 }
 
@@ -280,7 +217,7 @@ pub fn measurements_csv(rows: &[Measurement]) -> String {
         }
         let _ = write!(s, ",{},{},{}", m.p.x, m.p.y, m.p.z);
         if let (true, Some(r)) = (full, m.r) {
-            let o = crate::model::oat_deg_of(&r);
+            let o = crate::chain::oat_deg_of(&r);
             let _ = write!(s, ",{},{},{}", o[0], o[1], o[2]);
         }
         s.push('\n');
@@ -324,13 +261,13 @@ mod tests {
     fn bad_files_name_file_line_and_what() {
         assert_eq!(
             msg(&format!("{H}a,1,2,3,4,5,6,7,8,NaN\n")),
-            "m.csv:2: column z: not a finite number: `NaN`"
+            "m.csv:2: row 1: column z: not a finite number: `NaN`"
         );
         assert_eq!(
             msg(&format!(
                 "{H}a,1,2,3,4,5,6,7,8,9\nb,1,2,3,4,5,6,7,8,9\na,1,2,3,4,5,6,7,8,9\n"
             )),
-            "m.csv:4: duplicate id `a` (first on line 2)"
+            "m.csv:4: row 3: duplicate id `a` (first on line 2)"
         );
         assert_eq!(
             msg("id,mk1,mk2,mk3,mk4,mk5,mk6,x,y\na,1,2,3,4,5,6,7,8\n"),
@@ -339,14 +276,14 @@ mod tests {
         );
         assert_eq!(
             msg(&format!("{H}a,1,2,3,4,5,6,7,8\n")),
-            "m.csv:2: expected 10 fields, got 9"
+            "m.csv:2: row 1: expected 10 fields, got 9"
         );
         assert_eq!(
             msg(&format!("{H}a b,1,2,3,4,5,6,7,8,9\n")),
-            "m.csv:2: column id: not an id token: `a b`"
+            "m.csv:2: row 1: column id: not an id token [A-Za-z0-9_.+-]+: `a b`"
         );
         assert_eq!(msg(H), "m.csv:1: no measurement rows after the header");
-        assert_eq!(msg(""), "m.csv:1: empty file, no header line");
+        assert_eq!(msg(""), "m.csv: empty file, no header line");
         assert_eq!(
             msg("id,mk1,mk2,mk3,mk4,mk5,mk6,x,y,z,w\n"),
             "m.csv:1: header: expected `id,mk1,mk2,mk3,mk4,mk5,mk6,x,y,z` or \
@@ -366,7 +303,7 @@ mod tests {
             .to_string();
         assert!(
             e.starts_with(
-                "p.csv:1: header: expected the columns `id,mk1,mk2,mk3,mk4,mk5,mk6` first"
+                "p.csv:1: header: expected the columns `id,mk1,mk2,mk3,mk4,mk5,mk6` first, got `id,mk1,mk2`"
             ),
             "{e}"
         );

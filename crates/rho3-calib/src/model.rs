@@ -23,7 +23,7 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use rho3_md::MachineData;
 use rho3_t35::consts::DEG_TO_RAD;
 
-use crate::chain::{self, Axis, Kind, Op, Pose};
+use crate::chain::{self, oat_deg_of, rot_oat_deg, Axis, Kind, Op, Pose};
 use crate::meas::Measurement;
 
 /// π/2 (rad).
@@ -164,26 +164,6 @@ impl Nominal {
             tool_r: rot_oat_deg(o),
         }
     }
-}
-
-/// `Rz(O)·Ry(A)·Rx(T)` of angles in degrees.
-pub fn rot_oat_deg(oat: [f64; 3]) -> Matrix3<f64> {
-    chain::rot(Axis::Z, oat[0] * DEG_TO_RAD)
-        * chain::rot(Axis::Y, oat[1] * DEG_TO_RAD)
-        * chain::rot(Axis::X, oat[2] * DEG_TO_RAD)
-}
-
-/// O, A, T (degrees) of a rotation, the branch with |A| ≤ 90° (spec §2 with old values 0).
-pub fn oat_deg_of(r: &Matrix3<f64>) -> [f64; 3] {
-    let m = [
-        [r[(0, 0)], r[(0, 1)], r[(0, 2)]],
-        [r[(1, 0)], r[(1, 1)], r[(1, 2)]],
-        [r[(2, 0)], r[(2, 1)], r[(2, 2)]],
-    ];
-    let o = rho3_t35::frame::oat_from_rot(&m, [0.0; 3], rho3_t35::consts::DEFAULT_EPS_CA)
-        .map(|o| o.oat)
-        .unwrap_or([f64::NAN; 3]);
-    o.map(|x| x * rho3_t35::consts::RAD_TO_DEG)
 }
 
 /// Parameter index of the registration (6 values from 0).

@@ -9,7 +9,8 @@ use toml_edit::{Array, DocumentMut, Item, Table, Value};
 use crate::chain::Pose;
 use crate::error::CalibError;
 use crate::fit::{FitResult, Stats};
-use crate::model::{oat_deg_of, MdUpdate, Unit};
+use crate::chain::oat_deg_of;
+use crate::model::{MdUpdate, Unit};
 use crate::poses::Observability;
 
 /// Decimals written for lengths (mm): 1 nm.

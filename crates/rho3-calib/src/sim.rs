@@ -35,7 +35,8 @@ use serde::Deserialize;
 use crate::chain::{rot, Axis, Pose};
 use crate::error::CalibError;
 use crate::meas::{Measurement, PoseRow};
-use crate::model::{rot_oat_deg, Model, ModelKind, ModelOpts, Nominal};
+use crate::chain::rot_oat_deg;
+use crate::model::{Model, ModelKind, ModelOpts, Nominal};
 
 /// The errors of a simulated robot (the errors file).
 #[derive(Clone, Debug, Default, PartialEq, Deserialize)]

@@ -8,7 +8,8 @@ mod common;
 
 use nalgebra::Vector3;
 use rho3_calib::fit::calibrate;
-use rho3_calib::model::{oat_deg_of, Group, Model, ModelKind};
+use rho3_calib::chain::{oat_deg_of, rot_oat_deg};
+use rho3_calib::model::{Group, Model, ModelKind};
 use rho3_calib::output;
 use rho3_calib::sim;
 use rho3_t35::{REALFELD, T35};
@@ -174,7 +175,7 @@ fn calibrated_machine_data_runs_in_the_core() {
         // [base] of piap150 is the identity: RK is the robot-foot frame.
         let p = reg.apply(&Vector3::new(rk[0], rk[1], rk[2]));
         worst = worst.max((p - m.p).norm());
-        let r_dev = reg.r * rho3_calib::model::rot_oat_deg([rk[3], rk[4], rk[5]]);
+        let r_dev = reg.r * rot_oat_deg([rk[3], rk[4], rk[5]]);
         let o = oat_deg_of(&(r_dev * m.r.unwrap().transpose()));
         assert!(o.iter().all(|x| x.abs() < 1e-5), "orientation {o:?}");
     }

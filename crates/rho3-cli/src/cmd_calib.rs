@@ -2,7 +2,7 @@
 //! crates/rho3-calib. Every output is written to a temporary file and renamed into place, and
 //! only once everything has been computed.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -13,7 +13,6 @@ use rho3_calib::output::{self, SummaryRow};
 use rho3_calib::poses::{self, CandidateOpts};
 use rho3_calib::{plot, sim};
 
-use crate::csvio::Output;
 use crate::CliError;
 
 /// Options of `rho3 calibrate`.
@@ -43,11 +42,7 @@ pub struct CalibrateOpts {
 
 /// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    let name = path.display().to_string();
-    let mut o = Output::create(Some(path)).map_err(|e| CliError::io(&name, e))?;
-    o.write_all(text.as_bytes())
-        .and_then(|()| o.commit())
-        .map_err(|e| CliError::io(&name, e))
+    Ok(rho3_io::output::write_file(path, text.as_bytes())?)
 }
 
 fn read_md(path: &Path) -> Result<(String, rho3_md::MachineData), CliError> {

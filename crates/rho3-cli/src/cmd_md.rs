@@ -7,7 +7,7 @@ use rho3_md::{MachineData, ToolOrientation};
 use rho3_t35::layout::{layout_entries, variant_entries};
 use rho3_t35::{FTRAFO_GLOBAL, THOMO_TRAMA, TTRAFO_GLOBAL};
 
-use crate::fmt::f64_str;
+use rho3_io::number::f64_str;
 use crate::CliError;
 
 /// `rho3 md check`: one line per file, `FILE: ok (...)` on stdout or the error on stderr.

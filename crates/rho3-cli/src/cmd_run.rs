@@ -9,7 +9,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use std::fmt::Write as _;
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -21,8 +21,7 @@ use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S};
 use rho3_t35::{rtran, REALFELD};
 
 use crate::cmd_trafo::load_md;
-use crate::csvio::Output;
-use crate::fmt::write_f64;
+use rho3_io::number::write_f64;
 use crate::CliError;
 
 /// Options shared by `run`, `lin` and `circ`.
@@ -448,9 +447,5 @@ pub fn csv_text(run: &Run) -> String {
 }
 
 fn write_csv(run: &Run, path: &Path) -> Result<(), CliError> {
-    let name = path.display().to_string();
-    let mut out = Output::create(Some(path)).map_err(|e| CliError::io(&name, e))?;
-    out.write_all(csv_text(run).as_bytes())
-        .and_then(|()| out.commit())
-        .map_err(|e| CliError::io(&name, e))
+    Ok(rho3_io::output::write_file(path, csv_text(run).as_bytes())?)
 }

@@ -17,8 +17,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rho3_md::MachineData;
 use rho3_t35::{ik, trans_err_text, TransErr, REALFELD, T35};
 
-use crate::csvio::{numbered, point_header_axes, CsvReader, Output};
-use crate::fmt::write_f64;
+use rho3_io::points::{numbered, point_header_axes, CsvReader};
+use rho3_io::Output;
+use rho3_io::number::write_f64;
 use crate::CliError;
 
 /// Which transformation a point file runs through.
@@ -133,7 +134,7 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
         .output
         .as_ref()
         .map_or("<stdout>".to_string(), |p| p.display().to_string());
-    let mut out = Output::create(o.output.as_deref()).map_err(|e| CliError::io(&out_name, e))?;
+    let mut out = Output::create(o.output.as_deref())?;
 
     let mut line = String::with_capacity(64 + 24 * n);
     line.push_str("id,trans_err,iter");
@@ -226,7 +227,7 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
         }
     }
     pb.finish_and_clear();
-    out.commit().map_err(|e| CliError::io(&out_name, e))?;
+    out.commit()?;
 
     if !o.quiet {
         eprintln!("{}", summary(dir, &st, &out_name));
@@ -425,12 +426,12 @@ pub fn demo() -> Result<String, CliError> {
         for x in &mk[..6] {
             let _ = write!(s, " {:>7.1}", cell(*x, 0.05));
         }
-        let _ = writeln!(s, "  {code:>9}  {iter:>4}  {}", crate::fmt::dev_str(err));
+        let _ = writeln!(s, "  {code:>9}  {iter:>4}  {}", rho3_io::number::dev_str(err));
     }
     let _ = writeln!(
         s,
         "\nround trip: max |MK - MK_in| = {} deg over {} points",
-        crate::fmt::dev_str(worst),
+        rho3_io::number::dev_str(worst),
         rks.len()
     );
 

@@ -16,8 +16,8 @@ use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use crate::csvio::{CsvError, CsvReader, RowPos};
-use crate::fmt::{dev_str, f64_str, parse_f64, parse_i64};
+use rho3_io::{CsvError, CsvReader, RowPos};
+use rho3_io::number::{dev_str, f64_str, parse_f64, parse_i64};
 use crate::CliError;
 
 /// Options of `rho3 diff`.
@@ -514,6 +514,7 @@ fn dup(file: &str, p: RowPos, id: &str) -> CliError {
         line: p.line,
         row: p.row,
         id: id.to_string(),
+        first_line: None,
     })
 }
 

@@ -14,11 +14,8 @@ mod cmd_calib;
 mod cmd_md;
 mod cmd_run;
 mod cmd_trafo;
-mod csvio;
 mod diff;
-mod fmt;
 
-use std::fmt as sfmt;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -26,16 +23,25 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use crate::cmd_trafo::{Direction, RtranMode, TrafoOpts};
-use crate::csvio::CsvError;
+use rho3_io::CsvError;
 
 /// An error that ends a command with exit status 2.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum CliError {
     /// Machine data could not be loaded.
-    Md(rho3_md::MdError),
+    #[error(transparent)]
+    Md(#[from] rho3_md::MdError),
     /// A CSV file is malformed or unreadable.
-    Csv(CsvError),
-    /// An output could not be written.
+    #[error(transparent)]
+    Csv(#[from] CsvError),
+    /// An output cannot be written.
+    #[error(transparent)]
+    Output(#[from] rho3_io::OutputError),
+    /// Standard output could not be written.
+    #[error("<stdout>: {0}")]
+    Stdout(std::io::Error),
+    /// An output failed while being written.
+    #[error("{file}: {source}")]
     Io {
         /// The file.
         file: String,
@@ -43,9 +49,11 @@ pub enum CliError {
         source: std::io::Error,
     },
     /// Options that do not fit together or name nothing.
+    #[error("{0}")]
     Usage(String),
     /// A calibration input is bad or cannot calibrate.
-    Calib(rho3_calib::CalibError),
+    #[error(transparent)]
+    Calib(#[from] rho3_calib::CalibError),
 }
 
 impl CliError {
@@ -55,30 +63,6 @@ impl CliError {
             file: file.to_string(),
             source,
         }
-    }
-}
-
-impl sfmt::Display for CliError {
-    fn fmt(&self, f: &mut sfmt::Formatter<'_>) -> sfmt::Result {
-        match self {
-            CliError::Md(e) => write!(f, "{e}"),
-            CliError::Csv(e) => write!(f, "{e}"),
-            CliError::Io { file, source } => write!(f, "{file}: {source}"),
-            CliError::Usage(m) => write!(f, "{m}"),
-            CliError::Calib(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl From<rho3_md::MdError> for CliError {
-    fn from(e: rho3_md::MdError) -> Self {
-        CliError::Md(e)
-    }
-}
-
-impl From<CsvError> for CliError {
-    fn from(e: CsvError) -> Self {
-        CliError::Csv(e)
     }
 }
 
@@ -501,7 +485,7 @@ fn print(s: &str) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
     out.write_all(s.as_bytes())
         .and_then(|()| out.flush())
-        .map_err(|e| CliError::io("<stdout>", e))
+        .map_err(CliError::Stdout)
 }
 
 fn run(cli: Cli) -> Result<ExitCode, CliError> {

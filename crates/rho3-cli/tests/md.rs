@@ -38,11 +38,11 @@ const INVALID: &[(&str, &str)] = &[
     ("max_iter_zero.toml", "39:12: limits.max_iter: must be an integer in 1..200 (MAX_ITER), got 0"),
     (
         "joints_reversed.toml",
-        "40:25: joints.max_deg[2]: must be >= joints.min_deg[2] = -80, got -90",
+        "40:25: joints.max_deg[2] (A3): must be >= joints.min_deg[2] = -80, got -90",
     ),
     (
         "dynamics_zero_speed.toml",
-        "34:37: dynamics.speed_deg_s[3]: must be a finite limit > 0, got 0",
+        "34:37: dynamics.speed_deg_s[3] (A4): must be a finite limit > 0, got 0",
     ),
 ];
 

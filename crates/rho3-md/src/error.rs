@@ -55,10 +55,11 @@ impl fmt::Display for Loc {
 
 /// An error in machine data. `Display` gives the one-line message
 /// `FILE:LINE:COL: KEY.PATH: RULE, got VALUE`.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum MdError {
     /// The file could not be read.
+    #[error("{file}: cannot read: {source}")]
     Io {
         /// The file name as given.
         file: String,
@@ -66,6 +67,7 @@ pub enum MdError {
         source: std::io::Error,
     },
     /// The text is not TOML.
+    #[error("{loc}: syntax: {message}")]
     Syntax {
         /// Where `toml` found the error.
         loc: Loc,
@@ -74,6 +76,10 @@ pub enum MdError {
     },
     /// Valid TOML outside the machine-data format: a dotted key, a `[section.sub]` header or a
     /// date-time.
+    #[error(
+        "{loc}: `{what}`: not machine data: dotted keys, [a.b] sub-tables and date-times are \
+         outside the format"
+    )]
     Unsupported {
         /// Where it is.
         loc: Loc,
@@ -81,6 +87,11 @@ pub enum MdError {
         what: String,
     },
     /// A key or section the schema does not have (`deny_unknown_fields`).
+    #[error(
+        "{loc}: {key}: unknown {} (allowed: {})",
+        if *.section { "section" } else { "key" },
+        .allowed.join(", ")
+    )]
     UnknownKey {
         /// Where the key is.
         loc: Loc,
@@ -92,6 +103,7 @@ pub enum MdError {
         allowed: &'static [&'static str],
     },
     /// A required key or section is absent.
+    #[error("{loc}: {key}: {}", missing_text(.key, *.section))]
     Missing {
         /// The section header for a key, line 1 column 1 for a section.
         loc: Loc,
@@ -101,6 +113,7 @@ pub enum MdError {
         section: bool,
     },
     /// A value of the wrong TOML type.
+    #[error("{loc}: {}: must be {expected}, got {got}", with_axis(.key))]
     WrongType {
         /// Where the value is.
         loc: Loc,
@@ -112,6 +125,7 @@ pub enum MdError {
         got: String,
     },
     /// A value of the right type that breaks a rule (finite, range, sign, exclusivity).
+    #[error("{loc}: {}: {rule}{}", with_axis(.key), got_text(.got))]
     Invalid {
         /// Where the value is.
         loc: Loc,
@@ -123,6 +137,7 @@ pub enum MdError {
         got: Option<String>,
     },
     /// The core rejected the record (`TRAFO_INIT35` or `set_limits`), or the slot is wrong.
+    #[error("{file}: the core rejected the machine data: {err}")]
     Core {
         /// The file the data came from.
         file: String,
@@ -177,60 +192,41 @@ impl MdError {
     }
 }
 
-impl fmt::Display for MdError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            MdError::Io { file, source } => write!(f, "{file}: cannot read: {source}"),
-            MdError::Syntax { loc, message } => write!(f, "{loc}: syntax: {message}"),
-            MdError::Unsupported { loc, what } => write!(
-                f,
-                "{loc}: `{what}`: not machine data: dotted keys, [a.b] sub-tables and \
-                 date-times are outside the format"
-            ),
-            MdError::UnknownKey {
-                loc,
-                key,
-                section,
-                allowed,
-            } => write!(
-                f,
-                "{loc}: {key}: unknown {} (allowed: {})",
-                if *section { "section" } else { "key" },
-                allowed.join(", ")
-            ),
-            MdError::Missing {
-                loc,
-                key,
-                section: true,
-            } => write!(f, "{loc}: {key}: required section [{key}] is missing"),
-            MdError::Missing { loc, key, .. } => write!(f, "{loc}: {key}: required key is missing"),
-            MdError::WrongType {
-                loc,
-                key,
-                expected,
-                got,
-            } => write!(f, "{loc}: {key}: must be {expected}, got {got}"),
-            MdError::Invalid {
-                loc,
-                key,
-                rule,
-                got: Some(got),
-            } => write!(f, "{loc}: {key}: {rule}, got {got}"),
-            MdError::Invalid { loc, key, rule, .. } => write!(f, "{loc}: {key}: {rule}"),
-            MdError::Core { file, err } => {
-                write!(f, "{file}: the core rejected the machine data: {err}")
-            }
-        }
+/// The per-axis arrays: their element `i` is axis A(i+1).
+const AXIS_ARRAYS: &[&str] = &[
+    "min_deg",
+    "max_deg",
+    "speed_deg_s",
+    "accel_deg_s2",
+    "jerk_deg_s3",
+    "offset_deg",
+    "axes_deg",
+];
+
+/// A key path, with the axis named after an element of a per-axis array:
+/// `dynamics.speed_deg_s[3] (A4)`.
+fn with_axis(key: &str) -> String {
+    let axis = key.strip_suffix(']').and_then(|k| k.rsplit_once('[')).and_then(|(arr, i)| {
+        let name = arr.rsplit('.').next().unwrap_or(arr);
+        let i: usize = i.parse().ok()?;
+        (AXIS_ARRAYS.contains(&name) && i < 6).then_some(i + 1)
+    });
+    match axis {
+        Some(a) => format!("{key} (A{a})"),
+        None => key.to_string(),
     }
 }
 
-impl std::error::Error for MdError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            MdError::Io { source, .. } => Some(source),
-            _ => None,
-        }
+fn missing_text(key: &str, section: bool) -> String {
+    if section {
+        format!("required section [{key}] is missing")
+    } else {
+        "required key is missing".into()
     }
+}
+
+fn got_text(got: &Option<String>) -> String {
+    got.as_ref().map_or(String::new(), |g| format!(", got {g}"))
 }
 
 #[cfg(test)]
@@ -281,5 +277,19 @@ mod tests {
             err: TransErr::KinOutOfRange,
         };
         assert_eq!(e.code(), 8);
+        let e = MdError::Invalid {
+            loc: loc(30, 16),
+            key: "dynamics.speed_deg_s[3]".into(),
+            rule: "must be a finite limit > 0".into(),
+            got: Some("0".into()),
+        };
+        assert_eq!(
+            e.to_string(),
+            "piap.toml:30:16: dynamics.speed_deg_s[3] (A4): must be a finite limit > 0, got 0"
+        );
+        assert_eq!(with_axis("joints.max_deg[2]"), "joints.max_deg[2] (A3)");
+        assert_eq!(with_axis("move[2].axes_deg[0]"), "move[2].axes_deg[0] (A1)");
+        assert_eq!(with_axis("base.xyz_mm[1]"), "base.xyz_mm[1]");
+        assert_eq!(with_axis("arm.l2"), "arm.l2");
     }
 }

@@ -290,7 +290,7 @@ mod tests {
             [
                 "m: limits.eps_ca: must be a finite number > 0, got 0",
                 "m: limits.max_iter: must be an integer in 1..200 (MAX_ITER), got 0",
-                "m: joints.max_deg[2]: must be >= joints.min_deg[2] = -10, got -20",
+                "m: joints.max_deg[2] (A3): must be >= joints.min_deg[2] = -10, got -20",
             ]
         );
 
@@ -300,8 +300,8 @@ mod tests {
         assert_eq!(
             msgs(&md),
             [
-                "m: zero.offset_deg[1]: must be a finite angle within +-180 degrees, got nan",
-                "m: zero.offset_deg[5]: must be a finite angle within +-180 degrees, got -200",
+                "m: zero.offset_deg[1] (A2): must be a finite angle within +-180 degrees, got nan",
+                "m: zero.offset_deg[5] (A6): must be a finite angle within +-180 degrees, got -200",
             ]
         );
     }

@@ -9,7 +9,9 @@
 //! machine data's `[dynamics]`, as the seed's figure 2 draws it. The run stops at the
 //! first cycle over a limit, or whose transformation fails, with a controller-style message
 //! ("axis speed exceeded A4: 412.3 deg/s > 280 deg/s at cycle 117"), keeping every cycle up
-//! to there. Method and decisions: `docs/cp-motion.md`.
+//! to there. [`report`] gives the run's summary table and per-cycle CSV as `rho3 run` prints
+//! and writes them; [`Program::single_move`] makes the program of one LIN or CIRC move.
+//! Method and decisions: `docs/cp-motion.md`.
 //!
 //! ## Conventions
 //! - Lengths in mm, angles in degrees, time in s (the IPO cycle in ms in program files).
@@ -29,7 +31,12 @@
 //! ```
 
 pub mod program;
+pub mod report;
 pub mod run;
 
-pub use program::{load_program, parse_program, press_tending, Move, MoveKind, Program, PtpTarget};
-pub use run::{run, MoveReport, Progress, Record, Run, RunStop};
+pub use program::{
+    load_program, parse_program, press_tending, Move, MoveKind, Program, PtpTarget, SingleMove,
+    SingleMoveError, Start,
+};
+pub use report::{csv_text, summary};
+pub use run::{run, MoveReport, PlanFailure, Progress, Record, Run, RunStop};

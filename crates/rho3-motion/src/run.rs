@@ -82,8 +82,9 @@ pub struct MoveReport {
     pub length_mm: f64,
 }
 
-/// Why a run stopped early.
-#[derive(Clone, Debug, PartialEq)]
+/// Why a run stopped early: `FILE:LINE:COL: move N: MESSAGE`.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{loc}: move {move_no}: {message}")]
 pub struct RunStop {
     /// The move, 1-based.
     pub move_no: usize,
@@ -96,11 +97,6 @@ pub struct RunStop {
     pub loc: Loc,
 }
 
-impl std::fmt::Display for RunStop {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: move {}: {}", self.loc, self.move_no, self.message)
-    }
-}
 
 /// A finished (or stopped) run.
 #[derive(Clone, Debug, PartialEq)]
@@ -157,6 +153,26 @@ fn tcp_rk(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &[f64; 3]) -> Result<[f64; 
     Ok(six(&rk))
 }
 
+/// Why a move cannot be planned.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PlanFailure {
+    /// The core's planner refused the move.
+    #[error("{}", plan_text(.0))]
+    Plan(PlanError),
+    /// The PTP target pose has no solution from the axes reached.
+    #[error("the PTP target pose has no solution: {0}")]
+    PtpPose(TransErr),
+}
+
+/// The core's planning message, with a goal pose's code said once.
+fn plan_text(e: &PlanError) -> String {
+    match e {
+        PlanError::Goal(t) => format!("the target pose has no solution: {t}"),
+        other => other.to_string(),
+    }
+}
+
 /// A planned move of either kind.
 enum Planned {
     Cp(Box<CpMove>),
@@ -194,7 +210,7 @@ pub fn run(
             out.stop = Some(RunStop {
                 move_no: 0,
                 cycle: 0,
-                message: format!("start axes: TRANS_ERR {} ({e})", e.code()),
+                message: format!("start axes: {e}"),
                 loc: start_loc,
             });
             return Ok(out);
@@ -329,7 +345,7 @@ pub fn run(
                 out.stop = Some(RunStop {
                     move_no: no,
                     cycle,
-                    message: format!("end of move: VTRAN failed, TRANS_ERR {} ({e})", e.code()),
+                    message: format!("end of move: VTRAN failed, {e}"),
                     loc: mv.loc.clone(),
                 });
                 return Ok(out);
@@ -347,9 +363,9 @@ fn plan(
     st: &AxisState,
     pose: &Frame,
     axis: &AxisLimits,
-) -> Result<Planned, String> {
+) -> Result<Planned, PlanFailure> {
     let ipo = program.ipo_s;
-    let plan_err = |e: PlanError| e.to_string();
+    let plan_err = PlanFailure::Plan;
     // LIN (no via point) and CIRC.
     let plan_cp =
         |g: &mut TTRAFO_GLOBAL, via: Option<&Vec3>, to: &[f64; 6], ori: Ori, lim: &CpLimits| {
@@ -385,12 +401,7 @@ fn plan(
                 PtpTarget::Pose(p) => {
                     let mut to = st.mk;
                     let rk = realfeld(p);
-                    rtran(g, &rk, &mut to).map_err(|e| {
-                        format!(
-                            "the PTP target pose has no solution: TRANS_ERR {} ({e})",
-                            e.code()
-                        )
-                    })?;
+                    rtran(g, &rk, &mut to).map_err(PlanFailure::PtpPose)?;
                     to
                 }
             };
@@ -404,15 +415,6 @@ fn plan(
     }
 }
 
-/// Median and maximum of a sample (0 for none).
-pub fn median_max(v: &mut [u64]) -> (u64, u64) {
-    if v.is_empty() {
-        return (0, 0);
-    }
-    v.sort_unstable();
-    (v[v.len() / 2], v[v.len() - 1])
-}
-
 impl Run {
     /// The records of move `no` (1-based).
     pub fn move_records(&self, no: usize) -> &[Record] {
@@ -420,6 +422,11 @@ impl Run {
             Some(m) => &self.records[m.first..m.first + m.cycles as usize],
             None => &[],
         }
+    }
+
+    /// `true` when no cycle ran (the start record only): a stop before the first cycle.
+    pub fn is_empty(&self) -> bool {
+        self.records.len() < 2
     }
 
     /// Total program time run (s).

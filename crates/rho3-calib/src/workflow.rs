@@ -1,0 +1,529 @@
+//! The calibration workflows behind `rho3 calibrate`, `rho3 calibrate poses` and `rho3
+//! calibrate simulate`, as one call each that returns every output as text: the caller
+//! decides where it goes (the command line writes the files all or none).
+
+use std::fmt::Write as _;
+
+use crate::error::CalibError;
+use crate::fit::{self, Stats};
+use crate::meas::{self, Measurement, PoseRow};
+use crate::model::{Model, ModelKind, ModelOpts, Nominal};
+use crate::output::{self, SummaryRow};
+use crate::poses::{self, CandidateOpts};
+use crate::{plot, sim};
+
+/// What [`calibrate`] works on.
+#[derive(Clone, Copy, Debug)]
+pub struct CalibrateInput<'a> {
+    /// The nominal machine data's TOML text (its comments and other keys are kept).
+    pub md_text: &'a str,
+    /// Its name in messages and in the outputs' headers.
+    pub md_name: &'a str,
+    /// The fit set.
+    pub meas: &'a [Measurement],
+    /// Its name.
+    pub meas_name: &'a str,
+    /// The validation set and its name, not used for the fit.
+    pub validate: Option<(&'a [Measurement], &'a str)>,
+    /// The name of the calibrated machine data, for the summary and the report.
+    pub output_name: &'a str,
+    /// The model whose result goes into the machine data.
+    pub model: ModelKind,
+    /// Estimate F1..F4 too (T35 model).
+    pub couplings: bool,
+    /// Make the Markdown report.
+    pub report: bool,
+    /// Make the SVG figure.
+    pub plot: bool,
+}
+
+/// Everything [`calibrate`] made.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// The calibrated machine data (TOML).
+    pub calibrated: String,
+    /// The registration (TOML).
+    pub registration: String,
+    /// The report (Markdown), when asked for.
+    pub report: Option<String>,
+    /// The figure (SVG), when asked for.
+    pub plot_svg: Option<String>,
+    /// The summary `rho3 calibrate` prints.
+    pub summary: String,
+}
+
+/// Calibrates: fits the T35 and the complete model to the fit set, chooses the one asked
+/// for, and makes every output (the calibrated machine data, the registration, the report,
+/// the figure, the summary) without writing anything. `progress(label, iteration, rms)` is
+/// called at every Levenberg-Marquardt iteration.
+pub fn calibrate(
+    o: &CalibrateInput<'_>,
+    progress: &mut dyn FnMut(&str, usize, f64),
+) -> Result<Outcome, CalibError> {
+    let md = rho3_md::parse_str(o.md_text, o.md_name)?;
+    let (text, md_name) = (o.md_text, o.md_name.to_string());
+    let fitset = o.meas;
+    let val = o.validate;
+    // Full poses when the fit set has o,a,t; the validation compares positions only.
+    let full = fitset.iter().all(|m| m.r.is_some());
+    let nominal = Nominal::from_md(&md);
+    let opts = |kind| {
+        let mut x = ModelOpts::new(kind);
+        x.full_pose = full;
+        x.couplings = kind == ModelKind::T35 && o.couplings;
+        x
+    };
+    let t35_model = Model::new(opts(ModelKind::T35), &nominal);
+    let complete_model = Model::new(opts(ModelKind::Complete), &nominal);
+    let t35 = fit::calibrate(&t35_model, fitset, &mut |it, rms| {
+        progress("T35 model", it, rms)
+    })?;
+    let complete = fit::calibrate(&complete_model, fitset, &mut |it, rms| {
+        progress("complete model", it, rms)
+    })?;
+
+    let vstats = |m: &Model| val.map(|(v, _)| Stats::model(m, v));
+    let (chosen, chosen_label) = match o.model {
+        ModelKind::T35 => (&t35, "T35 model"),
+        _ => (&complete, "complete model"),
+    };
+    let update = chosen.model.t35_update();
+    let written = chosen.model.t35_of(&update);
+    let mut rows = vec![
+        SummaryRow {
+            label: "nominal".into(),
+            fit: t35.before.clone(),
+            val: vstats(&t35.start),
+        },
+        SummaryRow {
+            label: "T35 model".into(),
+            fit: t35.after.clone(),
+            val: vstats(&t35.model),
+        },
+        SummaryRow {
+            label: "complete model".into(),
+            fit: complete.after.clone(),
+            val: vstats(&complete.model),
+        },
+    ];
+    if o.model != ModelKind::T35 {
+        rows.push(SummaryRow {
+            label: "complete -> T35 data".into(),
+            fit: Stats::model(&written, fitset),
+            val: vstats(&written),
+        });
+    }
+
+    let header = vec![
+        format!(
+            "calibrated by rho3 calibrate ({chosen_label}) from {} ({} poses{}) and {md_name}",
+            o.meas_name,
+            fitset.len(),
+            if full { ", full poses" } else { "" }
+        ),
+        format!(
+            "fit RMS {:.4} -> {:.4} mm{}",
+            rows[0].fit.rms,
+            Stats::model(&written, fitset).rms,
+            match (&rows[0].val, vstats(&written)) {
+                (Some(b), Some(a)) => format!(
+                    ", validation ({}) RMS {:.4} -> {:.4} mm",
+                    val.map_or("", |(_, name)| name),
+                    b.rms,
+                    a.rms
+                ),
+                _ => String::new(),
+            }
+        ),
+    ];
+    let calibrated = output::calibrated_toml(text, &md_name, &update, &header)?;
+    let reg = output::registration_toml(
+        &chosen.model.registration(),
+        &[format!(
+            "registration of {} (rho3 calibrate, {chosen_label})",
+            o.meas_name
+        )],
+    );
+    let ob = poses::observability(
+        &poses::blocks(
+            &chosen.start,
+            &fitset.iter().map(|m| m.mk).collect::<Vec<_>>(),
+        ),
+        &(0..fitset.len()).collect::<Vec<_>>(),
+    );
+    let report = o.report.then(|| {
+        let mut files = vec![
+            ("nominal machine data".to_string(), md_name.clone()),
+            ("measurements".to_string(), o.meas_name.to_string()),
+            (
+                "calibrated machine data".to_string(),
+                o.output_name.to_string(),
+            ),
+        ];
+        if let Some((_, v)) = val {
+            files.push(("validation".into(), v.to_string()));
+        }
+        let other = if o.model == ModelKind::T35 {
+            &complete
+        } else {
+            &t35
+        };
+        let other_label = if o.model == ModelKind::T35 {
+            "Complete model (for comparison)"
+        } else {
+            "T35 model (for comparison)"
+        };
+        output::report(&output::ReportInput {
+            title: format!(
+                "{} poses{}, {chosen_label} written to the machine data.",
+                fitset.len(),
+                if full {
+                    " (full poses)"
+                } else {
+                    " (positions)"
+                }
+            ),
+            files,
+            summary: &rows,
+            chosen,
+            others: vec![(other_label, other)],
+            observability: Some(ob),
+        })
+    });
+    let plot_svg = match o.plot {
+        true => {
+            let series: Vec<plot::ErrorSeries> = rows
+                .iter()
+                .take(3)
+                .map(|r| {
+                    (
+                        r.label.clone(),
+                        r.fit.errors.clone(),
+                        r.val.as_ref().map(|v| v.errors.clone()),
+                    )
+                })
+                .collect();
+            Some(plot::calibration_figure(&series)?)
+        }
+        false => None,
+    };
+
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "rho3 calibrate: {} poses ({}), {}{}",
+        fitset.len(),
+        if full { "full poses" } else { "positions" },
+        o.meas_name,
+        match val {
+            Some((v, _)) => format!(", validation {} poses", v.len()),
+            None => String::new(),
+        }
+    );
+    let _ = writeln!(s, "\n{}", output::summary(&rows));
+    let _ = writeln!(
+        s,
+        "{chosen_label}: {} of {} parameters identified, sigma {:.4} mm, condition number {:.1}, \
+         {} LM iterations",
+        chosen.ident.free.len(),
+        chosen.model.len(),
+        chosen.sigma,
+        chosen.cond,
+        chosen.iterations
+    );
+    for f in &chosen.ident.fixed {
+        let _ = writeln!(s, "  fixed {}: {}", f.name, f.reason);
+    }
+    let _ = writeln!(s, "\nwritten to {}:", o.output_name);
+    let _ = writeln!(
+        s,
+        "  arm l1..l7 (mm)     {}",
+        update
+            .l
+            .iter()
+            .map(|x| format!("{x:.4}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    let _ = writeln!(
+        s,
+        "  zero offset_deg     {}",
+        update
+            .z_deg
+            .iter()
+            .map(|x| format!("{x:.5}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    let _ = writeln!(
+        s,
+        "  tool xyz_mm         {}",
+        update
+            .tool_xyz
+            .iter()
+            .map(|x| format!("{x:.4}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
+    if let Some(t) = update.tool_oat {
+        let _ = writeln!(
+            s,
+            "  tool oat_deg        {}",
+            t.iter()
+                .map(|x| format!("{x:.5}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
+    if let Some(f) = update.f {
+        let _ = writeln!(
+            s,
+            "  coupling f1..f4     {}",
+            f.iter()
+                .map(|x| format!("{x:.7}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        );
+    }
+    if o.model != ModelKind::T35 {
+        let _ = writeln!(
+            s,
+            "  (the part of the complete model T35 can hold: twists, beta2, d2..d5, a5 + a4 and \
+             the last link are dropped; see the last summary line)"
+        );
+    }
+    Ok(Outcome {
+        calibrated,
+        registration: reg,
+        report,
+        plot_svg,
+        summary: s,
+    })
+}
+
+/// What [`choose_poses`] does.
+#[derive(Clone, Copy, Debug)]
+pub struct PosesInput {
+    /// Poses to choose.
+    pub n: usize,
+    /// Candidates to draw.
+    pub candidates: usize,
+    /// Random seed.
+    pub seed: u64,
+    /// TCP floor in the robot-foot frame (mm).
+    pub min_z_mm: Option<f64>,
+    /// The model whose parameters the poses should identify.
+    pub model: ModelKind,
+    /// Full poses will be measured.
+    pub full_pose: bool,
+    /// Random poses instead of optimised ones.
+    pub random: bool,
+}
+
+/// Chooses `o.n` poses to measure on `md` (or draws them at random): the pose file's text
+/// and the summary `rho3 calibrate poses` prints; `output` names the file in it.
+pub fn choose_poses(
+    md: &rho3_md::MachineData,
+    o: &PosesInput,
+    output: &str,
+) -> Result<(String, String), CalibError> {
+    let mut c = CandidateOpts::for_md(md);
+    c.count = o.candidates;
+    c.seed = o.seed;
+    c.min_z_mm = o.min_z_mm;
+    let cand = poses::candidates(md, &c)?;
+    let mut mo = ModelOpts::new(o.model);
+    mo.full_pose = o.full_pose;
+    let model = Model::new(mo, &Nominal::from_md(md));
+    let b = poses::blocks(&model, &cand);
+    let random = poses::random(cand.len(), o.n, o.seed);
+    if random.len() < o.n {
+        return Err(CalibError::Poses(format!(
+            "{} poses asked of {} candidates: draw more candidates",
+            o.n,
+            cand.len()
+        )));
+    }
+    let rnd = poses::observability(&b, &random);
+    let sel = if o.random {
+        poses::Selection {
+            chosen: random,
+            index: rnd,
+            sweeps: 0,
+            swaps: 0,
+        }
+    } else {
+        poses::select(&b, o.n)?
+    };
+    let rows: Vec<PoseRow> = sel
+        .chosen
+        .iter()
+        .enumerate()
+        .map(|(i, &k)| PoseRow {
+            id: format!("c{:03}", i + 1),
+            mk: cand[k],
+        })
+        .collect();
+    let i = sel.index;
+    let text = format!(
+        "rho3 calibrate poses: {} {} of {} reachable candidates ({} model, {} identifiable \
+         parameters, {}), {} exchange sweeps, {} swaps -> {}\n\
+         {:<18} {:>10} {:>12} {:>10} {:>12}\n\
+         {:<18} {:>10.4} {:>12.1} {:>10.4} {:>12.6}\n\
+         {:<18} {:>10.4} {:>12.1} {:>10.4} {:>12.6}\n",
+        o.n,
+        if o.random {
+            "chosen at random"
+        } else {
+            "optimised on O1"
+        },
+        cand.len(),
+        o.model.name(),
+        b.free.len(),
+        if o.full_pose {
+            "full poses"
+        } else {
+            "positions"
+        },
+        sel.sweeps,
+        sel.swaps,
+        output,
+        "observability",
+        "O1",
+        "O2 (cond)",
+        "O3",
+        "O4",
+        if o.random {
+            "written (random)"
+        } else {
+            "optimised"
+        },
+        i.o1,
+        i.o2,
+        i.o3,
+        i.o4,
+        "random, same n",
+        rnd.o1,
+        rnd.o2,
+        rnd.o3,
+        rnd.o4,
+    );
+    // A random set has no baseline of its own.
+    let keep = if o.random { 3 } else { 4 };
+    Ok((
+        meas::poses_csv(&rows),
+        text.lines().take(keep).map(|l| format!("{l}\n")).collect(),
+    ))
+}
+
+/// What [`simulate`] does.
+#[derive(Clone, Copy, Debug)]
+pub struct SimulateInput {
+    /// Position noise (mm, standard deviation per coordinate).
+    pub noise_mm: f64,
+    /// Orientation noise (deg per axis), full poses.
+    pub noise_deg: f64,
+    /// Write full poses.
+    pub full_pose: bool,
+    /// Random seed.
+    pub seed: u64,
+}
+
+/// Measures the robot `errors` makes of `md` at the poses `rows`, with noise: the
+/// measurement file's text and the summary `rho3 calibrate simulate` prints; `output` names
+/// the file in it.
+pub fn simulate(
+    md: &rho3_md::MachineData,
+    errors: &sim::Errors,
+    rows: &[meas::PoseRow],
+    o: &SimulateInput,
+    output: &str,
+) -> Result<(String, String), CalibError> {
+    if !(o.noise_mm.is_finite()
+        && o.noise_mm >= 0.0
+        && o.noise_deg.is_finite()
+        && o.noise_deg >= 0.0)
+    {
+        return Err(CalibError::Mixed(
+            "--noise-mm and --noise-deg must be finite and >= 0".into(),
+        ));
+    }
+    let truth = errors.truth(&Nominal::from_md(md), o.full_pose);
+    let m = sim::measure_rows(&truth, rows, o.noise_mm, o.noise_deg, o.seed);
+    let nominal = Model::new(ModelOpts::new(ModelKind::T35), &Nominal::from_md(md));
+    let start = fit::start(&nominal, &m).map(|s| Stats::model(&s, &m));
+    let summary = format!(
+        "rho3 calibrate simulate: {} poses, noise {} mm{} -> {}{}\n",
+        m.len(),
+        o.noise_mm,
+        if o.full_pose {
+            format!(" and {} deg, full poses", o.noise_deg)
+        } else {
+            String::new()
+        },
+        output,
+        match start {
+            Ok(s) => format!(
+                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration",
+                s.rms, s.max
+            ),
+            Err(_) => String::new(),
+        }
+    );
+    Ok((meas::measurements_csv(&m), summary))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn poses_simulation_and_calibration_chain_up() {
+        let md = rho3_md::piap120();
+        let p = PosesInput {
+            n: 30,
+            candidates: 600,
+            seed: 1,
+            min_z_mm: None,
+            model: ModelKind::T35,
+            full_pose: false,
+            random: false,
+        };
+        let (poses_csv, s) = choose_poses(&md, &p, "p.csv").unwrap();
+        assert!(s.starts_with("rho3 calibrate poses: 30 optimised on O1 of "), "{s}");
+        let rows = meas::parse_poses(&poses_csv, "p.csv").unwrap();
+        let mut e = sim::Errors::default();
+        e.arm.dl_mm[1] = 0.8;
+        let si = SimulateInput {
+            noise_mm: 0.0,
+            noise_deg: 0.0,
+            full_pose: false,
+            seed: 1,
+        };
+        let (meas_csv, s) = simulate(&md, &e, &rows, &si, "m.csv").unwrap();
+        assert!(s.starts_with("rho3 calibrate simulate: 30 poses, noise 0 mm -> m.csv"), "{s}");
+        let m = meas::parse_measurements(&meas_csv, "m.csv").unwrap();
+        let text = rho3_md::PIAP120_TOML;
+        let out = calibrate(
+            &CalibrateInput {
+                md_text: text,
+                md_name: "piap120.toml",
+                meas: &m,
+                meas_name: "m.csv",
+                validate: None,
+                output_name: "c.toml",
+                model: ModelKind::T35,
+                couplings: false,
+                report: true,
+                plot: true,
+            },
+            &mut |_, _, _| {},
+        )
+        .unwrap();
+        assert!(out.summary.contains("\nwritten to c.toml:\n"), "{}", out.summary);
+        let c = rho3_md::parse_str(&out.calibrated, "c.toml").unwrap();
+        assert!((c.arm.l2 - md.arm.l2 - 0.8).abs() < 1e-6, "{}", c.arm.l2);
+        assert!(out.report.unwrap().contains("T35 model"));
+        assert!(out.plot_svg.unwrap().starts_with("<svg"));
+    }
+}
