@@ -1,49 +1,152 @@
 //! `rho3 calibrate`, `rho3 calibrate poses`, `rho3 calibrate simulate`: thin commands over
-//! crates/rho3-calib. Every output is written to a temporary file and renamed into place, and
-//! only once everything has been computed.
+//! `rho3_calib::workflow`. Every output path is checked first; the files are written
+//! together at the end, and only once everything has been computed.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use rho3_calib::fit::{self, FitResult, Stats};
-use rho3_calib::meas::{self, Measurement, PoseRow};
-use rho3_calib::model::{Model, ModelKind, ModelOpts, Nominal};
-use rho3_calib::output::{self, SummaryRow};
-use rho3_calib::poses::{self, CandidateOpts};
-use rho3_calib::{plot, sim};
+use rho3_calib::model::ModelKind;
+use rho3_calib::workflow::{self, CalibrateInput, PosesInput, SimulateInput};
+use rho3_calib::{meas, sim};
+use rho3_io::Outputs;
 
 use crate::CliError;
 
-/// Options of `rho3 calibrate`.
-#[derive(Debug)]
-pub struct CalibrateOpts {
-    /// Nominal machine data.
-    pub md: PathBuf,
-    /// Measurements of the fit set.
-    pub meas: PathBuf,
-    /// Calibrated machine data to write.
-    pub output: PathBuf,
-    /// Registration file to write.
-    pub registration: Option<PathBuf>,
-    /// Validation measurements.
-    pub validate: Option<PathBuf>,
-    /// The model whose result goes into the machine data.
-    pub model: ModelKind,
-    /// Estimate F1..F4 too (T35 model).
-    pub couplings: bool,
-    /// Markdown report to write.
-    pub report: Option<PathBuf>,
-    /// SVG plot to write.
-    pub plot: Option<PathBuf>,
-    /// No summary on stdout.
-    pub quiet: bool,
+/// `rho3 calibrate` and its subcommands.
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct CalibrateCmd {
+    #[command(subcommand)]
+    sub: Option<CalibSub>,
+    #[command(flatten)]
+    run: CalibrateArgs,
 }
 
-/// Writes `text` to `path` atomically (temporary file in the same directory, then rename).
-fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    Ok(rho3_io::output::write_file(path, text.as_bytes())?)
+/// Which model's result goes into the machine data.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelArg {
+    /// L1..L7, zero offsets, tool (what TTRAN and the machine data hold).
+    T35,
+    /// Four DH errors a joint (Hayati at axes 2/3); only its T35 part is written.
+    Complete,
 }
+
+impl ModelArg {
+    fn kind(self) -> ModelKind {
+    match self {
+        ModelArg::T35 => ModelKind::T35,
+        ModelArg::Complete => ModelKind::Complete,
+    }
+    }
+}
+
+/// `rho3 calibrate`.
+#[derive(Args, Debug)]
+pub struct CalibrateArgs {
+    /// Nominal machine data (TOML).
+    #[arg(long, value_name = "NOMINAL.toml", required = true)]
+    md: Option<PathBuf>,
+    /// Measurements: id,mk1..mk6,x,y,z[,o,a,t].
+    #[arg(value_name = "MEAS.csv", required = true)]
+    meas: Option<PathBuf>,
+    /// The calibrated machine data: the nominal file with l1..l7, [zero] and the tool replaced,
+    /// comments and every other key kept.
+    #[arg(short, long, value_name = "CALIBRATED.toml", required = true)]
+    output: Option<PathBuf>,
+    /// Also write the registration (robot foot in the device frame) as xyz_mm / oat_deg.
+    #[arg(long, value_name = "REG.toml")]
+    registration: Option<PathBuf>,
+    /// Validation measurements (same format), not used for the fit.
+    #[arg(long, value_name = "VAL.csv")]
+    validate: Option<PathBuf>,
+    /// The model whose result is written.
+    #[arg(long, value_enum, default_value_t = ModelArg::T35)]
+    model: ModelArg,
+    /// Estimate the coupling factors F1..F4 too (T35 model).
+    #[arg(long)]
+    couplings: bool,
+    /// Write a Markdown report: estimates with standard deviations, fixed parameters and why,
+    /// correlations, condition number.
+    #[arg(long, value_name = "REPORT.md")]
+    report: Option<PathBuf>,
+    /// Write an SVG plot: error per pose before and after, CDF of the validation errors.
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+enum CalibSub {
+    /// Choose poses to measure: random reachable candidates, then greedy addition and
+    /// exchange on the observability index O1; prints O1..O4, writes id,mk1..mk6.
+    Poses(PosesArgs),
+    /// Measurements of a perturbed robot with Gaussian noise, for planning and tests.
+    Simulate(SimulateArgs),
+}
+
+/// `rho3 calibrate poses`.
+#[derive(Args, Debug)]
+pub struct PosesArgs {
+    /// Nominal machine data (its [joints] ranges bound the candidates).
+    #[arg(long, value_name = "NOMINAL.toml")]
+    md: PathBuf,
+    /// Poses to choose.
+    #[arg(short = 'n', long = "poses", value_name = "N", default_value_t = rho3_calib::poses::DEFAULT_POSES)]
+    n: usize,
+    /// The pose file to write.
+    #[arg(short, long, value_name = "POSES.csv")]
+    output: PathBuf,
+    /// Random reachable candidates to choose from.
+    #[arg(long, value_name = "N", default_value_t = rho3_calib::poses::DEFAULT_CANDIDATES)]
+    candidates: usize,
+    /// Random seed of the candidates.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Only poses with the TCP at least this high in the robot-foot frame (mm).
+    #[arg(long, value_name = "MM", allow_negative_numbers = true)]
+    min_z_mm: Option<f64>,
+    /// The model whose parameters the poses should identify.
+    #[arg(long, value_enum, default_value_t = ModelArg::T35)]
+    model: ModelArg,
+    /// Full poses (position and orientation) will be measured.
+    #[arg(long)]
+    full_pose: bool,
+    /// Choose the poses at random instead (a validation set, or the baseline).
+    #[arg(long)]
+    random: bool,
+}
+
+/// `rho3 calibrate simulate`.
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// Nominal machine data.
+    #[arg(long, value_name = "NOMINAL.toml")]
+    md: PathBuf,
+    /// The robot's errors and the registration (docs/calibration.md, "Simulation").
+    #[arg(long, value_name = "ERRORS.toml")]
+    errors: PathBuf,
+    /// Noise per coordinate (mm, standard deviation).
+    #[arg(long, value_name = "MM", default_value_t = 0.015, allow_negative_numbers = true)]
+    noise_mm: f64,
+    /// Orientation noise per axis (deg), with --full-pose.
+    #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_negative_numbers = true)]
+    noise_deg: f64,
+    /// Write full poses (o,a,t too).
+    #[arg(long)]
+    full_pose: bool,
+    /// Random seed of the noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Poses: id,mk1..mk6 (further columns ignored).
+    #[arg(value_name = "POSES.csv")]
+    poses: PathBuf,
+    /// The measurement file to write.
+    #[arg(short, long, value_name = "MEAS.csv")]
+    output: PathBuf,
+}
+
 
 fn read_md(path: &Path) -> Result<(String, rho3_md::MachineData), CliError> {
     let name = path.display().to_string();
@@ -58,481 +161,136 @@ fn read_md(path: &Path) -> Result<(String, rho3_md::MachineData), CliError> {
 }
 
 /// A spinner with the LM iterations, on a terminal only.
-struct Progress(Option<ProgressBar>);
-
-impl Progress {
-    fn new(quiet: bool) -> Progress {
-        if quiet || !std::io::stderr().is_terminal() {
-            return Progress(None);
-        }
-        let pb = ProgressBar::new_spinner();
-        pb.set_style(ProgressStyle::with_template("{spinner} {msg}").expect("template"));
-        Progress(Some(pb))
+fn spinner(quiet: bool) -> Option<ProgressBar> {
+    if quiet || !std::io::stderr().is_terminal() {
+        return None;
     }
-
-    fn run(&self, label: &str, model: &Model, meas: &[Measurement]) -> Result<FitResult, CliError> {
-        let mut cb = |it: usize, rms: f64| {
-            if let Some(pb) = &self.0 {
-                pb.set_message(format!(
-                    "{label}: LM iteration {it}, RMS residual {rms:.4} mm"
-                ));
-                pb.tick();
-            }
-        };
-        let r = fit::calibrate(model, meas, &mut cb).map_err(CliError::Calib);
-        if let Some(pb) = &self.0 {
-            pb.set_message(String::new());
-        }
-        r
-    }
-
-    fn finish(self) {
-        if let Some(pb) = self.0 {
-            pb.finish_and_clear();
-        }
-    }
+    let pb = ProgressBar::new_spinner();
+    pb.set_style(
+        ProgressStyle::with_template("{spinner} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+    );
+    Some(pb)
 }
 
-/// `rho3 calibrate`: the summary it prints.
-pub fn calibrate(o: &CalibrateOpts) -> Result<String, CliError> {
-    let (text, md) = read_md(&o.md)?;
-    let md_name = o.md.display().to_string();
-    let fitset = meas::read_measurements(&o.meas).map_err(CliError::Calib)?;
-    let val = match &o.validate {
-        Some(p) => Some(meas::read_measurements(p).map_err(CliError::Calib)?),
-        None => None,
+/// `rho3 calibrate [poses|simulate]`: the summary it prints (empty with `-q`).
+pub fn run(c: &CalibrateCmd, quiet: bool) -> Result<String, CliError> {
+    let s = match &c.sub {
+        None => calibrate(&c.run, quiet)?,
+        Some(CalibSub::Poses(a)) => poses(a)?,
+        Some(CalibSub::Simulate(a)) => simulate(a)?,
     };
-    // Full poses when the fit set has o,a,t; the validation compares positions only.
-    let full = fitset.iter().all(|m| m.r.is_some());
-    let nominal = Nominal::from_md(&md);
-    let opts = |kind| {
-        let mut x = ModelOpts::new(kind);
-        x.full_pose = full;
-        x.couplings = kind == ModelKind::T35 && o.couplings;
-        x
-    };
-    let t35_model = Model::new(opts(ModelKind::T35), &nominal);
-    let complete_model = Model::new(opts(ModelKind::Complete), &nominal);
-    let progress = Progress::new(o.quiet);
-    let t35 = progress.run("T35 model", &t35_model, &fitset);
-    let complete = t35
-        .as_ref()
-        .ok()
-        .map(|_| progress.run("complete model", &complete_model, &fitset));
-    progress.finish();
-    let t35 = t35?;
-    let complete = complete.expect("after a T35 fit")?;
+    Ok(if quiet { String::new() } else { s })
+}
 
-    let vstats = |m: &Model| val.as_ref().map(|v| Stats::model(m, v));
-    let (chosen, chosen_label) = match o.model {
-        ModelKind::T35 => (&t35, "T35 model"),
-        _ => (&complete, "complete model"),
+fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
+    let (Some(md), Some(meas_path), Some(output)) = (&a.md, &a.meas, &a.output) else {
+        return Err(CliError::Usage(
+            "calibrate needs --md NOMINAL.toml MEAS.csv -o CALIBRATED.toml".into(),
+        ));
     };
-    let update = chosen.model.t35_update();
-    let written = chosen.model.t35_of(&update);
-    let mut rows = vec![
-        SummaryRow {
-            label: "nominal".into(),
-            fit: t35.before.clone(),
-            val: vstats(&t35.start),
+    let mut outputs = Outputs::new();
+    let out_i = outputs.add(output)?;
+    let reg_i = a.registration.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let report_i = a.report.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let plot_i = a.plot.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let (text, _) = read_md(md)?;
+    let md_name = md.display().to_string();
+    let fitset = meas::read_measurements(meas_path)?;
+    let val = a.validate.as_deref().map(meas::read_measurements).transpose()?;
+    let val_name = a.validate.as_ref().map(|p| p.display().to_string());
+    let meas_name = meas_path.display().to_string();
+    let output_name = output.display().to_string();
+    let pb = spinner(quiet);
+    let r = workflow::calibrate(
+        &CalibrateInput {
+            md_text: &text,
+            md_name: &md_name,
+            meas: &fitset,
+            meas_name: &meas_name,
+            validate: val.as_deref().zip(val_name.as_deref()),
+            output_name: &output_name,
+            model: a.model.kind(),
+            couplings: a.couplings,
+            report: a.report.is_some(),
+            plot: a.plot.is_some(),
         },
-        SummaryRow {
-            label: "T35 model".into(),
-            fit: t35.after.clone(),
-            val: vstats(&t35.model),
-        },
-        SummaryRow {
-            label: "complete model".into(),
-            fit: complete.after.clone(),
-            val: vstats(&complete.model),
-        },
-    ];
-    if o.model != ModelKind::T35 {
-        rows.push(SummaryRow {
-            label: "complete -> T35 data".into(),
-            fit: Stats::model(&written, &fitset),
-            val: vstats(&written),
-        });
-    }
-
-    let header = vec![
-        format!(
-            "calibrated by rho3 calibrate ({chosen_label}) from {} ({} poses{}) and {md_name}",
-            o.meas.display(),
-            fitset.len(),
-            if full { ", full poses" } else { "" }
-        ),
-        format!(
-            "fit RMS {:.4} -> {:.4} mm{}",
-            rows[0].fit.rms,
-            Stats::model(&written, &fitset).rms,
-            match (&rows[0].val, vstats(&written)) {
-                (Some(b), Some(a)) => format!(
-                    ", validation ({}) RMS {:.4} -> {:.4} mm",
-                    o.validate
-                        .as_ref()
-                        .map(|p| p.display().to_string())
-                        .unwrap_or_default(),
-                    b.rms,
-                    a.rms
-                ),
-                _ => String::new(),
+        &mut |label, it, rms| {
+            if let Some(pb) = &pb {
+                pb.set_message(format!("{label}: LM iteration {it}, RMS residual {rms:.4} mm"));
+                pb.tick();
             }
-        ),
-    ];
-    let calibrated =
-        output::calibrated_toml(&text, &md_name, &update, &header).map_err(CliError::Calib)?;
-    let reg = output::registration_toml(
-        &chosen.model.registration(),
-        &[format!(
-            "registration of {} (rho3 calibrate, {chosen_label})",
-            o.meas.display()
-        )],
+        },
     );
-    let ob = poses::observability(
-        &poses::blocks(
-            &chosen.start,
-            &fitset.iter().map(|m| m.mk).collect::<Vec<_>>(),
-        ),
-        &(0..fitset.len()).collect::<Vec<_>>(),
-    );
-    let report = o.report.as_ref().map(|_| {
-        let mut files = vec![
-            ("nominal machine data".to_string(), md_name.clone()),
-            ("measurements".to_string(), o.meas.display().to_string()),
-            (
-                "calibrated machine data".to_string(),
-                o.output.display().to_string(),
-            ),
-        ];
-        if let Some(v) = &o.validate {
-            files.push(("validation".into(), v.display().to_string()));
-        }
-        let other = if o.model == ModelKind::T35 {
-            &complete
-        } else {
-            &t35
-        };
-        let other_label = if o.model == ModelKind::T35 {
-            "Complete model (for comparison)"
-        } else {
-            "T35 model (for comparison)"
-        };
-        output::report(&output::ReportInput {
-            title: format!(
-                "{} poses{}, {chosen_label} written to the machine data.",
-                fitset.len(),
-                if full {
-                    " (full poses)"
-                } else {
-                    " (positions)"
-                }
-            ),
-            files,
-            summary: &rows,
-            chosen,
-            others: vec![(other_label, other)],
-            observability: Some(ob),
-        })
-    });
-    let plot_svg = match &o.plot {
-        Some(_) => {
-            let series: Vec<plot::ErrorSeries> = rows
-                .iter()
-                .take(3)
-                .map(|r| {
-                    (
-                        r.label.clone(),
-                        r.fit.errors.clone(),
-                        r.val.as_ref().map(|v| v.errors.clone()),
-                    )
-                })
-                .collect();
-            Some(
-                plot::calibration_figure(&series)
-                    .map_err(|e| CliError::Usage(format!("plot: {e}")))?,
-            )
-        }
-        None => None,
-    };
-
-    write_file(&o.output, &calibrated)?;
-    if let Some(p) = &o.registration {
-        write_file(p, &reg)?;
+    if let Some(pb) = pb {
+        pb.finish_and_clear();
     }
-    if let (Some(p), Some(r)) = (&o.report, &report) {
-        write_file(p, r)?;
+    let r = r?;
+    outputs.write(out_i, r.calibrated.as_bytes())?;
+    if let Some(i) = reg_i {
+        outputs.write(i, r.registration.as_bytes())?;
     }
-    if let (Some(p), Some(s)) = (&o.plot, &plot_svg) {
-        write_file(p, s)?;
+    if let (Some(i), Some(t)) = (report_i, &r.report) {
+        outputs.write(i, t.as_bytes())?;
     }
-
-    let mut s = String::new();
-    use std::fmt::Write as _;
-    let _ = writeln!(
-        s,
-        "rho3 calibrate: {} poses ({}), {}{}",
-        fitset.len(),
-        if full { "full poses" } else { "positions" },
-        o.meas.display(),
-        match &val {
-            Some(v) => format!(", validation {} poses", v.len()),
-            None => String::new(),
-        }
-    );
-    let _ = writeln!(s, "\n{}", output::summary(&rows));
-    let _ = writeln!(
-        s,
-        "{chosen_label}: {} of {} parameters identified, sigma {:.4} mm, condition number {:.1}, \
-         {} LM iterations",
-        chosen.ident.free.len(),
-        chosen.model.len(),
-        chosen.sigma,
-        chosen.cond,
-        chosen.iterations
-    );
-    for f in &chosen.ident.fixed {
-        let _ = writeln!(s, "  fixed {}: {}", f.name, f.reason);
+    if let (Some(i), Some(t)) = (plot_i, &r.plot_svg) {
+        outputs.write(i, t.as_bytes())?;
     }
-    let _ = writeln!(s, "\nwritten to {}:", o.output.display());
-    let _ = writeln!(
-        s,
-        "  arm l1..l7 (mm)     {}",
-        update
-            .l
-            .iter()
-            .map(|x| format!("{x:.4}"))
-            .collect::<Vec<_>>()
-            .join(" ")
-    );
-    let _ = writeln!(
-        s,
-        "  zero offset_deg     {}",
-        update
-            .z_deg
-            .iter()
-            .map(|x| format!("{x:.5}"))
-            .collect::<Vec<_>>()
-            .join(" ")
-    );
-    let _ = writeln!(
-        s,
-        "  tool xyz_mm         {}",
-        update
-            .tool_xyz
-            .iter()
-            .map(|x| format!("{x:.4}"))
-            .collect::<Vec<_>>()
-            .join(" ")
-    );
-    if let Some(t) = update.tool_oat {
-        let _ = writeln!(
-            s,
-            "  tool oat_deg        {}",
-            t.iter()
-                .map(|x| format!("{x:.5}"))
-                .collect::<Vec<_>>()
-                .join(" ")
-        );
-    }
-    if let Some(f) = update.f {
-        let _ = writeln!(
-            s,
-            "  coupling f1..f4     {}",
-            f.iter()
-                .map(|x| format!("{x:.7}"))
-                .collect::<Vec<_>>()
-                .join(" ")
-        );
-    }
-    if o.model != ModelKind::T35 {
-        let _ = writeln!(
-            s,
-            "  (the part of the complete model T35 can hold: twists, beta2, d2..d5, a5 + a4 and \
-             the last link are dropped; see the last summary line)"
-        );
-    }
+    outputs.commit()?;
+    let mut s = r.summary;
     for (what, p) in [
-        ("registration", &o.registration),
-        ("report", &o.report),
-        ("plot", &o.plot),
+        ("registration", &a.registration),
+        ("report", &a.report),
+        ("plot", &a.plot),
     ] {
         if let Some(p) = p {
-            let _ = writeln!(s, "{what}: {}", p.display());
+            s.push_str(&format!("{what}: {}\n", p.display()));
         }
     }
     Ok(s)
 }
 
-/// Options of `rho3 calibrate poses`.
-#[derive(Debug)]
-pub struct PosesOpts {
-    /// Nominal machine data.
-    pub md: PathBuf,
-    /// Poses to choose.
-    pub n: usize,
-    /// Pose file to write.
-    pub output: PathBuf,
-    /// Candidates to draw.
-    pub candidates: usize,
-    /// Random seed.
-    pub seed: u64,
-    /// TCP floor in the robot-foot frame (mm).
-    pub min_z_mm: Option<f64>,
-    /// The model whose parameters the poses should identify.
-    pub model: ModelKind,
-    /// Full poses will be measured.
-    pub full_pose: bool,
-    /// Random poses instead of optimised ones.
-    pub random: bool,
+fn poses(a: &PosesArgs) -> Result<String, CliError> {
+    let mut outputs = Outputs::new();
+    let i = outputs.add(&a.output)?;
+    let (_, md) = read_md(&a.md)?;
+    let (csv, s) = workflow::choose_poses(
+        &md,
+        &PosesInput {
+            n: a.n,
+            candidates: a.candidates,
+            seed: a.seed,
+            min_z_mm: a.min_z_mm,
+            model: a.model.kind(),
+            full_pose: a.full_pose,
+            random: a.random,
+        },
+        &a.output.display().to_string(),
+    )?;
+    outputs.write(i, csv.as_bytes())?;
+    outputs.commit()?;
+    Ok(s)
 }
 
-/// `rho3 calibrate poses`: the summary it prints.
-pub fn poses(o: &PosesOpts) -> Result<String, CliError> {
-    let (_, md) = read_md(&o.md)?;
-    let mut c = CandidateOpts::for_md(&md);
-    c.count = o.candidates;
-    c.seed = o.seed;
-    c.min_z_mm = o.min_z_mm;
-    let cand = poses::candidates(&md, &c).map_err(CliError::Calib)?;
-    let mut mo = ModelOpts::new(o.model);
-    mo.full_pose = o.full_pose;
-    let model = Model::new(mo, &Nominal::from_md(&md));
-    let b = poses::blocks(&model, &cand);
-    let random = poses::random(cand.len(), o.n, o.seed);
-    if random.len() < o.n {
-        return Err(CliError::Calib(rho3_calib::CalibError::Poses(format!(
-            "{} poses asked of {} candidates: draw more candidates",
-            o.n,
-            cand.len()
-        ))));
-    }
-    let rnd = poses::observability(&b, &random);
-    let sel = if o.random {
-        poses::Selection {
-            chosen: random,
-            index: rnd,
-            sweeps: 0,
-            swaps: 0,
-        }
-    } else {
-        poses::select(&b, o.n).map_err(CliError::Calib)?
-    };
-    let rows: Vec<PoseRow> = sel
-        .chosen
-        .iter()
-        .enumerate()
-        .map(|(i, &k)| PoseRow {
-            id: format!("c{:03}", i + 1),
-            mk: cand[k],
-        })
-        .collect();
-    write_file(&o.output, &meas::poses_csv(&rows))?;
-    let i = sel.index;
-    let text = format!(
-        "rho3 calibrate poses: {} {} of {} reachable candidates ({} model, {} identifiable \
-         parameters, {}), {} exchange sweeps, {} swaps -> {}\n\
-         {:<18} {:>10} {:>12} {:>10} {:>12}\n\
-         {:<18} {:>10.4} {:>12.1} {:>10.4} {:>12.6}\n\
-         {:<18} {:>10.4} {:>12.1} {:>10.4} {:>12.6}\n",
-        o.n,
-        if o.random {
-            "chosen at random"
-        } else {
-            "optimised on O1"
+fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
+    let mut outputs = Outputs::new();
+    let i = outputs.add(&a.output)?;
+    let (_, md) = read_md(&a.md)?;
+    let errors = sim::Errors::load(&a.errors)?;
+    let rows = meas::read_poses(&a.poses)?;
+    let (csv, s) = workflow::simulate(
+        &md,
+        &errors,
+        &rows,
+        &SimulateInput {
+            noise_mm: a.noise_mm,
+            noise_deg: a.noise_deg,
+            full_pose: a.full_pose,
+            seed: a.seed,
         },
-        cand.len(),
-        o.model.name(),
-        b.free.len(),
-        if o.full_pose {
-            "full poses"
-        } else {
-            "positions"
-        },
-        sel.sweeps,
-        sel.swaps,
-        o.output.display(),
-        "observability",
-        "O1",
-        "O2 (cond)",
-        "O3",
-        "O4",
-        if o.random {
-            "written (random)"
-        } else {
-            "optimised"
-        },
-        i.o1,
-        i.o2,
-        i.o3,
-        i.o4,
-        "random, same n",
-        rnd.o1,
-        rnd.o2,
-        rnd.o3,
-        rnd.o4,
-    );
-    // A random set has no baseline of its own.
-    let keep = if o.random { 3 } else { 4 };
-    Ok(text.lines().take(keep).map(|l| format!("{l}\n")).collect())
-}
-
-/// Options of `rho3 calibrate simulate`.
-#[derive(Debug)]
-pub struct SimulateOpts {
-    /// Nominal machine data.
-    pub md: PathBuf,
-    /// Errors file.
-    pub errors: PathBuf,
-    /// Position noise (mm).
-    pub noise_mm: f64,
-    /// Orientation noise (deg), full poses.
-    pub noise_deg: f64,
-    /// Write full poses.
-    pub full_pose: bool,
-    /// Random seed.
-    pub seed: u64,
-    /// Pose file.
-    pub poses: PathBuf,
-    /// Measurement file to write.
-    pub output: PathBuf,
-}
-
-/// `rho3 calibrate simulate`: the summary it prints.
-pub fn simulate(o: &SimulateOpts) -> Result<String, CliError> {
-    let (_, md) = read_md(&o.md)?;
-    if !(o.noise_mm.is_finite()
-        && o.noise_mm >= 0.0
-        && o.noise_deg.is_finite()
-        && o.noise_deg >= 0.0)
-    {
-        return Err(CliError::Usage(
-            "--noise-mm and --noise-deg must be finite and >= 0".into(),
-        ));
-    }
-    let errors = sim::Errors::load(&o.errors).map_err(CliError::Calib)?;
-    let rows = meas::read_poses(&o.poses).map_err(CliError::Calib)?;
-    let truth = errors.truth(&Nominal::from_md(&md), o.full_pose);
-    let m = sim::measure_rows(&truth, &rows, o.noise_mm, o.noise_deg, o.seed);
-    write_file(&o.output, &meas::measurements_csv(&m))?;
-    let nominal = Model::new(ModelOpts::new(ModelKind::T35), &Nominal::from_md(&md));
-    let start = fit::start(&nominal, &m).map(|s| Stats::model(&s, &m));
-    Ok(format!(
-        "rho3 calibrate simulate: {} poses, noise {} mm{} -> {}{}\n",
-        m.len(),
-        o.noise_mm,
-        if o.full_pose {
-            format!(" and {} deg, full poses", o.noise_deg)
-        } else {
-            String::new()
-        },
-        o.output.display(),
-        match start {
-            Ok(s) => format!(
-                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration",
-                s.rms, s.max
-            ),
-            Err(_) => String::new(),
-        }
-    ))
+        &a.output.display().to_string(),
+    )?;
+    outputs.write(i, csv.as_bytes())?;
+    outputs.commit()?;
+    Ok(s)
 }

@@ -7,12 +7,13 @@ use rho3_md::{MachineData, ToolOrientation};
 use rho3_t35::layout::{layout_entries, variant_entries};
 use rho3_t35::{FTRAFO_GLOBAL, THOMO_TRAMA, TTRAFO_GLOBAL};
 
-use rho3_io::number::f64_str;
+use rho3_md::tree::fmt_num;
+
 use crate::CliError;
 
 /// `rho3 md check`: one line per file, `FILE: ok (...)` on stdout or the error on stderr.
 /// Returns `true` when every file is valid.
-pub fn check(files: &[PathBuf], all: bool) -> bool {
+pub fn check(files: &[PathBuf], all: bool, quiet: bool) -> bool {
     let mut ok = true;
     for f in files {
         let name = f.display().to_string();
@@ -26,6 +27,7 @@ pub fn check(files: &[PathBuf], all: bool) -> bool {
         };
         match rho3_md::parse_str_all(&text, &name) {
             Ok(md) => match md.init_slot(&mut TTRAFO_GLOBAL::zeroed()) {
+                Ok(()) if quiet => {}
                 Ok(()) => println!(
                     "{name}: ok ({}, {} axes, PM_1 {:+})",
                     md.robot.name, md.robot.axes, md.robot.pm_1
@@ -47,12 +49,98 @@ pub fn check(files: &[PathBuf], all: bool) -> bool {
     ok
 }
 
+/// A number as `md show` prints it: the shortest form that reads back to the same value,
+/// `0` for either zero.
+fn num(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else {
+        fmt_num(x)
+    }
+}
+
 fn row(s: &mut String, name: &str, v: &[f64]) {
     let _ = write!(s, "  {name:<24}");
     for &x in v {
-        let _ = write!(s, " {:>24}", f64_str(x));
+        let _ = write!(s, " {:>22}", num(x));
     }
     s.push('\n');
+}
+
+/// A key of a section: its value, or the default it takes, marked.
+fn keyed(s: &mut String, key: &str, given: Option<&[f64]>, default: &[f64]) {
+    let (v, mark) = match given {
+        Some(v) => (v, ""),
+        None => (default, "  (default)"),
+    };
+    let vals: Vec<String> = v.iter().map(|x| num(*x)).collect();
+    let _ = writeln!(s, "  {key:<24} {}{mark}", vals.join("  "));
+}
+
+/// Every section of the file as the product uses it, with the defaults marked.
+fn sections(s: &mut String, md: &MachineData) {
+    let _ = writeln!(s, "\nsections (mm, deg; (default): not in the file)");
+    let _ = writeln!(
+        s,
+        "  [robot]                  rtyp {}, axes {}, pm_1 {:+}",
+        md.robot.rtyp, md.robot.axes, md.robot.pm_1
+    );
+    keyed(s, "[arm] l1..l8", Some(&md.arm.to_array()), &[]);
+    keyed(s, "[coupling] f1..f4", Some(&md.coupling.to_array()), &[]);
+    keyed(s, "[base] xyz_mm", Some(&md.base.xyz_mm), &[]);
+    keyed(s, "[base] oat_deg", Some(&md.base.oat_deg), &[]);
+    keyed(s, "[tool] xyz_mm", Some(&md.tool.xyz_mm), &[]);
+    match md.tool.orientation {
+        ToolOrientation::Oat(o) => keyed(s, "[tool] oat_deg", Some(&o), &[]),
+        ToolOrientation::Zxz(z) => keyed(s, "[tool] zxz_deg", Some(&z), &[]),
+    }
+    let l = &md.limits;
+    let d = rho3_t35::Limits::default();
+    for (k, v, def) in [
+        ("[limits] tol_pos_mm", l.tol_pos_mm, d.tol_pos),
+        ("[limits] eps_wrist", l.eps_wrist, d.eps_wrist),
+        ("[limits] eps_axis1_mm", l.eps_axis1_mm, d.eps_axis1),
+        ("[limits] eps_axis2_mm", l.eps_axis2_mm, d.eps_axis2),
+        ("[limits] eps_stretched", l.eps_stretched, d.eps_stretched),
+        ("[limits] eps_folded", l.eps_folded, d.eps_folded),
+        ("[limits] eps_ca", l.eps_ca, d.eps_ca),
+        (
+            "[limits] max_iter",
+            l.max_iter.map(|x| x as f64),
+            f64::from(d.max_iter),
+        ),
+    ] {
+        keyed(s, k, v.as_ref().map(std::slice::from_ref), &[def]);
+    }
+    match &md.joints {
+        Some(j) => {
+            keyed(s, "[joints] min_deg A1..A6", Some(&j.min_deg), &[]);
+            keyed(s, "[joints] max_deg A1..A6", Some(&j.max_deg), &[]);
+        }
+        None => {
+            let _ = writeln!(s, "  {:<24} none (no ranges reported)", "[joints]");
+        }
+    }
+    let dy = &md.dynamics;
+    keyed(
+        s,
+        "[dynamics] speed_deg_s",
+        dy.speed_deg_s.as_ref().map(|v| &v[..]),
+        &rho3_md::DEFAULT_SPEED_DEG_S,
+    );
+    keyed(
+        s,
+        "[dynamics] accel_deg_s2",
+        dy.accel_deg_s2.as_ref().map(|v| &v[..]),
+        &rho3_md::DEFAULT_ACCEL_DEG_S2,
+    );
+    keyed(
+        s,
+        "[dynamics] jerk_deg_s3",
+        dy.jerk_deg_s3.as_ref().map(|v| &v[..]),
+        &rho3_md::DEFAULT_JERK_DEG_S3,
+    );
+    keyed(s, "[zero] offset_deg", Some(&md.zero.offset_deg), &[]);
 }
 
 fn frame(s: &mut String, name: &str, what: &str, h: &THOMO_TRAMA) {
@@ -83,6 +171,7 @@ fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "machine data: {name}");
     let _ = writeln!(s, "  name                     {}", md.robot.name);
+    sections(&mut s, md);
     let _ = writeln!(s, "\nTTRAN (lengths mm, angles deg)");
     let _ = writeln!(s, "  RTYP                     {}", t.RTYP);
     let _ = writeln!(s, "  GK_ERLAUBT               {}", t.GK_ERLAUBT);
@@ -137,8 +226,8 @@ fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
     for (n, x) in consts {
         row(&mut s, n, &[*x]);
     }
-    let _ = writeln!(s, "  {:<24} {:>24}", "PM_1", v.PM_1);
-    let _ = writeln!(s, "  {:<24} {:>24}", "MAX_ITER", v.MAX_ITER);
+    let _ = writeln!(s, "  {:<24} {:>22}", "PM_1", v.PM_1);
+    let _ = writeln!(s, "  {:<24} {:>22}", "MAX_ITER", v.MAX_ITER);
     let _ = writeln!(
         s,
         "\nzero offsets ([zero] offset_deg, deg; ZERO_OFS in rad)"
@@ -198,6 +287,16 @@ mod tests {
             assert!(s.contains(want), "{want} missing in\n{s}");
         }
         // L2_MAL_2 = 2 * 1150.
-        assert!(s.contains("2.3000000000000000E+003"), "{s}");
+        let l2 = s.lines().find(|l| l.contains("L2_MAL_2 = 2*L2")).unwrap();
+        assert_eq!(l2.split_whitespace().last(), Some("2300"), "{s}");
+        // Every section, the defaults marked.
+        for want in [
+            "[dynamics] speed_deg_s   120  115  120  280  250  350  (default)",
+            "[limits] max_iter        30  (default)",
+            "[zero] offset_deg",
+            "[joints]                 none",
+        ] {
+            assert!(s.contains(want), "{want} missing in\n{s}");
+        }
     }
 }

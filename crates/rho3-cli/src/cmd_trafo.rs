@@ -13,6 +13,7 @@
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
+use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rho3_md::MachineData;
 use rho3_t35::{ik, trans_err_text, TransErr, REALFELD, T35};
@@ -59,21 +60,204 @@ pub enum RtranMode {
     Config(ik::Config, bool),
 }
 
-/// Options of `rho3 vtran` / `rho3 rtran`.
-#[derive(Clone, Debug)]
-pub struct TrafoOpts {
-    /// Machine-data file; `None`: the embedded piap120.
+/// The options `vtran` and `rtran` share.
+#[derive(Args, Debug)]
+pub struct TrafoArgs {
+    /// Machine-data TOML file [default: the embedded fixtures/md/piap120.toml].
+    #[arg(long, value_name = "FILE")]
     pub md: Option<PathBuf>,
-    /// The slot the machine data goes into.
+    /// The KIN slot (1..10) the machine data is loaded into; rows with another kin get
+    /// TRANS_ERR 9 (slot not initialised) or 8 (kin out of 1..10).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(i8).range(1..=10))]
     pub kin: i8,
-    /// Input file; `None` or `-`: standard input.
+    /// Input CSV file, `-` or nothing for standard input.
+    #[arg(value_name = "INPUT")]
     pub input: Option<PathBuf>,
-    /// Output file; `None` or `-`: standard output.
+    /// Output CSV file [default: standard output]. Written to a temporary file in the same
+    /// directory and renamed at the end: an error or interruption leaves no partial file.
+    #[arg(short, long, value_name = "OUTPUT")]
     pub output: Option<PathBuf>,
-    /// No summary on stderr.
-    pub quiet: bool,
-    /// RTRAN only: which solutions.
-    pub mode: RtranMode,
+}
+
+/// `rho3 vtran`.
+#[derive(Args, Debug)]
+pub struct VtranArgs {
+    #[command(flatten)]
+    pub t: TrafoArgs,
+    /// One point instead of a file: machine axes MK1,...,MKN (deg, N = 6..20). On a terminal
+    /// the result is shown with fixed decimals, else as a CSV row (which `rho3 rtran` reads).
+    #[arg(long, value_name = "MK1,...,MK6", value_parser = parse_axes, allow_hyphen_values = true, conflicts_with = "input")]
+    pub axes: Option<Vec<f64>>,
+}
+
+/// `rho3 rtran`.
+#[derive(Args, Debug)]
+pub struct RtranArgs {
+    #[command(flatten)]
+    pub t: TrafoArgs,
+    /// Every solution of each pose, nearest first: one output row per solution (id
+    /// `ID.RANK`), with columns n, rank, cfg, back, below, wrist_neg, index, kuka_s, abb_cfx,
+    /// abb_cf1, abb_cf4, abb_cf6 after `iter`.
+    #[arg(long, conflicts_with = "cfg")]
+    pub all: bool,
+    /// The nearest solution in one configuration: `front|back,up|down,pos|neg[,INDEX]`,
+    /// `S=<0..7>[,INDEX]` (KUKA Status) or `cfx=<0..7>[,INDEX]` (ABB). Without INDEX any
+    /// branch index; a row whose pose has no solution there gets TRANS_ERR 15.
+    #[arg(long, value_name = "LABEL", value_parser = parse_cfg)]
+    pub cfg: Option<(ik::Config, bool)>,
+    /// One pose instead of a file: X,Y,Z,O,A,T (mm, deg). On a terminal the result is shown
+    /// with fixed decimals, else as a CSV row.
+    #[arg(long, value_name = "X,Y,Z,O,A,T", value_parser = crate::cmd_run::parse_list::<6>, allow_hyphen_values = true, conflicts_with = "input")]
+    pub pose: Option<[f64; 6]>,
+    /// With --pose: the old axes MK1,...,MK6 the solution is nearest to [default: all 0].
+    #[arg(long, value_name = "MK1,...,MK6", value_parser = crate::cmd_run::parse_list::<6>, allow_hyphen_values = true, requires = "pose")]
+    pub old: Option<[f64; 6]>,
+}
+
+impl RtranArgs {
+    /// Which solutions.
+    pub fn mode(&self) -> RtranMode {
+        match (self.all, self.cfg) {
+            (true, _) => RtranMode::All,
+            (false, Some((c, i))) => RtranMode::Config(c, i),
+            (false, None) => RtranMode::Nearest,
+        }
+    }
+}
+
+/// `MK1,...,MKN` with N = 6..20.
+fn parse_axes(s: &str) -> Result<Vec<f64>, String> {
+    let n = s.split(',').count();
+    if !(6..=20).contains(&n) {
+        return Err(format!("expected 6 to 20 comma-separated numbers, got {n}"));
+    }
+    let mut v = Vec::with_capacity(n);
+    for f in s.split(',').map(str::trim) {
+        v.push(
+            f.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("`{f}` is not a finite number"))?,
+        );
+    }
+    Ok(v)
+}
+
+/// A `--cfg` label, and whether it names a branch index.
+fn parse_cfg(s: &str) -> Result<(ik::Config, bool), String> {
+    let c = s.parse::<ik::Config>().map_err(|_| {
+        format!(
+            "{s:?} is no configuration: use front|back,up|down,pos|neg[,INDEX], S=<0..7>[,INDEX] \
+             or cfx=<0..7>[,INDEX]"
+        )
+    })?;
+    let parts = s.split(',').count();
+    let with_index = if s.starts_with("S=") || s.starts_with("cfx=") {
+        parts == 2
+    } else {
+        parts == 4
+    };
+    Ok((c, with_index))
+}
+
+/// The file name of a point given on the command line.
+const POINT: &str = "<command line>";
+
+/// A one-point CSV input: `id,kin,G1..GN,O1..ON` and the row `point,KIN,...`.
+fn point_csv(dir: Direction, kin: i8, given: &[f64], old: &[f64]) -> String {
+    let (g, o) = dir.prefixes();
+    let n = given.len();
+    let mut s = String::from("id,kin");
+    for c in numbered(g, n).iter().chain(numbered(o, n).iter()) {
+        s.push(',');
+        s.push_str(c);
+    }
+    s.push_str(&format!("\npoint,{kin}"));
+    for i in 0..n {
+        s.push(',');
+        write_f64(&mut s, given[i]);
+    }
+    for i in 0..n {
+        s.push(',');
+        write_f64(&mut s, old.get(i).copied().unwrap_or(0.0));
+    }
+    s.push('\n');
+    s
+}
+
+/// The CSV result of a point as a table with fixed decimals (a terminal's view).
+pub fn readable(csv: &str) -> String {
+    let rows: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
+    let Some(header) = rows.first() else {
+        return String::new();
+    };
+    let cells: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            r.iter()
+                .enumerate()
+                .map(|(i, f)| {
+                    let is_float = header.get(i).is_some_and(|h| {
+                        (h.starts_with("mk") || h.starts_with("rk")) && h.len() > 2
+                    });
+                    match (is_float, rho3_io::number::parse_f64(f)) {
+                        (true, Some(x)) => {
+                            let x = if x.abs() < 5e-5 { 0.0 } else { x };
+                            format!("{x:.4}")
+                        }
+                        _ => f.to_string(),
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let cols = header.len();
+    let width: Vec<usize> = (0..cols)
+        .map(|i| cells.iter().map(|r| r.get(i).map_or(0, String::len)).max().unwrap_or(0))
+        .collect();
+    let mut s = String::new();
+    for r in &cells {
+        let line: Vec<String> = r
+            .iter()
+            .enumerate()
+            .map(|(i, c)| if i == 0 { format!("{c:<w$}", w = width[i]) } else { format!("{c:>w$}", w = width[i]) })
+            .collect();
+        s.push_str(line.join("  ").trim_end());
+        s.push('\n');
+    }
+    s
+}
+
+/// `rho3 vtran` / `rho3 rtran` on a point from the command line. `Ok(true)`: it transformed.
+pub fn run_point(
+    dir: Direction,
+    t: &TrafoArgs,
+    mode: RtranMode,
+    given: &[f64],
+    old: &[f64],
+    quiet: bool,
+) -> Result<bool, CliError> {
+    let text = point_csv(dir, t.kin, given, old);
+    let input = CsvReader::new(POINT, Box::new(std::io::Cursor::new(text.into_bytes())))?;
+    let terminal = t.output.is_none() && std::io::stdout().is_terminal();
+    let mut buf = Vec::new();
+    let st = if terminal {
+        transform(dir, t, mode, (input, None), Sink::Buffer(&mut buf), true)?
+    } else {
+        let out = Output::create(t.output.as_deref())?;
+        transform(dir, t, mode, (input, None), Sink::Output(out), quiet)?
+    };
+    if terminal {
+        crate::print(&readable(&String::from_utf8_lossy(&buf)))?;
+    }
+    if st.codes[0] < st.rows && !quiet {
+        let code = (1..32).find(|&c| st.codes[c] > 0).unwrap_or(0) as i16;
+        eprintln!(
+            "rho3: {POINT}: TRANS_ERR {code}: {}",
+            trans_err_text(code)
+        );
+    }
+    Ok(st.codes[0] == st.rows)
 }
 
 /// Loads the machine data of `--md`, or the embedded default.
@@ -112,8 +296,43 @@ fn progress(size: Option<u64>, quiet: bool) -> ProgressBar {
     }
 }
 
-/// Runs a point file through VTRAN or RTRAN.
-pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
+/// Where the result rows go.
+enum Sink<'a> {
+    /// A file or standard output.
+    Output(Output),
+    /// Memory (a point shown on a terminal).
+    Buffer(&'a mut Vec<u8>),
+}
+
+impl Sink<'_> {
+    fn write_all(&mut self, b: &[u8]) -> std::io::Result<()> {
+        match self {
+            Sink::Output(o) => o.write_all(b),
+            Sink::Buffer(v) => {
+                v.extend_from_slice(b);
+                Ok(())
+            }
+        }
+    }
+}
+
+/// Runs a point file through VTRAN or RTRAN. The output path is checked before the input is
+/// read.
+pub fn run(dir: Direction, t: &TrafoArgs, mode: RtranMode, quiet: bool) -> Result<RunStats, CliError> {
+    let out = Output::create(t.output.as_deref())?;
+    let input = CsvReader::open(t.input.as_deref())?;
+    transform(dir, t, mode, input, Sink::Output(out), quiet)
+}
+
+/// The rows of `input` through the transformation into `sink`.
+fn transform(
+    dir: Direction,
+    o: &TrafoArgs,
+    mode: RtranMode,
+    (mut r, size): (CsvReader, Option<u64>),
+    mut out: Sink<'_>,
+    quiet: bool,
+) -> Result<RunStats, CliError> {
     let (md, md_name) = load_md(o.md.as_deref())?;
     let mut t35 = T35::default();
     md.install(&mut t35, o.kin).map_err(|err| {
@@ -122,23 +341,29 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
             err,
         })
     })?;
-
-    let (mut r, size) = CsvReader::open(o.input.as_deref())?;
     let (given, old) = dir.prefixes();
-    let n = point_header_axes(&r.header, given, old).ok_or_else(|| {
-        r.header_error(format!(
-            "`id,kin,{given}1,...,{given}N,{old}1,...,{old}N` with N = 6..20"
-        ))
+    // RTRAN also reads VTRAN's output: `id,trans_err,iter,rk1..rkN`, in slot --kin from
+    // all-zero old axes; a row VTRAN failed keeps its code.
+    let chained = dir == Direction::Rtran && point_header_axes(&r.header, "rk", "mk").is_none();
+    let n = if chained {
+        vtran_output_axes(&r.header)
+    } else {
+        point_header_axes(&r.header, given, old)
+    }
+    .ok_or_else(|| {
+        r.header_error(match dir {
+            Direction::Vtran => "`id,kin,mk1,...,mkN,rk1,...,rkN` with N = 6..20".into(),
+            Direction::Rtran => "`id,kin,rk1,...,rkN,mk1,...,mkN` or `id,trans_err,iter,rk1,...,rkN` (vtran's output) with N = 6..20".into(),
+        })
     })?;
-    let out_name = o
-        .output
-        .as_ref()
-        .map_or("<stdout>".to_string(), |p| p.display().to_string());
-    let mut out = Output::create(o.output.as_deref())?;
+    let out_name = match &out {
+        Sink::Output(o) => o.name(),
+        Sink::Buffer(_) => "<stdout>".into(),
+    };
 
     let mut line = String::with_capacity(64 + 24 * n);
     line.push_str("id,trans_err,iter");
-    if o.mode == RtranMode::All {
+    if mode == RtranMode::All {
         line.push_str(ALL_COLUMNS);
     }
     for c in numbered(old, n) {
@@ -149,25 +374,36 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
     out.write_all(line.as_bytes())
         .map_err(|e| CliError::io(&out_name, e))?;
 
-    let pb = progress(size, o.quiet);
+    let pb = progress(size, quiet);
     let mut st = RunStats::default();
     let (mut a, mut b): (REALFELD, REALFELD) = ([0.0; 20], [0.0; 20]);
     while r.next_row()?.is_some() {
         let id = r.id_at(0)?;
-        let kin = r.i64_at(1)?;
         a.fill(0.0);
         b.fill(0.0);
-        for i in 0..n {
-            a[i] = r.f64_at(2 + i)?;
-            b[i] = r.f64_at(2 + n + i)?;
-        }
-        let kin8 = i8::try_from(kin).map_err(|_| TransErr::KinOutOfRange);
+        let kin8 = if chained {
+            for i in 0..n {
+                a[i] = r.f64_at(3 + i)?;
+            }
+            match r.i64_at(1)? {
+                0 => Ok(o.kin),
+                c => Err(TransErr::from_code(c.clamp(0, i16::MAX as i64) as i16)
+                    .unwrap_or(TransErr::InvalidMachineData)),
+            }
+        } else {
+            let kin = r.i64_at(1)?;
+            for i in 0..n {
+                a[i] = r.f64_at(2 + i)?;
+                b[i] = r.f64_at(2 + n + i)?;
+            }
+            i8::try_from(kin).map_err(|_| TransErr::KinOutOfRange)
+        };
         let (code, iter) = match dir {
             Direction::Vtran => match kin8.and_then(|k| t35.vtranp35(&a, &mut b, k)) {
                 Ok(()) => (0, 0),
                 Err(e) => (e.code(), 0),
             },
-            Direction::Rtran => match o.mode {
+            Direction::Rtran => match mode {
                 RtranMode::Nearest => match kin8.and_then(|k| t35.rtranp35(&a, &mut b, k)) {
                     Ok(it) => (0, it),
                     Err(e) => (e.code(), 0),
@@ -227,15 +463,26 @@ pub fn run(dir: Direction, o: &TrafoOpts) -> Result<RunStats, CliError> {
         }
     }
     pb.finish_and_clear();
-    out.commit()?;
-
-    if !o.quiet {
+    if let Sink::Output(o) = out {
+        o.commit()?;
+    }
+    if !quiet {
         eprintln!("{}", summary(dir, &st, &out_name));
     }
+    // A warning about the data, not a summary: shown with -q too.
     if md.joints.is_some() {
         eprintln!("{}", joints_report(&st, &md_name));
     }
     Ok(st)
+}
+
+/// The axis count N of VTRAN's output header `id,trans_err,iter,rk1..rkN`.
+fn vtran_output_axes(header: &[String]) -> Option<usize> {
+    let n = header.len().checked_sub(3)?;
+    let ok = (6..=20).contains(&n)
+        && header[..3] == ["id", "trans_err", "iter"]
+        && header[3..] == numbered("rk", n)[..];
+    ok.then_some(n)
 }
 
 /// The columns `rho3 rtran --all` adds after `iter`: the number of solutions, the rank

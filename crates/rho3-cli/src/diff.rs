@@ -21,29 +21,40 @@ use rho3_io::number::{dev_str, f64_str, parse_f64, parse_i64};
 use crate::CliError;
 
 /// Options of `rho3 diff`.
-#[derive(Clone, Debug, Default)]
+#[derive(clap::Args, Clone, Debug, Default)]
 pub struct DiffOpts {
-    /// File A.
+    /// File A (e.g. the Rust output).
+    #[arg(value_name = "A.csv")]
     pub a: PathBuf,
-    /// File B.
+    /// File B (e.g. the Pascal golden output).
+    #[arg(value_name = "B.csv")]
     pub b: PathBuf,
-    /// Global absolute tolerance.
+    /// Absolute tolerance for number and angle columns.
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub abs: Option<f64>,
-    /// Global relative tolerance.
+    /// Relative tolerance, |a-b| / max(|a|,|b|).
+    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
     pub rel: Option<f64>,
-    /// Both tests must pass instead of either.
+    /// A field passes only if both the abs and the rel test pass.
+    #[arg(long)]
     pub strict: bool,
-    /// `NAME=abs:TOL` / `NAME=rel:TOL`.
+    /// A column's own tolerance, NAME=abs:TOL or NAME=rel:TOL (repeatable).
+    #[arg(long = "col", value_name = "NAME=KIND:TOL")]
     pub cols: Vec<String>,
-    /// Extra angle columns.
+    /// More angle columns, compared modulo 360 (rk4,rk5,rk6 are by default).
+    #[arg(long = "angle", value_name = "NAME,...", value_delimiter = ',')]
     pub angles: Vec<String>,
-    /// Extra code columns.
+    /// More code columns, compared exactly (kin,trans_err are by default).
+    #[arg(long = "code", value_name = "NAME,...", value_delimiter = ',')]
     pub codes: Vec<String>,
-    /// Columns left out.
+    /// Columns left out of the comparison.
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
     pub ignore: Vec<String>,
-    /// Differing rows shown in full.
+    /// Differing rows shown side by side.
+    #[arg(long, value_name = "N", default_value_t = 10)]
     pub show: usize,
-    /// `iter` counts for the verdict.
+    /// Count iter differences in the verdict.
+    #[arg(long)]
     pub strict_iter: bool,
 }
 

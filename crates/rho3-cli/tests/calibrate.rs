@@ -222,7 +222,7 @@ fn bad_input_gives_a_clear_message_and_exit_2() {
     l[3] = &nan;
     bad(
         &l.join("\n"),
-        "m.csv:4: column z: not a finite number: `NaN`",
+        "m.csv:4: row 3: column z: not a finite number: `NaN`",
     );
     // A duplicate id.
     let dup = lines[2].replacen(
@@ -234,7 +234,7 @@ fn bad_input_gives_a_clear_message_and_exit_2() {
     l[2] = &dup;
     bad(
         &l.join("\n"),
-        "m.csv:3: duplicate id `c001` (first on line 2)",
+        "m.csv:3: row 2: duplicate id `c001` (first on line 2)",
     );
     // Measurements in metres.
     let metres: Vec<String> = lines
@@ -343,12 +343,7 @@ fn simulate_and_poses_reject_bad_input() {
 fn md_show_prints_the_zero_offsets() {
     let out = run_ok(&["md", "show", "fixtures/md/piap_zero.toml"]);
     assert!(out.contains("offset_deg 1..3"), "{out}");
-    assert!(
-        out.contains("3.4999999999999998E-001") && out.contains("-2.5000000000000000E+000"),
-        "{out}"
-    );
-    assert!(
-        out.contains("ZERO_OFS 4..6 (rad)      -4.3633231299858237E-002"),
-        "{out}"
-    );
+    assert!(out.contains(" 0.35 ") && out.contains(" -2.5 "), "{out}");
+    let z = out.lines().find(|l| l.contains("ZERO_OFS 4..6 (rad)")).unwrap();
+    assert!(z.contains(" -0.04363323129985824"), "{out}");
 }

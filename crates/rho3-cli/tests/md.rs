@@ -156,9 +156,13 @@ fn show_prints_ttran_matrices_and_constants() {
         "G_MATRIX: TCP in the flange frame",
         "IG_MATRIX",
         "RKSYS",
-        "L2_MAL_2 = 2*L2           2.5000000000000000E+003",
-        "R_WRIST = L7+2*L6         3.9000000000000000E+002",
+        "L2_MAL_2 = 2*L2                            2500\n",
+        "R_WRIST = L7+2*L6                           390\n",
         "MAX_ITER",
+        // Every section the product uses, the defaults marked (issue 15, B5).
+        "[dynamics] speed_deg_s   120  115  120  280  250  350  (default)\n",
+        "[tool] xyz_mm            12.5  -4  210\n",
+        "[limits] tol_pos_mm      1e-9  (default)\n",
     ] {
         assert!(s.contains(want), "`{want}` missing in\n{s}");
     }

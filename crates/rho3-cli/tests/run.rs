@@ -6,7 +6,7 @@ use common::{rho3, stderr, stdout};
 
 #[test]
 fn run_without_arguments_runs_the_embedded_program_and_prints_the_summary() {
-    let out = rho3().args(["run", "-q"]).output().unwrap();
+    let out = rho3().args(["run"]).output().unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let s = stdout(&out);
     assert!(s.starts_with("rho3 run: press tending (PIAP 120 kg) (<embedded press_tending.toml>) on <embedded piap120.toml>, IPO 12 ms, trapezoid\n"), "{s}");
@@ -77,7 +77,6 @@ fn lin_and_circ_from_the_command_line() {
     let out = rho3()
         .args([
             "lin",
-            "-q",
             "--from-axes",
             "0,0,0,-90,90,0",
             "--to",
@@ -92,7 +91,6 @@ fn lin_and_circ_from_the_command_line() {
     let out = rho3()
         .args([
             "circ",
-            "-q",
             "--from",
             "0,1430,1311,90,0,180",
             "--via",
@@ -108,7 +106,6 @@ fn lin_and_circ_from_the_command_line() {
     let out = rho3()
         .args([
             "circ",
-            "-q",
             "--from-axes",
             "0,0,0,-90,90,0",
             "--via",
@@ -157,7 +154,6 @@ fn a_stop_exits_1_names_the_axis_and_still_writes_the_csv() {
     let out = rho3()
         .args([
             "lin",
-            "-q",
             "--from-axes",
             "0,0,0,-90,90,0",
             "--to",

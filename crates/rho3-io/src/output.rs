@@ -107,11 +107,24 @@ pub struct Staged {
 }
 
 impl Staged {
-    /// Checks `path` ([`check_path`]) and creates the temporary file.
+    /// Checks `path` ([`check_path`]) and creates the temporary file `.rho3-*.tmp`.
     pub fn create(path: &Path) -> Result<Staged, OutputError> {
+        Self::with_suffix(path, ".tmp".into())
+    }
+
+    /// As [`Staged::create`], the temporary file ending in the target's extension too
+    /// (`.rho3-*.tmp.png`), for encoders that choose the format by it.
+    pub fn keeping_extension(path: &Path) -> Result<Staged, OutputError> {
+        let ext = path.extension().map_or(String::new(), |e| {
+            format!(".{}", e.to_string_lossy())
+        });
+        Self::with_suffix(path, format!(".tmp{ext}"))
+    }
+
+    fn with_suffix(path: &Path, suffix: String) -> Result<Staged, OutputError> {
         check_path(path)?;
         let mut b = tempfile::Builder::new();
-        b.prefix(".rho3-").suffix(".tmp");
+        b.prefix(".rho3-").suffix(&suffix);
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
@@ -238,6 +251,13 @@ impl Outputs {
     /// Checks and stages `path`; returns its index for [`Outputs::get`].
     pub fn add(&mut self, path: &Path) -> Result<usize, OutputError> {
         self.staged.push(Staged::create(path)?);
+        Ok(self.staged.len() - 1)
+    }
+
+    /// Checks and stages `path`, its temporary file keeping the extension
+    /// ([`Staged::keeping_extension`]).
+    pub fn add_keeping_extension(&mut self, path: &Path) -> Result<usize, OutputError> {
+        self.staged.push(Staged::keeping_extension(path)?);
         Ok(self.staged.len() - 1)
     }
 

@@ -11,7 +11,7 @@ use plotters::style::FontStyle;
 use rho3_io::output::{check_extension, Staged};
 use rho3_motion::Run;
 
-use crate::style::{colour, register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED};
+use crate::style::{register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED};
 use crate::PlotError;
 
 /// Figure size (pixels).
@@ -69,7 +69,7 @@ pub fn render(run: &Run, format: Format, file: &Path) -> Result<(), PlotError> {
 /// Writes the figure of `run` to `path` (`.svg` or `.png`), all or nothing.
 pub fn plot(run: &Run, path: &Path) -> Result<(), PlotError> {
     let format = Format::of(path)?;
-    let staged = Staged::create(path)?;
+    let staged = Staged::keeping_extension(path)?;
     render(run, format, staged.temp_path())?;
     staged.commit()?;
     Ok(())
