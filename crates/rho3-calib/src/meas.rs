@@ -59,7 +59,10 @@ fn read_rows(
     what: &'static str,
     mut each: impl FnMut(&CsvReader, String, usize) -> Result<(), CsvError>,
 ) -> Result<usize, CsvError> {
-    let mut r = CsvReader::new(file, Box::new(std::io::Cursor::new(text.as_bytes().to_vec())))?;
+    let mut r = CsvReader::new(
+        file,
+        Box::new(std::io::Cursor::new(text.as_bytes().to_vec())),
+    )?;
     if r.header.iter().all(String::is_empty) {
         return Err(CsvError::Empty {
             file: file.to_string(),

@@ -6,10 +6,10 @@ use std::fmt::Write as _;
 
 use toml_edit::{Array, DocumentMut, Item, Table, Value};
 
+use crate::chain::oat_deg_of;
 use crate::chain::Pose;
 use crate::error::CalibError;
 use crate::fit::{FitResult, Stats};
-use crate::chain::oat_deg_of;
 use crate::model::{MdUpdate, Unit};
 use crate::poses::Observability;
 

@@ -32,10 +32,10 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
 
+use crate::chain::rot_oat_deg;
 use crate::chain::{rot, Axis, Pose};
 use crate::error::CalibError;
 use crate::meas::{Measurement, PoseRow};
-use crate::chain::rot_oat_deg;
 use crate::model::{Model, ModelKind, ModelOpts, Nominal};
 
 /// The errors of a simulated robot (the errors file).

@@ -490,7 +490,10 @@ mod tests {
             random: false,
         };
         let (poses_csv, s) = choose_poses(&md, &p, "p.csv").unwrap();
-        assert!(s.starts_with("rho3 calibrate poses: 30 optimised on O1 of "), "{s}");
+        assert!(
+            s.starts_with("rho3 calibrate poses: 30 optimised on O1 of "),
+            "{s}"
+        );
         let rows = meas::parse_poses(&poses_csv, "p.csv").unwrap();
         let mut e = sim::Errors::default();
         e.arm.dl_mm[1] = 0.8;
@@ -501,7 +504,10 @@ mod tests {
             seed: 1,
         };
         let (meas_csv, s) = simulate(&md, &e, &rows, &si, "m.csv").unwrap();
-        assert!(s.starts_with("rho3 calibrate simulate: 30 poses, noise 0 mm -> m.csv"), "{s}");
+        assert!(
+            s.starts_with("rho3 calibrate simulate: 30 poses, noise 0 mm -> m.csv"),
+            "{s}"
+        );
         let m = meas::parse_measurements(&meas_csv, "m.csv").unwrap();
         let text = rho3_md::PIAP120_TOML;
         let out = calibrate(
@@ -520,7 +526,11 @@ mod tests {
             &mut |_, _, _| {},
         )
         .unwrap();
-        assert!(out.summary.contains("\nwritten to c.toml:\n"), "{}", out.summary);
+        assert!(
+            out.summary.contains("\nwritten to c.toml:\n"),
+            "{}",
+            out.summary
+        );
         let c = rho3_md::parse_str(&out.calibrated, "c.toml").unwrap();
         assert!((c.arm.l2 - md.arm.l2 - 0.8).abs() < 1e-6, "{}", c.arm.l2);
         assert!(out.report.unwrap().contains("T35 model"));

@@ -7,8 +7,8 @@
 mod common;
 
 use nalgebra::Vector3;
-use rho3_calib::fit::calibrate;
 use rho3_calib::chain::{oat_deg_of, rot_oat_deg};
+use rho3_calib::fit::calibrate;
 use rho3_calib::model::{Group, Model, ModelKind};
 use rho3_calib::output;
 use rho3_calib::sim;

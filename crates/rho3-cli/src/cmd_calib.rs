@@ -35,10 +35,10 @@ pub enum ModelArg {
 
 impl ModelArg {
     fn kind(self) -> ModelKind {
-    match self {
-        ModelArg::T35 => ModelKind::T35,
-        ModelArg::Complete => ModelKind::Complete,
-    }
+        match self {
+            ModelArg::T35 => ModelKind::T35,
+            ModelArg::Complete => ModelKind::Complete,
+        }
     }
 }
 
@@ -128,10 +128,20 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "ERRORS.toml")]
     errors: PathBuf,
     /// Noise per coordinate (mm, standard deviation).
-    #[arg(long, value_name = "MM", default_value_t = 0.015, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "MM",
+        default_value_t = 0.015,
+        allow_negative_numbers = true
+    )]
     noise_mm: f64,
     /// Orientation noise per axis (deg), with --full-pose.
-    #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     noise_deg: f64,
     /// Write full poses (o,a,t too).
     #[arg(long)]
@@ -146,7 +156,6 @@ pub struct SimulateArgs {
     #[arg(short, long, value_name = "MEAS.csv")]
     output: PathBuf,
 }
-
 
 fn read_md(path: &Path) -> Result<(String, rho3_md::MachineData), CliError> {
     let name = path.display().to_string();
@@ -191,13 +200,21 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     };
     let mut outputs = Outputs::new();
     let out_i = outputs.add(output)?;
-    let reg_i = a.registration.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let reg_i = a
+        .registration
+        .as_deref()
+        .map(|p| outputs.add(p))
+        .transpose()?;
     let report_i = a.report.as_deref().map(|p| outputs.add(p)).transpose()?;
     let plot_i = a.plot.as_deref().map(|p| outputs.add(p)).transpose()?;
     let (text, _) = read_md(md)?;
     let md_name = md.display().to_string();
     let fitset = meas::read_measurements(meas_path)?;
-    let val = a.validate.as_deref().map(meas::read_measurements).transpose()?;
+    let val = a
+        .validate
+        .as_deref()
+        .map(meas::read_measurements)
+        .transpose()?;
     let val_name = a.validate.as_ref().map(|p| p.display().to_string());
     let meas_name = meas_path.display().to_string();
     let output_name = output.display().to_string();
@@ -217,7 +234,9 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         },
         &mut |label, it, rms| {
             if let Some(pb) = &pb {
-                pb.set_message(format!("{label}: LM iteration {it}, RMS residual {rms:.4} mm"));
+                pb.set_message(format!(
+                    "{label}: LM iteration {it}, RMS residual {rms:.4} mm"
+                ));
                 pb.tick();
             }
         },

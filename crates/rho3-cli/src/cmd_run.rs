@@ -61,7 +61,12 @@ pub struct MoveArgs {
     #[arg(long, value_name = "X,Y,Z,O,A,T", value_parser = parse_list::<6>, allow_hyphen_values = true)]
     pub to: [f64; 6],
     /// Path speed (mm/s), > 0.
-    #[arg(long, value_name = "MM/S", default_value_t = 1000.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "MM/S",
+        default_value_t = 1000.0,
+        allow_negative_numbers = true
+    )]
     pub speed: f64,
     /// Path acceleration and deceleration (mm/s²), > 0.
     #[arg(long, value_name = "MM/S2", default_value_t = rho3_motion::program::DEFAULT_ACCEL_MM_S2, allow_negative_numbers = true)]
@@ -70,13 +75,23 @@ pub struct MoveArgs {
     #[arg(long, value_name = "MODE", value_parser = parse_ori)]
     pub ori: Option<Ori>,
     /// IPO cycle (ms), 0.1 to 100.
-    #[arg(long, value_name = "MS", default_value_t = 12.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "MS",
+        default_value_t = 12.0,
+        allow_negative_numbers = true
+    )]
     pub ipo_ms: f64,
     /// Time law.
     #[arg(long, value_enum, default_value_t = ProfileArg::Trapezoid)]
     pub profile: ProfileArg,
     /// Override (percent of the speeds), 0 < PCT <= 100.
-    #[arg(long = "override", value_name = "PCT", default_value_t = 100.0, allow_negative_numbers = true)]
+    #[arg(
+        long = "override",
+        value_name = "PCT",
+        default_value_t = 100.0,
+        allow_negative_numbers = true
+    )]
     pub override_pct: f64,
     #[command(flatten)]
     pub out: OutArgs,
@@ -159,7 +174,11 @@ pub fn run_one(a: &MoveArgs, via: Option<[f64; 3]>, quiet: bool) -> Result<bool,
     let start = match (a.from_axes, a.from) {
         (Some(x), None) => Start::Axes(x),
         (None, Some(p)) => Start::Pose(p),
-        _ => return Err(CliError::Usage("give exactly one of --from and --from-axes".into())),
+        _ => {
+            return Err(CliError::Usage(
+                "give exactly one of --from and --from-axes".into(),
+            ))
+        }
     };
     let m = SingleMove {
         via,
@@ -243,15 +262,19 @@ fn execute(program: &Program, o: &OutArgs, quiet: bool) -> Result<bool, CliError
         } else {
             &program.file
         };
-        crate::print(&rho3_motion::summary(&run, prog_name, &md_name, program.profile))?;
+        crate::print(&rho3_motion::summary(
+            &run,
+            prog_name,
+            &md_name,
+            program.profile,
+        ))?;
     }
     if let Some(i) = csv {
         outputs.write(i, rho3_motion::csv_text(&run).as_bytes())?;
     }
     if let (Some(i), Some(f)) = (plot, format) {
         let path = outputs.get(i).temp_path().to_path_buf();
-        rho3_plot::render(&run, f, &path)
-            .map_err(|e| CliError::Usage(format!("--plot: {e}")))?;
+        rho3_plot::render(&run, f, &path).map_err(|e| CliError::Usage(format!("--plot: {e}")))?;
     }
     outputs.commit()?;
     if let Some(s) = &run.stop {

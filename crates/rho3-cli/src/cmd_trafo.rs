@@ -18,10 +18,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rho3_md::MachineData;
 use rho3_t35::{ik, trans_err_text, TransErr, REALFELD, T35};
 
+use crate::CliError;
+use rho3_io::number::write_f64;
 use rho3_io::points::{numbered, point_header_axes, CsvReader};
 use rho3_io::Output;
-use rho3_io::number::write_f64;
-use crate::CliError;
 
 /// Which transformation a point file runs through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,7 +87,7 @@ pub struct VtranArgs {
     /// One point instead of a file: machine axes MK1,...,MKN (deg, N = 6..20). On a terminal
     /// the result is shown with fixed decimals, else as a CSV row (which `rho3 rtran` reads).
     #[arg(long, value_name = "MK1,...,MK6", value_parser = parse_axes, allow_hyphen_values = true, conflicts_with = "input")]
-    pub axes: Option<Vec<f64>>,
+    pub axes: Option<AxisList>,
 }
 
 /// `rho3 rtran`.
@@ -125,8 +125,12 @@ impl RtranArgs {
     }
 }
 
+/// Machine axes MK1..MKN from the command line (one value for clap, not a list of them).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxisList(pub Vec<f64>);
+
 /// `MK1,...,MKN` with N = 6..20.
-fn parse_axes(s: &str) -> Result<Vec<f64>, String> {
+fn parse_axes(s: &str) -> Result<AxisList, String> {
     let n = s.split(',').count();
     if !(6..=20).contains(&n) {
         return Err(format!("expected 6 to 20 comma-separated numbers, got {n}"));
@@ -140,7 +144,7 @@ fn parse_axes(s: &str) -> Result<Vec<f64>, String> {
                 .ok_or_else(|| format!("`{f}` is not a finite number"))?,
         );
     }
-    Ok(v)
+    Ok(AxisList(v))
 }
 
 /// A `--cfg` label, and whether it names a branch index.
@@ -213,14 +217,26 @@ pub fn readable(csv: &str) -> String {
         .collect();
     let cols = header.len();
     let width: Vec<usize> = (0..cols)
-        .map(|i| cells.iter().map(|r| r.get(i).map_or(0, String::len)).max().unwrap_or(0))
+        .map(|i| {
+            cells
+                .iter()
+                .map(|r| r.get(i).map_or(0, String::len))
+                .max()
+                .unwrap_or(0)
+        })
         .collect();
     let mut s = String::new();
     for r in &cells {
         let line: Vec<String> = r
             .iter()
             .enumerate()
-            .map(|(i, c)| if i == 0 { format!("{c:<w$}", w = width[i]) } else { format!("{c:>w$}", w = width[i]) })
+            .map(|(i, c)| {
+                if i == 0 {
+                    format!("{c:<w$}", w = width[i])
+                } else {
+                    format!("{c:>w$}", w = width[i])
+                }
+            })
             .collect();
         s.push_str(line.join("  ").trim_end());
         s.push('\n');
@@ -245,17 +261,14 @@ pub fn run_point(
         transform(dir, t, mode, (input, None), Sink::Buffer(&mut buf), true)?
     } else {
         let out = Output::create(t.output.as_deref())?;
-        transform(dir, t, mode, (input, None), Sink::Output(out), quiet)?
+        transform(dir, t, mode, (input, None), Sink::Output(out), true)?
     };
     if terminal {
         crate::print(&readable(&String::from_utf8_lossy(&buf)))?;
     }
     if st.codes[0] < st.rows && !quiet {
         let code = (1..32).find(|&c| st.codes[c] > 0).unwrap_or(0) as i16;
-        eprintln!(
-            "rho3: {POINT}: TRANS_ERR {code}: {}",
-            trans_err_text(code)
-        );
+        eprintln!("rho3: {POINT}: TRANS_ERR {code}: {}", trans_err_text(code));
     }
     Ok(st.codes[0] == st.rows)
 }
@@ -318,7 +331,12 @@ impl Sink<'_> {
 
 /// Runs a point file through VTRAN or RTRAN. The output path is checked before the input is
 /// read.
-pub fn run(dir: Direction, t: &TrafoArgs, mode: RtranMode, quiet: bool) -> Result<RunStats, CliError> {
+pub fn run(
+    dir: Direction,
+    t: &TrafoArgs,
+    mode: RtranMode,
+    quiet: bool,
+) -> Result<RunStats, CliError> {
     let out = Output::create(t.output.as_deref())?;
     let input = CsvReader::open(t.input.as_deref())?;
     transform(dir, t, mode, input, Sink::Output(out), quiet)
@@ -673,7 +691,11 @@ pub fn demo() -> Result<String, CliError> {
         for x in &mk[..6] {
             let _ = write!(s, " {:>7.1}", cell(*x, 0.05));
         }
-        let _ = writeln!(s, "  {code:>9}  {iter:>4}  {}", rho3_io::number::dev_str(err));
+        let _ = writeln!(
+            s,
+            "  {code:>9}  {iter:>4}  {}",
+            rho3_io::number::dev_str(err)
+        );
     }
     let _ = writeln!(
         s,
@@ -718,6 +740,20 @@ mod tests {
             .unwrap();
         let worst: f64 = worst.parse().unwrap();
         assert!(worst < 1e-8, "{s}");
+    }
+
+    #[test]
+    fn a_point_on_a_terminal_has_fixed_decimals() {
+        let t = readable(
+            "id,trans_err,iter,rk1,rk2\npoint,0,0,3.5147186257614294E+001,-0.0000000000000000E+000\n",
+        );
+        assert_eq!(
+            t,
+            "id     trans_err  iter      rk1     rk2\npoint          0     0  35.1472  0.0000\n"
+        );
+        let c = point_csv(Direction::Rtran, 1, &[1.0; 6], &[2.0]);
+        assert!(c.starts_with("id,kin,rk1,rk2,rk3,rk4,rk5,rk6,mk1,"), "{c}");
+        assert!(c.ends_with(",2.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000\n"), "{c}");
     }
 
     #[test]

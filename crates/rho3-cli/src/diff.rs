@@ -16,9 +16,9 @@ use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use rho3_io::{CsvError, CsvReader, RowPos};
-use rho3_io::number::{dev_str, f64_str, parse_f64, parse_i64};
 use crate::CliError;
+use rho3_io::number::{dev_str, f64_str, parse_f64, parse_i64};
+use rho3_io::{CsvError, CsvReader, RowPos};
 
 /// Options of `rho3 diff`.
 #[derive(clap::Args, Clone, Debug, Default)]

@@ -189,7 +189,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
                 Direction::Vtran,
                 &a.t,
                 RtranMode::Nearest,
-                mk,
+                &mk.0,
                 &[],
                 q,
             )?)),

@@ -344,6 +344,9 @@ fn md_show_prints_the_zero_offsets() {
     let out = run_ok(&["md", "show", "fixtures/md/piap_zero.toml"]);
     assert!(out.contains("offset_deg 1..3"), "{out}");
     assert!(out.contains(" 0.35 ") && out.contains(" -2.5 "), "{out}");
-    let z = out.lines().find(|l| l.contains("ZERO_OFS 4..6 (rad)")).unwrap();
+    let z = out
+        .lines()
+        .find(|l| l.contains("ZERO_OFS 4..6 (rad)"))
+        .unwrap();
     assert!(z.contains(" -0.04363323129985824"), "{out}");
 }

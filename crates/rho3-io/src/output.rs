@@ -115,9 +115,9 @@ impl Staged {
     /// As [`Staged::create`], the temporary file ending in the target's extension too
     /// (`.rho3-*.tmp.png`), for encoders that choose the format by it.
     pub fn keeping_extension(path: &Path) -> Result<Staged, OutputError> {
-        let ext = path.extension().map_or(String::new(), |e| {
-            format!(".{}", e.to_string_lossy())
-        });
+        let ext = path
+            .extension()
+            .map_or(String::new(), |e| format!(".{}", e.to_string_lossy()));
         Self::with_suffix(path, format!(".tmp{ext}"))
     }
 
@@ -269,7 +269,8 @@ impl Outputs {
     /// Writes `bytes` into the staged file `i`.
     pub fn write(&mut self, i: usize, bytes: &[u8]) -> Result<(), OutputError> {
         let s = &mut self.staged[i];
-        s.write_all(bytes).map_err(|e| OutputError::new(&s.target, e))
+        s.write_all(bytes)
+            .map_err(|e| OutputError::new(&s.target, e))
     }
 
     /// Renames every staged file onto its target.

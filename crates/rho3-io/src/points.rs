@@ -468,12 +468,16 @@ mod tests {
                 text.push('\n');
             }
         }
-        let mut r = CsvReader::new("big.csv", Box::new(io::Cursor::new(text.into_bytes()))).unwrap();
+        let mut r =
+            CsvReader::new("big.csv", Box::new(io::Cursor::new(text.into_bytes()))).unwrap();
         let mut line = 1;
         for i in 0..20_000 {
             line += 1;
             let p = r.next_row().unwrap().unwrap();
-            assert_eq!((p.line, p.row, r.field(0)), (line, i + 1, format!("r{i}").as_str()));
+            assert_eq!(
+                (p.line, p.row, r.field(0)),
+                (line, i + 1, format!("r{i}").as_str())
+            );
             if i % 7 == 0 {
                 line += 1;
             }

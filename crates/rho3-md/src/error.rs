@@ -206,11 +206,14 @@ const AXIS_ARRAYS: &[&str] = &[
 /// A key path, with the axis named after an element of a per-axis array:
 /// `dynamics.speed_deg_s[3] (A4)`.
 fn with_axis(key: &str) -> String {
-    let axis = key.strip_suffix(']').and_then(|k| k.rsplit_once('[')).and_then(|(arr, i)| {
-        let name = arr.rsplit('.').next().unwrap_or(arr);
-        let i: usize = i.parse().ok()?;
-        (AXIS_ARRAYS.contains(&name) && i < 6).then_some(i + 1)
-    });
+    let axis = key
+        .strip_suffix(']')
+        .and_then(|k| k.rsplit_once('['))
+        .and_then(|(arr, i)| {
+            let name = arr.rsplit('.').next().unwrap_or(arr);
+            let i: usize = i.parse().ok()?;
+            (AXIS_ARRAYS.contains(&name) && i < 6).then_some(i + 1)
+        });
     match axis {
         Some(a) => format!("{key} (A{a})"),
         None => key.to_string(),

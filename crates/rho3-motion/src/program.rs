@@ -389,7 +389,6 @@ fn percent(x: f64) -> bool {
     x > 0.0 && x <= 100.0
 }
 
-
 const POS: &str = "a finite number > 0";
 
 const MM: &str = "a number (mm/s, mm/s², mm/s³)";
@@ -928,7 +927,10 @@ impl Program {
     /// override in range, the IPO cycle within [`IPO_MIN_S`]..[`IPO_MAX_S`]. A start pose is
     /// solved on `md` (RTRANP35, the solution nearest all-zero axes). Messages name the move
     /// `<command line>`.
-    pub fn single_move(m: &SingleMove, md: &rho3_md::MachineData) -> Result<Program, SingleMoveError> {
+    pub fn single_move(
+        m: &SingleMove,
+        md: &rho3_md::MachineData,
+    ) -> Result<Program, SingleMoveError> {
         let range = |key, got: f64, ok: bool| {
             if ok {
                 Ok(got)
@@ -1095,7 +1097,10 @@ mod tests {
             [1200.0, 600.0, 1000.0, 30.0, 10.0, 180.0],
         );
         let p = Program::single_move(&m, &md).unwrap();
-        assert_eq!((p.file.as_str(), p.ipo_s, p.moves.len()), (COMMAND_LINE, 0.012, 1));
+        assert_eq!(
+            (p.file.as_str(), p.ipo_s, p.moves.len()),
+            (COMMAND_LINE, 0.012, 1)
+        );
         match p.moves[0].kind {
             MoveKind::Lin { ori, lim, .. } => {
                 assert_eq!(ori, Ori::Var);
@@ -1108,16 +1113,34 @@ mod tests {
             f(&mut x);
             Program::single_move(&x, &md).unwrap_err().to_string()
         };
-        assert_eq!(bad(&|x| x.speed_mm_s = -5.0), "speed_mm_s must be a finite number > 0, got -5");
-        assert_eq!(bad(&|x| x.ipo_ms = 0.05), "ipo_ms must be 0.1 to 100, got 0.05");
-        assert_eq!(bad(&|x| x.override_pct = 0.0), "override_pct must be in 0 < x <= 100, got 0");
-        assert_eq!(bad(&|x| x.ori = Some(Ori::Path)), "orientation `path` is for CIRC moves only");
+        assert_eq!(
+            bad(&|x| x.speed_mm_s = -5.0),
+            "speed_mm_s must be a finite number > 0, got -5"
+        );
+        assert_eq!(
+            bad(&|x| x.ipo_ms = 0.05),
+            "ipo_ms must be 0.1 to 100, got 0.05"
+        );
+        assert_eq!(
+            bad(&|x| x.override_pct = 0.0),
+            "override_pct must be in 0 < x <= 100, got 0"
+        );
+        assert_eq!(
+            bad(&|x| x.ori = Some(Ori::Path)),
+            "orientation `path` is for CIRC moves only"
+        );
         let e = bad(&|x| x.start = Start::Pose([5000.0, 0.0, 1000.0, 0.0, 90.0, 0.0]));
-        assert!(e.starts_with("the start pose has no solution: TRANS_ERR 2: "), "{e}");
+        assert!(
+            e.starts_with("the start pose has no solution: TRANS_ERR 2: "),
+            "{e}"
+        );
         let mut c = m;
         c.via = Some([700.0, 1300.0, 1200.0]);
         c.start = Start::Pose([0.0, 1430.0, 1311.0, 90.0, 0.0, 180.0]);
         let p = Program::single_move(&c, &md).unwrap();
-        assert!(matches!(p.moves[0].kind, MoveKind::Circ { ori: Ori::Path, .. }));
+        assert!(matches!(
+            p.moves[0].kind,
+            MoveKind::Circ { ori: Ori::Path, .. }
+        ));
     }
 }

@@ -206,14 +206,27 @@ mod tests {
         let p = crate::press_tending();
         let run = crate::run(&p, &rho3_md::piap120(), &mut |_| {}).unwrap();
         let s = summary(&run, "p.toml", "m.toml", p.profile);
-        assert!(s.starts_with("rho3 run: press tending (PIAP 120 kg) (p.toml) on m.toml, IPO 12 ms, trapezoid\n"), "{s}");
-        assert_eq!(s.lines().filter(|l| l.contains("lin/var")).count(), 4, "{s}");
+        assert!(
+            s.starts_with(
+                "rho3 run: press tending (PIAP 120 kg) (p.toml) on m.toml, IPO 12 ms, trapezoid\n"
+            ),
+            "{s}"
+        );
+        assert_eq!(
+            s.lines().filter(|l| l.contains("lin/var")).count(),
+            4,
+            "{s}"
+        );
         assert!(s.contains("\ntotal: 9 moves, 928 cycles, 11.136 s,"), "{s}");
         assert!(s.ends_with("result: complete\n"), "{s}");
         let c = csv_text(&run);
         assert_eq!(c.lines().count(), run.records.len() + 1);
         assert!(c.starts_with("id,move,k,t_s,r,mk1,"), "{c}");
-        assert!(c.lines().nth(1).unwrap().starts_with("c000000,0,0,0.0000000000000000E+000,"));
+        assert!(c
+            .lines()
+            .nth(1)
+            .unwrap()
+            .starts_with("c000000,0,0,0.0000000000000000E+000,"));
         assert_eq!(median_max(&mut [5, 1, 3]), (3, 5));
     }
 }

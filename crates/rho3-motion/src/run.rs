@@ -97,7 +97,6 @@ pub struct RunStop {
     pub loc: Loc,
 }
 
-
 /// A finished (or stopped) run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {

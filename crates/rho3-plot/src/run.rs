@@ -11,7 +11,7 @@ use plotters::style::FontStyle;
 use rho3_io::output::{check_extension, Staged};
 use rho3_motion::Run;
 
-use crate::style::{register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED};
+use crate::style::{colour, register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED};
 use crate::PlotError;
 
 /// Figure size (pixels).
@@ -193,10 +193,12 @@ where
             )
             .margin(18)
             .x_label_area_size(60)
-            .y_label_area_size(110)
+            .y_label_area_size(90)
             .build_cartesian_2d(0.0..t_end, (lo..hi).log_scale())?;
+        // The same time axis as the other time panels: area, range and tick labels.
         c.configure_mesh()
             .x_desc("time (s)")
+            .x_label_formatter(&|v| tick(*v))
             .y_desc("deviation (mm, deg)")
             .label_style((FONT, 20))
             .axis_desc_style((FONT, 22))
@@ -233,7 +235,7 @@ where
             ))?;
             c.draw_series([Text::new(
                 format!("{no}"),
-                (*ts, hi / 3.0),
+                (*ts, lo * 1.6),
                 (FONT, 18).into_font().color(&BLACK.mix(0.6)),
             )])?;
         }
@@ -247,6 +249,8 @@ where
         let axes = ["X (mm)", "Y (mm)", "Z (mm)"];
         let (lo_a, hi_a) = range(recs.iter().map(|r| r.target[a]));
         let (lo_b, hi_b) = range(recs.iter().map(|r| r.target[b]));
+        // Room above the path for the legend of the moves.
+        let hi_b = hi_b + 0.7 * (hi_b - lo_b);
         // Equal scales on both axes, so that circles look round.
         let (w, h) = panel.dim_in_pixel();
         let (span_a, span_b) = (hi_a - lo_a, hi_b - lo_b);
@@ -269,15 +273,20 @@ where
                 .iter()
                 .map(|r| (r.target[a], r.target[b]))
                 .collect();
-            let colour = AXIS_COLOURS[(m.no - 1) % 6];
-            c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(3)))?;
+            let col = colour(m.no - 1);
+            let name: String = m.name.chars().take(22).collect();
+            c.draw_series(LineSeries::new(pts.clone(), col.stroke_width(3)))?
+                .label(format!("{} {name}", m.no))
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], col.stroke_width(3)));
             if let Some(&(x, y)) = pts.last() {
-                c.draw_series([Circle::new((x, y), 5, BLACK.filled())])?;
-                c.draw_series([Text::new(
-                    format!("{}", m.no),
-                    (x, y),
-                    (FONT, 20).into_font().color(&BLACK),
-                )])?;
+                // The number beside its dot, not on it.
+                c.draw_series([EmptyElement::at((x, y))
+                    + Circle::new((0, 0), 5, BLACK.filled())
+                    + Text::new(
+                        format!("{}", m.no),
+                        (8, -22),
+                        (FONT, 20).into_font().color(&BLACK),
+                    )])?;
             }
         }
         if let Some(r) = recs.first() {
@@ -379,7 +388,8 @@ fn boundaries<'a, DB: DrawingBackend + 'a>(
 where
     DB::ErrorType: 'static,
 {
-    let label_y = y.end - (y.end - y.start) * 0.04;
+    // Move numbers along the bottom: the legends sit at the top.
+    let label_y = y.start + (y.end - y.start) * 0.05;
     for (no, t) in starts {
         c.draw_series(LineSeries::new(
             [(*t, y.start), (*t, y.end)],
@@ -424,7 +434,11 @@ mod tests {
         );
         assert!(t.contains("TCP path, X–Y (from above)"));
         let e = plot(&run, &dir.path().join("s.jpg")).unwrap_err();
-        assert!(e.to_string().ends_with("s.jpg: the file must end in .svg or .png"), "{e}");
+        assert!(
+            e.to_string()
+                .ends_with("s.jpg: the file must end in .svg or .png"),
+            "{e}"
+        );
         assert_eq!(
             std::fs::read_dir(dir.path()).unwrap().count(),
             1,
@@ -434,7 +448,12 @@ mod tests {
 
     #[test]
     fn a_run_without_a_cycle_draws_nothing() {
-        let mut run = rho3_motion::run(&rho3_motion::press_tending(), &rho3_md::piap120(), &mut |_| {}).unwrap();
+        let mut run = rho3_motion::run(
+            &rho3_motion::press_tending(),
+            &rho3_md::piap120(),
+            &mut |_| {},
+        )
+        .unwrap();
         run.records.truncate(1);
         run.moves.clear();
         let dir = tempfile::tempdir().unwrap();
