@@ -177,9 +177,9 @@ fn point_csv(dir: Direction, kin: i8, given: &[f64], old: &[f64]) -> String {
         s.push_str(c);
     }
     s.push_str(&format!("\npoint,{kin}"));
-    for i in 0..n {
+    for &x in given {
         s.push(',');
-        write_f64(&mut s, given[i]);
+        write_f64(&mut s, x);
     }
     for i in 0..n {
         s.push(',');
@@ -400,8 +400,8 @@ fn transform(
         a.fill(0.0);
         b.fill(0.0);
         let kin8 = if chained {
-            for i in 0..n {
-                a[i] = r.f64_at(3 + i)?;
+            for (i, x) in a[..n].iter_mut().enumerate() {
+                *x = r.f64_at(3 + i)?;
             }
             match r.i64_at(1)? {
                 0 => Ok(o.kin),
