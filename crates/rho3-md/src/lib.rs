@@ -157,6 +157,7 @@ mod tests {
             "piap_ext.toml",
             "examples/piap150_limits_joints.toml",
             "examples/piap120_dynamics.toml",
+            "examples/piap120_slow.toml",
         ] {
             let mut t35 = T35::default();
             let md = load_into(&mut t35, 2, dir.join(f)).unwrap_or_else(|e| panic!("{e}"));
