@@ -20,45 +20,10 @@ use rho3_t35::{ik, trans_err_text, TransErr, REALFELD, T35};
 
 use crate::CliError;
 use rho3_io::number::write_f64;
-use rho3_io::points::{numbered, point_header_axes, CsvReader};
+use rho3_io::points::{numbered, CsvReader};
+use rho3_io::trafo::{transform, Batch, RunStats};
+pub use rho3_io::trafo::{Direction, RtranMode};
 use rho3_io::Output;
-
-/// Which transformation a point file runs through.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Direction {
-    /// `VTRANP35`: machine axes to the TCP.
-    Vtran,
-    /// `RTRANP35`: the TCP to machine axes.
-    Rtran,
-}
-
-impl Direction {
-    fn name(self) -> &'static str {
-        match self {
-            Direction::Vtran => "vtran",
-            Direction::Rtran => "rtran",
-        }
-    }
-    /// Input column prefixes: (given, incoming output).
-    fn prefixes(self) -> (&'static str, &'static str) {
-        match self {
-            Direction::Vtran => ("mk", "rk"),
-            Direction::Rtran => ("rk", "mk"),
-        }
-    }
-}
-
-/// What `rho3 rtran` returns per point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum RtranMode {
-    /// RTRANP35: the nearest solution.
-    Nearest,
-    /// Every solution, one row each, nearest first.
-    All,
-    /// The nearest solution in one configuration (flags, and the branch index when the
-    /// flag says so).
-    Config(ik::Config, bool),
-}
 
 /// The options `vtran` and `rtran` share.
 #[derive(Args, Debug)]
@@ -253,18 +218,23 @@ pub fn run_point(
     old: &[f64],
     quiet: bool,
 ) -> Result<bool, CliError> {
+    let mut out = Output::create(t.output.as_deref())?;
     let text = point_csv(dir, t.kin, given, old);
-    let input = CsvReader::new(POINT, Box::new(std::io::Cursor::new(text.into_bytes())))?;
+    let mut input = CsvReader::new(POINT, Box::new(std::io::Cursor::new(text.into_bytes())))?;
     let terminal = t.output.is_none() && std::io::stdout().is_terminal();
-    let mut buf = Vec::new();
-    let st = if terminal {
-        transform(dir, t, mode, (input, None), Sink::Buffer(&mut buf), true)?
-    } else {
-        let out = Output::create(t.output.as_deref())?;
-        transform(dir, t, mode, (input, None), Sink::Output(out), true)?
-    };
-    if terminal {
+    let (st, joints) = if terminal {
+        let mut buf = Vec::new();
+        let r = through(dir, t, mode, &mut input, &mut buf, "<stdout>", None, true)?;
         crate::print(&readable(&String::from_utf8_lossy(&buf)))?;
+        r
+    } else {
+        let name = out.name();
+        let r = through(dir, t, mode, &mut input, &mut out, &name, None, true)?;
+        out.commit()?;
+        r
+    };
+    if let Some(j) = joints {
+        eprintln!("{j}");
     }
     if st.codes[0] < st.rows && !quiet {
         let code = (1..32).find(|&c| st.codes[c] > 0).unwrap_or(0) as i16;
@@ -281,21 +251,6 @@ pub fn load_md(path: Option<&Path>) -> Result<(MachineData, String), CliError> {
     }
 }
 
-/// What a run did, for the summary line.
-#[derive(Debug, Default)]
-pub struct RunStats {
-    /// Rows transformed.
-    pub rows: u64,
-    /// Rows per `TRANS_ERR` code (index = code, 0 = ok; codes above 30 counted at 31).
-    pub codes: [u64; 32],
-    /// Rows outside the `[joints]` ranges, per axis 1..6, and in total.
-    pub outside_axis: [u64; 6],
-    /// Rows with at least one axis outside.
-    pub outside_rows: u64,
-    /// Rows checked against `[joints]`.
-    pub checked_rows: u64,
-}
-
 fn progress(size: Option<u64>, quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
@@ -309,26 +264,6 @@ fn progress(size: Option<u64>, quiet: bool) -> ProgressBar {
     }
 }
 
-/// Where the result rows go.
-enum Sink<'a> {
-    /// A file or standard output.
-    Output(Output),
-    /// Memory (a point shown on a terminal).
-    Buffer(&'a mut Vec<u8>),
-}
-
-impl Sink<'_> {
-    fn write_all(&mut self, b: &[u8]) -> std::io::Result<()> {
-        match self {
-            Sink::Output(o) => o.write_all(b),
-            Sink::Buffer(v) => {
-                v.extend_from_slice(b);
-                Ok(())
-            }
-        }
-    }
-}
-
 /// Runs a point file through VTRAN or RTRAN. The output path is checked before the input is
 /// read.
 pub fn run(
@@ -337,270 +272,55 @@ pub fn run(
     mode: RtranMode,
     quiet: bool,
 ) -> Result<RunStats, CliError> {
-    let out = Output::create(t.output.as_deref())?;
-    let input = CsvReader::open(t.input.as_deref())?;
-    transform(dir, t, mode, input, Sink::Output(out), quiet)
+    let mut out = Output::create(t.output.as_deref())?;
+    let (mut r, size) = CsvReader::open(t.input.as_deref())?;
+    let name = out.name();
+    let (st, joints) = through(dir, t, mode, &mut r, &mut out, &name, size, quiet)?;
+    out.commit()?;
+    if !quiet {
+        eprintln!("{}", st.summary(dir, &name));
+    }
+    if let Some(j) = joints {
+        eprintln!("{j}");
+    }
+    Ok(st)
 }
 
-/// The rows of `input` through the transformation into `sink`.
-fn transform(
+/// The rows of `r` through the transformation into `out`, with the progress bar; also the
+/// `[joints]` warning when the machine data has ranges (printed with -q too: it is about the
+/// data, not a summary).
+#[allow(clippy::too_many_arguments)]
+fn through(
     dir: Direction,
-    o: &TrafoArgs,
+    t: &TrafoArgs,
     mode: RtranMode,
-    (mut r, size): (CsvReader, Option<u64>),
-    mut out: Sink<'_>,
+    r: &mut CsvReader,
+    out: &mut dyn Write,
+    out_name: &str,
+    size: Option<u64>,
     quiet: bool,
-) -> Result<RunStats, CliError> {
-    let (md, md_name) = load_md(o.md.as_deref())?;
+) -> Result<(RunStats, Option<String>), CliError> {
+    let (md, md_name) = load_md(t.md.as_deref())?;
     let mut t35 = T35::default();
-    md.install(&mut t35, o.kin).map_err(|err| {
+    md.install(&mut t35, t.kin).map_err(|err| {
         CliError::Md(rho3_md::MdError::Core {
             file: md_name.clone(),
             err,
         })
     })?;
-    let (given, old) = dir.prefixes();
-    // RTRAN also reads VTRAN's output: `id,trans_err,iter,rk1..rkN`, in slot --kin from
-    // all-zero old axes; a row VTRAN failed keeps its code.
-    let chained = dir == Direction::Rtran && point_header_axes(&r.header, "rk", "mk").is_none();
-    let n = if chained {
-        vtran_output_axes(&r.header)
-    } else {
-        point_header_axes(&r.header, given, old)
-    }
-    .ok_or_else(|| {
-        r.header_error(match dir {
-            Direction::Vtran => "`id,kin,mk1,...,mkN,rk1,...,rkN` with N = 6..20".into(),
-            Direction::Rtran => "`id,kin,rk1,...,rkN,mk1,...,mkN` or `id,trans_err,iter,rk1,...,rkN` (vtran's output) with N = 6..20".into(),
-        })
-    })?;
-    let out_name = match &out {
-        Sink::Output(o) => o.name(),
-        Sink::Buffer(_) => "<stdout>".into(),
-    };
-
-    let mut line = String::with_capacity(64 + 24 * n);
-    line.push_str("id,trans_err,iter");
-    if mode == RtranMode::All {
-        line.push_str(ALL_COLUMNS);
-    }
-    for c in numbered(old, n) {
-        line.push(',');
-        line.push_str(&c);
-    }
-    line.push('\n');
-    out.write_all(line.as_bytes())
-        .map_err(|e| CliError::io(&out_name, e))?;
-
     let pb = progress(size, quiet);
-    let mut st = RunStats::default();
-    let (mut a, mut b): (REALFELD, REALFELD) = ([0.0; 20], [0.0; 20]);
-    while r.next_row()?.is_some() {
-        let id = r.id_at(0)?;
-        a.fill(0.0);
-        b.fill(0.0);
-        let kin8 = if chained {
-            for (i, x) in a[..n].iter_mut().enumerate() {
-                *x = r.f64_at(3 + i)?;
-            }
-            match r.i64_at(1)? {
-                0 => Ok(o.kin),
-                c => Err(TransErr::from_code(c.clamp(0, i16::MAX as i64) as i16)
-                    .unwrap_or(TransErr::InvalidMachineData)),
-            }
-        } else {
-            let kin = r.i64_at(1)?;
-            for i in 0..n {
-                a[i] = r.f64_at(2 + i)?;
-                b[i] = r.f64_at(2 + n + i)?;
-            }
-            i8::try_from(kin).map_err(|_| TransErr::KinOutOfRange)
-        };
-        let (code, iter) = match dir {
-            Direction::Vtran => match kin8.and_then(|k| t35.vtranp35(&a, &mut b, k)) {
-                Ok(()) => (0, 0),
-                Err(e) => (e.code(), 0),
-            },
-            Direction::Rtran => match mode {
-                RtranMode::Nearest => match kin8.and_then(|k| t35.rtranp35(&a, &mut b, k)) {
-                    Ok(it) => (0, it),
-                    Err(e) => (e.code(), 0),
-                },
-                RtranMode::Config(want, with_index) => {
-                    match kin8.and_then(|k| t35.rtranp35_cfg(&a, &mut b, want, with_index, k)) {
-                        Ok(()) => (0, 0),
-                        Err(e) => (e.code(), 0),
-                    }
-                }
-                RtranMode::All => {
-                    let rows = all_rows(&mut t35, kin8, id, &a, &b, n);
-                    st.rows += 1;
-                    let code = rows.0;
-                    st.codes[(code.max(0) as usize).min(31)] += 1;
-                    out.write_all(rows.1.as_bytes())
-                        .map_err(|e| CliError::io(&out_name, e))?;
-                    if st.rows % 1024 == 0 {
-                        pb.set_position(r.bytes_read());
-                    }
-                    continue;
-                }
-            },
-        };
-        st.rows += 1;
-        st.codes[(code.max(0) as usize).min(31)] += 1;
-        if let Some(j) = &md.joints {
-            // VTRAN: the axes given; RTRAN: the axes found (failed rows have none).
-            let axes = match dir {
-                Direction::Vtran => Some(&a),
-                Direction::Rtran => (code == 0).then_some(&b),
-            };
-            if let Some(mk) = axes {
-                st.checked_rows += 1;
-                let bad = j.outside(&mk[..6]);
-                for &ax in &bad {
-                    st.outside_axis[ax] += 1;
-                }
-                st.outside_rows += u64::from(!bad.is_empty());
-            }
-        }
-        line.clear();
-        line.push_str(id);
-        line.push(',');
-        line.push_str(&code.to_string());
-        line.push(',');
-        line.push_str(&iter.to_string());
-        for &x in &b[..n] {
-            line.push(',');
-            write_f64(&mut line, x);
-        }
-        line.push('\n');
-        out.write_all(line.as_bytes())
-            .map_err(|e| CliError::io(&out_name, e))?;
-        if st.rows % 1024 == 0 {
-            pb.set_position(r.bytes_read());
-        }
-    }
-    pb.finish_and_clear();
-    if let Sink::Output(o) = out {
-        o.commit()?;
-    }
-    if !quiet {
-        eprintln!("{}", summary(dir, &st, &out_name));
-    }
-    // A warning about the data, not a summary: shown with -q too.
-    if md.joints.is_some() {
-        eprintln!("{}", joints_report(&st, &md_name));
-    }
-    Ok(st)
-}
-
-/// The axis count N of VTRAN's output header `id,trans_err,iter,rk1..rkN`.
-fn vtran_output_axes(header: &[String]) -> Option<usize> {
-    let n = header.len().checked_sub(3)?;
-    let ok = (6..=20).contains(&n)
-        && header[..3] == ["id", "trans_err", "iter"]
-        && header[3..] == numbered("rk", n)[..];
-    ok.then_some(n)
-}
-
-/// The columns `rho3 rtran --all` adds after `iter`: the number of solutions, the rank
-/// (0 = nearest), the configuration byte and its flags, the branch index, KUKA's Status,
-/// ABB's cfx and the quadrants cf1, cf4, cf6 of the axes.
-const ALL_COLUMNS: &str =
-    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,abb_cf4,abb_cf6";
-
-/// `rho3 rtran --all` for one point: its rows (id `ID.RANK`), and the code.
-fn all_rows(
-    t35: &mut T35,
-    kin: Result<i8, TransErr>,
-    id: &str,
-    rk: &REALFELD,
-    old: &REALFELD,
-    n: usize,
-) -> (i16, String) {
-    let mut sols = [[0.0; 20]; ik::MAX_SOLUTIONS];
-    let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
-    let r = kin.and_then(|k| t35.rtranp35_all(rk, old, &mut sols, &mut cfg, k));
-    let mut s = String::new();
-    let row = |s: &mut String,
-               rank: usize,
-               code: i16,
-               count: usize,
-               c: Option<&ik::Config>,
-               mk: &REALFELD| {
-        s.push_str(&format!("{id}.{rank},{code},0,{count},{rank}"));
-        match c {
-            Some(c) => {
-                let quadrant = |x: f64| (x / 90.0).floor() as i64;
-                s.push_str(&format!(
-                    ",{},{},{},{},{},{},{},{},{},{}",
-                    c.to_byte(),
-                    c.back as u8,
-                    c.below as u8,
-                    c.wrist_neg as u8,
-                    c.index,
-                    c.kuka_status(),
-                    c.abb_cfx(),
-                    quadrant(mk[0]),
-                    quadrant(mk[3]),
-                    quadrant(mk[5])
-                ));
-            }
-            None => s.push_str(",0,0,0,0,0,0,0,0,0,0"),
-        }
-        for &x in &mk[..n] {
-            s.push(',');
-            write_f64(s, x);
-        }
-        s.push('\n');
+    let batch = Batch {
+        t35: &mut t35,
+        kin: t.kin,
+        dir,
+        mode,
+        joints: md.joints.as_ref(),
     };
-    match r {
-        Ok(count) => {
-            for k in 0..count.min(ik::MAX_SOLUTIONS) {
-                row(&mut s, k, 0, count, Some(&cfg[k]), &sols[k]);
-            }
-            (0, s)
-        }
-        Err(e) => {
-            row(&mut s, 0, e.code(), 0, None, old);
-            (e.code(), s)
-        }
-    }
-}
-
-fn summary(dir: Direction, st: &RunStats, out: &str) -> String {
-    let failed = st.rows - st.codes[0];
-    let mut s = format!(
-        "rho3 {}: {} rows, {} ok, {} failed",
-        dir.name(),
-        st.rows,
-        st.codes[0],
-        failed
-    );
-    if failed > 0 {
-        let parts: Vec<String> = (1..32)
-            .filter(|&c| st.codes[c] > 0)
-            .map(|c| format!("TRANS_ERR {c}: {}", st.codes[c]))
-            .collect();
-        s.push_str(&format!(" ({})", parts.join(", ")));
-    }
-    s.push_str(&format!(" -> {out}"));
-    s
-}
-
-fn joints_report(st: &RunStats, md_name: &str) -> String {
-    let mut s = format!(
-        "joints: {} of {} rows outside the [joints] ranges of {md_name}",
-        st.outside_rows, st.checked_rows
-    );
-    if st.outside_rows > 0 {
-        let parts: Vec<String> = (0..6)
-            .filter(|&i| st.outside_axis[i] > 0)
-            .map(|i| format!("axis {}: {}", i + 1, st.outside_axis[i]))
-            .collect();
-        s.push_str(&format!(" ({})", parts.join(", ")));
-    }
-    s
+    let st = transform(batch, r, out, out_name, &mut |b| pb.set_position(b));
+    pb.finish_and_clear();
+    let st = st?;
+    let joints = md.joints.is_some().then(|| st.joints_report(&md_name));
+    Ok((st, joints))
 }
 
 /// The joint vectors of `rho3 demo` (degrees).
@@ -754,26 +474,5 @@ mod tests {
         let c = point_csv(Direction::Rtran, 1, &[1.0; 6], &[2.0]);
         assert!(c.starts_with("id,kin,rk1,rk2,rk3,rk4,rk5,rk6,mk1,"), "{c}");
         assert!(c.ends_with(",2.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000,0.0000000000000000E+000\n"), "{c}");
-    }
-
-    #[test]
-    fn summaries_name_codes_and_axes() {
-        let mut st = RunStats {
-            rows: 3,
-            ..RunStats::default()
-        };
-        st.codes[0] = 1;
-        st.codes[2] = 2;
-        assert_eq!(
-            summary(Direction::Rtran, &st, "o.csv"),
-            "rho3 rtran: 3 rows, 1 ok, 2 failed (TRANS_ERR 2: 2) -> o.csv"
-        );
-        st.checked_rows = 3;
-        st.outside_rows = 1;
-        st.outside_axis[4] = 1;
-        assert_eq!(
-            joints_report(&st, "m.toml"),
-            "joints: 1 of 3 rows outside the [joints] ranges of m.toml (axis 5: 1)"
-        );
     }
 }

@@ -15,7 +15,6 @@ mod cmd_calib;
 mod cmd_md;
 mod cmd_run;
 mod cmd_trafo;
-mod diff;
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -55,6 +54,12 @@ pub enum CliError {
     /// A calibration input is bad or cannot calibrate.
     #[error(transparent)]
     Calib(#[from] rho3_calib::CalibError),
+    /// A point file cannot be run through the transformation.
+    #[error(transparent)]
+    Trafo(#[from] rho3_io::trafo::TrafoError),
+    /// Two result files cannot be compared.
+    #[error(transparent)]
+    Diff(#[from] rho3_io::diff::DiffError),
 }
 
 impl CliError {
@@ -126,7 +131,7 @@ enum Cmd {
     /// both). Without --abs/--rel: abs 1e-9. kin and trans_err are compared exactly, iter
     /// exactly but for information only, rk4..rk6 modulo 360. Rows are matched by id.
     /// Exit 0 equal, 1 different, 2 error.
-    Diff(diff::DiffOpts),
+    Diff(rho3_io::diff::DiffOpts),
     /// The record layout this binary was built with: `NAME OFFSET SIZE` per line, the form
     /// of `make -C pascal_ref layout` (pascal_ref/build/layout.txt).
     Layout,
@@ -216,7 +221,7 @@ fn run(cli: Cli) -> Result<ExitCode, CliError> {
             print(&cmd_md::show(file.as_ref())?).map(|()| ExitCode::SUCCESS)
         }
         Cmd::Diff(a) => {
-            let (report, equal) = diff::run(&a)?;
+            let (report, equal) = rho3_io::diff::run(&a)?;
             if !q {
                 print(&report)?;
             }

@@ -11,6 +11,10 @@
 //!   point-file headers and the one id-token rule.
 //! - [`number`]: the number format shared with the Pascal golden driver
 //!   (`1.2345678901234567E+002`, 17 significant digits, read back to the same `f64`).
+//! - [`diff`]: a numeric diff of two result files (rows by id, angles modulo 360°, codes
+//!   exactly, tolerances as numdiff's), the `rho3 diff` command; with the `clap` feature its
+//!   options are a `clap::Args`.
+//! - [`trafo`]: VTRANP35 and RTRANP35 over a point stream (`rho3 vtran`, `rho3 rtran`).
 //! - [`output`]: files written all or none through a temporary file and a rename, with their
 //!   paths checked before any work.
 //!
@@ -35,9 +39,11 @@
 //! assert_eq!(rho3_io::number::f64_str(123.5), "1.2350000000000000E+002");
 //! ```
 
+pub mod diff;
 pub mod number;
 pub mod output;
 pub mod points;
+pub mod trafo;
 
 pub use output::{Output, OutputError, Outputs};
 pub use points::{CsvError, CsvReader, RowPos};

@@ -1,4 +1,4 @@
-//! `rho3 diff A.csv B.csv`: a numeric diff made for the point files of this project.
+//! A numeric diff made for the point files of this project (`rho3 diff A.csv B.csv`).
 //!
 //! - Rows are matched by `id` when both files have an `id` column, else by row number. Files
 //!   in the same order are compared in constant memory; rows out of order wait in a map
@@ -16,45 +16,60 @@ use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use crate::CliError;
-use rho3_io::number::{dev_str, f64_str, parse_f64, parse_i64};
-use rho3_io::{CsvError, CsvReader, RowPos};
+use crate::number::{dev_str, f64_str, parse_f64, parse_i64};
+use crate::{CsvError, CsvReader, RowPos};
 
 /// Options of `rho3 diff`.
-#[derive(clap::Args, Clone, Debug, Default)]
+#[derive(Clone, Debug, Default)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
 pub struct DiffOpts {
     /// File A (e.g. the Rust output).
-    #[arg(value_name = "A.csv")]
+    #[cfg_attr(feature = "clap", arg(value_name = "A.csv"))]
     pub a: PathBuf,
     /// File B (e.g. the Pascal golden output).
-    #[arg(value_name = "B.csv")]
+    #[cfg_attr(feature = "clap", arg(value_name = "B.csv"))]
     pub b: PathBuf,
     /// Absolute tolerance for number and angle columns.
-    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, value_name = "TOL", allow_negative_numbers = true)
+    )]
     pub abs: Option<f64>,
     /// Relative tolerance, |a-b| / max(|a|,|b|).
-    #[arg(long, value_name = "TOL", allow_negative_numbers = true)]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, value_name = "TOL", allow_negative_numbers = true)
+    )]
     pub rel: Option<f64>,
     /// A field passes only if both the abs and the rel test pass.
-    #[arg(long)]
+    #[cfg_attr(feature = "clap", arg(long))]
     pub strict: bool,
     /// A column's own tolerance, NAME=abs:TOL or NAME=rel:TOL (repeatable).
-    #[arg(long = "col", value_name = "NAME=KIND:TOL")]
+    #[cfg_attr(feature = "clap", arg(long = "col", value_name = "NAME=KIND:TOL"))]
     pub cols: Vec<String>,
     /// More angle columns, compared modulo 360 (rk4,rk5,rk6 are by default).
-    #[arg(long = "angle", value_name = "NAME,...", value_delimiter = ',')]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "angle", value_name = "NAME,...", value_delimiter = ',')
+    )]
     pub angles: Vec<String>,
     /// More code columns, compared exactly (kin,trans_err are by default).
-    #[arg(long = "code", value_name = "NAME,...", value_delimiter = ',')]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long = "code", value_name = "NAME,...", value_delimiter = ',')
+    )]
     pub codes: Vec<String>,
     /// Columns left out of the comparison.
-    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, value_name = "NAME,...", value_delimiter = ',')
+    )]
     pub ignore: Vec<String>,
     /// Differing rows shown side by side.
-    #[arg(long, value_name = "N", default_value_t = 10)]
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N", default_value_t = 10))]
     pub show: usize,
     /// Count iter differences in the verdict.
-    #[arg(long)]
+    #[cfg_attr(feature = "clap", arg(long))]
     pub strict_iter: bool,
 }
 
@@ -198,8 +213,38 @@ struct Pending {
     vals: Vec<Val>,
 }
 
-fn parse_col_tol(spec: &str) -> Result<(String, &'static str, f64), String> {
-    let bad = || format!("--col {spec}: expected NAME=abs:TOL or NAME=rel:TOL");
+/// Why a diff could not be made (the command line exits 2).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum DiffError {
+    /// A file is unreadable or malformed, or has an id twice.
+    #[error(transparent)]
+    Csv(#[from] CsvError),
+    /// A `--col` option that is not `NAME=abs:TOL` or `NAME=rel:TOL`.
+    #[error("--col {0}: expected NAME=abs:TOL or NAME=rel:TOL")]
+    ColSpec(String),
+    /// A tolerance that is not a finite number >= 0 (`--abs -1`).
+    #[error("{option} {value}: the tolerance must be a finite number >= 0")]
+    Tolerance {
+        /// The option (`--abs`, `--rel`, `--col NAME=abs:TOL`).
+        option: String,
+        /// The value given.
+        value: String,
+    },
+    /// A column named in an option that neither file has.
+    #[error("no column `{column}` in {a} or {b}")]
+    NoColumn {
+        /// The column.
+        column: String,
+        /// File A.
+        a: String,
+        /// File B.
+        b: String,
+    },
+}
+
+fn parse_col_tol(spec: &str) -> Result<(String, &'static str, f64), DiffError> {
+    let bad = || DiffError::ColSpec(spec.to_string());
     let (name, rest) = spec.split_once('=').ok_or_else(bad)?;
     let (kind, tol) = rest.split_once(':').ok_or_else(bad)?;
     let kind = match kind.trim() {
@@ -209,7 +254,10 @@ fn parse_col_tol(spec: &str) -> Result<(String, &'static str, f64), String> {
     };
     let tol = parse_f64(tol)
         .filter(|t| t.is_finite() && *t >= 0.0)
-        .ok_or_else(|| format!("--col {spec}: the tolerance must be a finite number >= 0"))?;
+        .ok_or_else(|| DiffError::Tolerance {
+            option: "--col".into(),
+            value: spec.to_string(),
+        })?;
     Ok((name.trim().to_string(), kind, tol))
 }
 
@@ -285,14 +333,14 @@ fn read_vals(r: &CsvReader, idx: &[(usize, Kind)]) -> Result<Vec<Val>, CsvError>
 }
 
 /// Runs the diff; `Ok(report, equal)`.
-pub fn run(o: &DiffOpts) -> Result<(String, bool), CliError> {
+pub fn run(o: &DiffOpts) -> Result<(String, bool), DiffError> {
     let (mut ra, _) = CsvReader::open(Some(&o.a))?;
     let (mut rb, _) = CsvReader::open(Some(&o.b))?;
     let (na, nb) = (ra.name().to_string(), rb.name().to_string());
 
     let mut per_col: HashMap<String, Tol> = HashMap::new();
     for spec in &o.cols {
-        let (name, kind, tol) = parse_col_tol(spec).map_err(CliError::Usage)?;
+        let (name, kind, tol) = parse_col_tol(spec)?;
         let t = per_col.entry(name).or_insert(Tol {
             abs: None,
             rel: None,
@@ -306,9 +354,10 @@ pub fn run(o: &DiffOpts) -> Result<(String, bool), CliError> {
     for (what, v) in [("--abs", o.abs), ("--rel", o.rel)] {
         if let Some(t) = v {
             if !(t.is_finite() && t >= 0.0) {
-                return Err(CliError::Usage(format!(
-                    "{what} {t}: the tolerance must be a finite number >= 0"
-                )));
+                return Err(DiffError::Tolerance {
+                    option: what.into(),
+                    value: t.to_string(),
+                });
             }
         }
     }
@@ -332,7 +381,11 @@ pub fn run(o: &DiffOpts) -> Result<(String, bool), CliError> {
         .chain(o.ignore.iter())
     {
         if !known(n) {
-            return Err(CliError::Usage(format!("no column `{n}` in {na} or {nb}")));
+            return Err(DiffError::NoColumn {
+                column: n.clone(),
+                a: na.clone(),
+                b: nb.clone(),
+            });
         }
     }
 
@@ -519,8 +572,8 @@ pub fn run(o: &DiffOpts) -> Result<(String, bool), CliError> {
     Ok((report, equal))
 }
 
-fn dup(file: &str, p: RowPos, id: &str) -> CliError {
-    CliError::Csv(CsvError::DuplicateId {
+fn dup(file: &str, p: RowPos, id: &str) -> DiffError {
+    DiffError::Csv(CsvError::DuplicateId {
         file: file.to_string(),
         line: p.line,
         row: p.row,
