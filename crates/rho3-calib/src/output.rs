@@ -6,10 +6,11 @@ use std::fmt::Write as _;
 
 use toml_edit::{Array, DocumentMut, Item, Table, Value};
 
+use crate::chain::oat_deg_of;
 use crate::chain::Pose;
 use crate::error::CalibError;
 use crate::fit::{FitResult, Stats};
-use crate::model::{oat_deg_of, MdUpdate, Unit};
+use crate::model::{MdUpdate, Unit};
 use crate::poses::Observability;
 
 /// Decimals written for lengths (mm): 1 nm.
