@@ -29,6 +29,8 @@ CONST
   BERN_GRAD    = 12;     (* DEG: degree of the polynomials                    *)
   MAX_STUECKE  = 24;     (* MAX_PIECES: most intervals one isolation reports  *)
   BERN_TIEFE   = 41;     (* MAX_DEPTH: deepest halving, log2(2/MIN_WIDTH)     *)
+  MAX_TEILUNGEN = 2048;  (* MAX_SPLITS: most halvings of one isolation; one   *)
+                         (* more is an overflow (the caller's code 6)         *)
   REFINE_ITER  = 60;     (* steps of BERN_REFINE (safeguarded Newton; 60 also *)
                          (* covers bisection to the resolution of [0, 1])     *)
 
@@ -77,6 +79,7 @@ TYPE
     LEN :INTEGER;
     UEBERLAUF :BOOLEAN;    (* MORE THAN MAX_STUECKE NEEDED (NEVER SEEN)      *)
     TEILUNGEN :LONGINT;    (* DE CASTELJAU HALVINGS DONE                    *)
+    ABBRUCH :BOOLEAN;      (* MAX_TEILUNGEN REACHED: THE ISOLATION STOPPED   *)
   END;
 
 {$I t35_bernstein.inc}
@@ -318,8 +321,10 @@ BEGIN
   P.LISTE[P.LEN] := S;
 END;
 
-(* bernstein.rs descend: depth first, left half first, so pieces come out    *)
-(* in ascending order; the depth is at most BERN_TIEFE                      *)
+(* bernstein.rs isolate_within: depth first, left half first, so pieces     *)
+(* come out in ascending order; the depth is at most BERN_TIEFE. Rust runs   *)
+(* the same visit as a loop over a fixed stack of pending right halves (for  *)
+(* a firmware's stack); the recursion here visits in the same order.         *)
 PROCEDURE ABSTEIGEN (CONST C :TBERN; LO, HI, BOUND :REAL; TIEFE :INTEGER;
                      VAR P :TSTUECKE);
 VAR KEINE, ENTSCHIEDEN :BOOLEAN;
@@ -328,6 +333,8 @@ VAR KEINE, ENTSCHIEDEN :BOOLEAN;
     MID :REAL;
     L, R :TBERN;
 BEGIN
+  (* isolate_within returns at the halving beyond the budget: nothing after it *)
+  IF P.ABBRUCH THEN EXIT;
   KLASSIFIZIEREN (C, BOUND, (HI - LO < MIN_WIDTH) OR (TIEFE >= BERN_TIEFE),
                   KEINE, ENTSCHIEDEN, ART);
   IF KEINE THEN EXIT;
@@ -344,6 +351,12 @@ BEGIN
     END
   ELSE
     BEGIN
+      IF P.TEILUNGEN >= MAX_TEILUNGEN THEN
+        BEGIN
+          P.UEBERLAUF := TRUE;
+          P.ABBRUCH := TRUE;
+          EXIT;
+        END;
       MID := 0.5*(LO + HI);
       BERN_SPLIT (C, L, R);
       INC (P.TEILUNGEN);
@@ -357,6 +370,7 @@ BEGIN
   P.LEN := 0;
   P.UEBERLAUF := FALSE;
   P.TEILUNGEN := 0;
+  P.ABBRUCH := FALSE;
   ABSTEIGEN (B, -1.0, 1.0, BOUND, 0, P);
 END;
 

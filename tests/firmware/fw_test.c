@@ -7,8 +7,8 @@
  *  1. TRAFO_INIT35 of every fixtures/md file through its exported initialiser, one per KIN;
  *     hosted, also that the slot equals the one rho3_md_load_toml makes, byte for byte;
  *  2. the golden cases: VTRANP35, RTRANP35 and rho3_rtran_all against the Pascal reference
- *     (the rules of tests/golden.rs: same code, 1e-9, external axes exact, untouched output on
- *     failure);
+ *     (the rules of tests/golden.rs since issue 14: same code, every value bit for bit,
+ *     untouched output on failure);
  *  3. round trips from random joints: old values near (the result no farther from them than
  *     the true joints) and far (the same pose), rho3_rtran_all's first solution equal to
  *     RTRANP35's bit for bit, every solution giving the pose;
@@ -58,8 +58,6 @@ typedef struct {
 #include "cases.h"
 #include "md_all.h"
 
-/* Largest deviation from the Pascal reference (mm, degrees), as tests/golden.rs. */
-#define TOL 1e-9
 /* Round trips: largest position (mm) and angle (deg) difference of two poses of one call. */
 #define POSE_TOL_MM 1e-6
 #define POSE_TOL_DEG 1e-6
@@ -248,6 +246,17 @@ static double fabs_(double x)
     return x < 0 ? -x : x;
 }
 
+/* The Pascal reference's value, bit for bit (issue 14: both sides use the same libm
+ * arithmetic); a mismatch prints both and their difference. */
+static void check_bits(const char *id, const char *what, int col, double want, double got)
+{
+    if (same_bits(want, got)) {
+        passed++;
+        return;
+    }
+    check_num(id, what, col, want, got, fabs_(want - got), -1.0);
+}
+
 /* |a - b| modulo 360 (degrees). */
 static double ang_dev(double a, double b)
 {
@@ -416,10 +425,8 @@ static void golden_rows(const fw_case *c, size_t count, bool is_vtran, int m)
                 check_true(c->id, e != 0 ? "output changed on failure" : "external axis",
                            same_bits(want, io[i]));
             } else {
-                double d = (is_vtran && i >= 3) ? ang_dev(c->want[i], io[i])
-                                                : fabs_(c->want[i] - io[i]);
-                check_num(c->id, "deviation from the Pascal reference", i, c->want[i], io[i],
-                          d, TOL);
+                check_bits(c->id, "not bit-identical to the Pascal reference", i, c->want[i],
+                           io[i]);
             }
         }
     }
@@ -452,8 +459,8 @@ static void golden_all(int m)
                 if (i >= 6)
                     check_true(c->id, "external axis", same_bits(g->mk[i], sols[s][i]));
                 else
-                    check_num(c->id, "solution deviation from the Pascal reference", i,
-                              g->mk[i], sols[s][i], fabs_(g->mk[i] - sols[s][i]), TOL);
+                    check_bits(c->id, "solution not bit-identical to the Pascal reference", i,
+                               g->mk[i], sols[s][i]);
             }
         }
     }

@@ -17,7 +17,7 @@
 #     fw_crt.c (the linker's list, and nm -u) must be exactly docs/ffi.md's list, and fw_crt.c
 #     must define exactly that list.
 #  5. The sizes of the minimal images (size), against the budgets below; the stack figures
-#     against their budget, with the analytic bound of the isolation's recursion.
+#     against their budget with a margin; no recursion in the image.
 # Needs: cargo, gcc, binutils (nm, size, objdump). Exit status non-zero on any failure; the
 # last line is "firmware: N passed, M failed".
 set -euo pipefail
@@ -34,6 +34,7 @@ TEXT_BUDGET_ALL=122000 # ... and rho3_rtran_all
 DATA_BUDGET=16384      # data + bss of either image less the platform's stack (FW_STACK_BYTES):
                        # the 10 slots of 1,120 bytes and the rest
 STACK_BUDGET=65536     # the stack docs/ffi.md tells a task to reserve; the bound must fit
+STACK_MARGIN_PCT=50    # the bound: the deepest measured mark plus this (paths not taken)
 FW_STACK_BYTES=131072  # fw_start_x86_64_linux.c's stack, in its bss
 
 CC=${CC:-gcc}
@@ -210,36 +211,25 @@ if [ "${FW_SIZES:-0}" = 1 ]; then
     done
 fi
 
-# The stack: the measured high-water marks (fw_test), and a bound for the one recursion, the
-# Bernstein isolation (descend, at most MAX_DEPTH = 41 levels): the deepest measured call
-# plus 41 frames of descend more than it can have used.
-frame=$(objdump -d --no-show-raw-insn "$out/fw_test" | awk '
-    /^[0-9a-f]+ <.*bernstein.*descend.*>:$/ {inf = 1; push = 0; sub_ = 0; next}
-    inf && /^$/ {exit}
-    inf && /\tpush / {push++}
-    inf && /\tsub +\$0x[0-9a-f]+,%rsp/ {match($0, /\$0x[0-9a-f]+/); sub_ = substr($0, RSTART + 3, RLENGTH - 3); exit}
-    END {if (sub_ == "") {print ""} else {printf "%d\n", 8 + 8 * push + strtonum("0x" sub_)}}' 2>/dev/null ||
-    true)
-if [ -z "$frame" ]; then
-    # mawk has no strtonum: hex by the shell.
-    read -r push hex < <(objdump -d --no-show-raw-insn "$out/fw_test" | awk '
-        /^[0-9a-f]+ <.*bernstein.*descend.*>:$/ {inf = 1; next}
-        inf && /^$/ {exit}
-        inf && /\tpush / {push++}
-        inf && /\tsub +\$0x[0-9a-f]+,%rsp/ {match($0, /\$0x[0-9a-f]+/); print push, substr($0, RSTART + 3, RLENGTH - 3); exit}')
-    [ -n "${hex:-}" ] && frame=$((8 + 8 * push + 16#$hex))
-fi
+# The stack: the measured high-water marks (fw_test). The library has no recursion (the
+# Bernstein isolation is a loop over a fixed stack of MAX_DEPTH pending halves): no function of
+# the image calls itself, so the depth depends only on the path a call takes, and fw_test's set
+# takes every path the tests know (fast path, fallback, every solution, every failure code).
+# The bound is that deepest mark with a margin of STACK_MARGIN_PCT for paths not taken.
+self_calls=$(objdump -d --no-show-raw-insn "$out/fw_test" | awk '
+    /^[0-9a-f]+ <.*>:$/ {fn = $2; next}
+    /\tcall +[0-9a-f]+ </ {t = $NF; sub(/\+0x[0-9a-f]+>$/, ">", t); if (t ":" == fn) print fn}' |
+    sort -u)
+if [ -z "$self_calls" ]; then
+    ok "stack: no function of fw_test calls itself (no recursion)"
+else bad "stack: recursion in the image: $self_calls"; fi
 grep '^stack ' "$out/fw_test.out"
 deepest=$(awk '/^stack / {gsub(":", "", $2); if ($3 > m) m = $3} END {print m + 0}' "$out/fw_test.out")
-if [ -n "$frame" ]; then
-    bound=$((deepest + 41 * frame))
-    printf 'descend frame %d bytes; bound %d + 41 x %d = %d bytes\n' "$frame" "$deepest" "$frame" "$bound"
-    if [ "$deepest" -gt 0 ] && [ "$bound" -le $STACK_BUDGET ]; then
-        ok "stack: measured $deepest, bound $bound <= budget $STACK_BUDGET"
-    else bad "stack: measured $deepest, bound $bound, budget $STACK_BUDGET"; fi
-else
-    bad "stack: no frame of bernstein::descend found in the disassembly"
-fi
+bound=$((deepest * (100 + STACK_MARGIN_PCT) / 100))
+printf 'stack bound: deepest %d + %d %% = %d bytes\n' "$deepest" "$STACK_MARGIN_PCT" "$bound"
+if [ "$deepest" -gt 0 ] && [ "$bound" -le $STACK_BUDGET ]; then
+    ok "stack: measured $deepest, bound $bound <= budget $STACK_BUDGET"
+else bad "stack: measured $deepest, bound $bound, budget $STACK_BUDGET"; fi
 
 printf '\nfirmware: %d passed, %d failed\n' "$passed" "$failed"
 [ "$failed" = 0 ]

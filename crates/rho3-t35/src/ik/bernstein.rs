@@ -231,6 +231,16 @@ fn classify(c: &Bern, bound: f64, narrow: bool) -> Result<Option<Kind>, ()> {
 
 /// Isolates the roots of `b` (coefficients on [−1, 1], each within `bound` of the truth).
 pub fn isolate(b: &Bern, bound: f64) -> Pieces {
+    isolate_within(b, bound, MAX_SPLITS)
+}
+
+/// [`isolate`] with at most `max_splits` halvings: one more sets `overflow` and stops.
+///
+/// Depth first, left half first, so pieces come out in ascending order, as a recursion
+/// would visit them; the pending right halves wait on a fixed stack of [`MAX_DEPTH`]
+/// entries (a halving happens only above that depth, and each one leaves one right half
+/// per level), so the stack use is fixed instead of 41 nested frames.
+fn isolate_within(b: &Bern, bound: f64, max_splits: u32) -> Pieces {
     let mut out = Pieces {
         list: [Piece {
             lo: 0.0,
@@ -242,33 +252,78 @@ pub fn isolate(b: &Bern, bound: f64) -> Pieces {
         overflow: false,
         splits: 0,
     };
-    descend(b, -1.0, 1.0, bound, 0, &mut out);
-    out
-}
-
-/// Depth-first, left half first, so pieces come out in ascending order; the depth is at
-/// most [`MAX_DEPTH`] (the width halves each level down to [`MIN_WIDTH`]).
-fn descend(c: &Bern, lo: f64, hi: f64, bound: f64, depth: u32, out: &mut Pieces) {
-    let narrow = hi - lo < MIN_WIDTH || depth >= MAX_DEPTH;
-    match classify(c, bound, narrow) {
-        Err(()) => {}
-        Ok(Some(kind)) => {
-            let root = if kind == Kind::One {
-                lo + (hi - lo) * refine(c, bound)
-            } else {
-                0.5 * (lo + hi)
-            };
-            out.push(Piece { lo, hi, kind, root });
+    let mut pending = [Pending {
+        c: [0.0; NCOEF],
+        lo: 0.0,
+        hi: 0.0,
+        depth: 0,
+    }; MAX_DEPTH as usize];
+    let mut top = 0usize;
+    let mut cur = Pending {
+        c: *b,
+        lo: -1.0,
+        hi: 1.0,
+        depth: 0,
+    };
+    loop {
+        let Pending { c, lo, hi, depth } = cur;
+        let narrow = hi - lo < MIN_WIDTH || depth >= MAX_DEPTH;
+        match classify(&c, bound, narrow) {
+            Err(()) => {}
+            Ok(Some(kind)) => {
+                let root = if kind == Kind::One {
+                    lo + (hi - lo) * refine(&c, bound)
+                } else {
+                    0.5 * (lo + hi)
+                };
+                out.push(Piece { lo, hi, kind, root });
+            }
+            Ok(None) => {
+                if out.splits >= max_splits {
+                    out.overflow = true;
+                    return out;
+                }
+                let mid = 0.5 * (lo + hi);
+                let (l, r) = split(&c);
+                out.splits += 1;
+                // depth < MAX_DEPTH here (narrow decides), so at most MAX_DEPTH wait.
+                pending[top] = Pending {
+                    c: r,
+                    lo: mid,
+                    hi,
+                    depth: depth + 1,
+                };
+                top += 1;
+                cur = Pending {
+                    c: l,
+                    lo,
+                    hi: mid,
+                    depth: depth + 1,
+                };
+                continue;
+            }
         }
-        Ok(None) => {
-            let mid = 0.5 * (lo + hi);
-            let (l, r) = split(c);
-            out.splits += 1;
-            descend(&l, lo, mid, bound, depth + 1, out);
-            descend(&r, mid, hi, bound, depth + 1, out);
+        if top == 0 {
+            return out;
         }
+        top -= 1;
+        cur = pending[top];
     }
 }
+
+/// An interval still to be classified: its coefficients, ends and depth.
+#[derive(Clone, Copy)]
+struct Pending {
+    c: Bern,
+    lo: f64,
+    hi: f64,
+    depth: u32,
+}
+
+/// Most de Casteljau halvings of one isolation; one more is reported as an overflow (code 6
+/// for the caller), so that the isolation's cost has a counted bound. 2.4× the most seen
+/// (857 in one whole `solve_all` of 60,000 random and singular poses, issue 19).
+pub const MAX_SPLITS: u32 = 2048;
 
 /// Deepest halving: log2(2 / MIN_WIDTH) = 41.
 pub const MAX_DEPTH: u32 = 41;
@@ -456,5 +511,69 @@ mod tests {
     fn no_root_no_piece() {
         let (b, bound) = from_roots(&[], 3.0);
         assert_eq!(isolate(&b, bound).len, 0);
+    }
+
+    /// The recursion the isolation replaces, kept as the test's oracle: the same pieces, bit
+    /// for bit, and the same halvings.
+    fn descend(c: &Bern, lo: f64, hi: f64, bound: f64, depth: u32, out: &mut Pieces) {
+        let narrow = hi - lo < MIN_WIDTH || depth >= MAX_DEPTH;
+        match classify(c, bound, narrow) {
+            Err(()) => {}
+            Ok(Some(kind)) => {
+                let root = if kind == Kind::One {
+                    lo + (hi - lo) * refine(c, bound)
+                } else {
+                    0.5 * (lo + hi)
+                };
+                out.push(Piece { lo, hi, kind, root });
+            }
+            Ok(None) => {
+                let mid = 0.5 * (lo + hi);
+                let (l, r) = split(c);
+                out.splits += 1;
+                descend(&l, lo, mid, bound, depth + 1, out);
+                descend(&r, mid, hi, bound, depth + 1, out);
+            }
+        }
+    }
+
+    #[test]
+    fn the_loop_visits_as_the_recursion() {
+        let sets: [&[f64]; 5] = [
+            &[-0.9, -0.2, 0.3, 0.31, 0.8],
+            &[0.3, 0.30001],
+            &[0.25, 0.25],
+            &[-0.5, -0.5 + 1e-9, 0.1, 0.6, 0.6 + 1e-7, 0.99],
+            &[],
+        ];
+        for roots in sets {
+            let (b, bound) = from_roots(roots, 1.0);
+            let got = isolate(&b, bound);
+            let mut want = isolate_within(&b, bound, 0);
+            want.len = 0;
+            want.overflow = false;
+            want.splits = 0;
+            descend(&b, -1.0, 1.0, bound, 0, &mut want);
+            assert_eq!(got.splits, want.splits, "{roots:?}: halvings");
+            assert_eq!(got.len, want.len, "{roots:?}: pieces");
+            for (g, w) in got.as_slice().iter().zip(want.as_slice()) {
+                assert_eq!(g.kind, w.kind, "{roots:?}");
+                for (a, b) in [(g.lo, w.lo), (g.hi, w.hi), (g.root, w.root)] {
+                    assert_eq!(a.to_bits(), b.to_bits(), "{roots:?}: {g:?} vs {w:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_halving_budget_is_an_overflow() {
+        let (b, bound) = from_roots(&[-0.9, -0.2, 0.3, 0.31, 0.8], 1.0);
+        let all = isolate(&b, bound);
+        assert!(!all.overflow && all.splits > 3, "{}", all.splits);
+        let cut = isolate_within(&b, bound, 3);
+        assert!(cut.overflow, "3 halvings of {} must overflow", all.splits);
+        assert_eq!(cut.splits, 3);
+        let exact = isolate_within(&b, bound, all.splits);
+        assert!(!exact.overflow, "exactly the halvings needed must suffice");
     }
 }
