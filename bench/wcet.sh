@@ -22,7 +22,7 @@ command -v valgrind >/dev/null || {
 out=target/wcet
 mkdir -p "$out"
 bash tests/firmware/run.sh >"$out/firmware.log" 2>&1 || { tail -20 "$out/firmware.log"; exit 1; }
-gcc -std=c99 -O2 -Wall -Wextra -Werror -Iinclude -Itarget/firmware/gen bench/c/wcet.c \
+gcc -std=c99 -O2 -Wall -Wextra -Werror -Iinclude -Itests/firmware -Itarget/firmware/gen bench/c/wcet.c \
     target/nostd/release/librho3_trafo.a -o "$out/wcet"
 valgrind --tool=callgrind --callgrind-out-file="$out/cg.out" --combine-dumps=yes \
     --dump-instr=no --compress-strings=yes --compress-pos=yes "$out/wcet" >"$out/labels.txt" \
@@ -39,15 +39,20 @@ awk '{k = $2 " " $3; n[k]++; s[k] += $1; if ($1 > m[k]) {m[k] = $1; w[k] = $4 " 
     "$out/per_call.txt" | sort
 max_iter=30     # DEFAULT_MAX_ITER
 candidates=48   # ik::all::MAX_CANDIDATES
-awk -v it=$max_iter -v cand=$candidates '
+charts=16       # ik::all::MAX_CHARTS: isolations of one solve_all (one per RTRANP35 or rho3_rtran_all)
+splits=2048     # ik::bernstein::MAX_SPLITS: halvings of one isolation
+halving=1260    # instructions per halving: split, both classifications and their refinements,
+                # measured under callgrind (docs/performance.md, "The analytic bound")
+awk -v it=$max_iter -v cand=$candidates -v ch=$charts -v sp=$splits -v hv=$halving '
     $2 == "RTRANP35" && $5 >= it && $1 / $5 > c {c = $1 / $5; w = $4 " (" $1 " instructions, " $5 " evaluations)"}
     $2 == "RTRANP35" && $1 > mr {mr = $1}
     $2 == "rho3_rtran_all" && $1 > ma {ma = $1}
     $2 == "VTRANP35" && $1 > mv {mv = $1}
     END {
-        br = (2 + cand) * it; ba = cand * it
+        br = (2 + cand) * it; ba = cand * it; iso = ch * sp * hv
         printf "\ncost per residual evaluation, largest on a fallback call (>= %d evaluations): %.0f instructions, %s\n", it, c, w
-        printf "analytic bound RTRANP35:       (2 + %d) x %d = %d evaluations x %.0f = %.1f M instructions (measured max %.2f M)\n", cand, it, br, c, br * c / 1e6, mr / 1e6
-        printf "analytic bound rho3_rtran_all: %d x %d = %d evaluations x %.0f = %.1f M instructions (measured max %.2f M)\n", cand, it, ba, c, ba * c / 1e6, ma / 1e6
+        printf "isolation: %d charts x %d halvings x %d instructions = %.1f M instructions at most\n", ch, sp, hv, iso / 1e6
+        printf "analytic bound RTRANP35:       (2 + %d) x %d = %d evaluations x %.0f + isolation = %.1f M instructions (measured max %.2f M)\n", cand, it, br, c, (br * c + iso) / 1e6, mr / 1e6
+        printf "analytic bound rho3_rtran_all: %d x %d = %d evaluations x %.0f + isolation = %.1f M instructions (measured max %.2f M)\n", cand, it, ba, c, (ba * c + iso) / 1e6, ma / 1e6
         printf "VTRANP35: no data-dependent loop; measured max %d instructions\n", mv
     }' "$out/per_call.txt"

@@ -16,32 +16,7 @@
 
 #include "rho3_trafo.h"
 
-#define FW_NAN __builtin_nan("")
-#define FW_INF __builtin_inf()
-
-typedef struct {
-    const char *id;
-    uint8_t md;
-    int8_t kin;
-    int16_t code;
-    uint8_t n;
-    double in[8], io[8], want[8];
-} fw_case;
-typedef struct {
-    const char *id;
-    uint8_t md;
-    int8_t kin;
-    int16_t code;
-    uint8_t n;
-    uint8_t count;
-    uint16_t first;
-    double rk[8], old[8];
-} fw_all_case;
-typedef struct {
-    uint8_t cfg;
-    double mk[8];
-} fw_all_sol;
-
+#include "fw_cases.h"
 #include "cases.h"
 #include "md_all.h"
 
