@@ -301,15 +301,17 @@ fn exact_singular_cases_round_trip() {
 }
 
 #[test]
-fn wrist_singularity_keeps_axis_4_old_and_puts_the_rest_into_axis_6() {
+fn wrist_singularity_returns_the_nearest_member_not_the_old_axis_4() {
+    // θ5 = 0: only θ4 + θ6 = 100° is fixed. Bosch's skeleton keeps axis 4 old (55°) and puts
+    // the rest into axis 6 (45°, L∞ 45°); the nearest member splits the change: 77.5°, 22.5°.
     let mut t = t35_plain();
     let mk = realfeld(&[30.0, 10.0, 20.0, 40.0, 0.0, 60.0]);
     let mut rk = [0.0; 20];
     t.vtranp35(&mk, &mut rk, 1).unwrap();
     let mut back = realfeld(&[30.0, 10.0, 20.0, 55.0, 0.0, 0.0]);
     t.rtranp35(&rk, &mut back, 1).unwrap();
-    assert_eq!(back[3], 55.0);
-    assert!((back[5] - 45.0).abs() < 1e-9, "axis 6 {}", back[5]);
+    assert!((back[3] - 77.5).abs() < 1e-9, "axis 4 {}", back[3]);
+    assert!((back[5] - 22.5).abs() < 1e-9, "axis 6 {}", back[5]);
 }
 
 #[test]

@@ -69,6 +69,9 @@ pub struct Solution {
     pub config: Config,
     /// Flange position error of the solution (mm), at most `TOL_POS`.
     pub residual: f64,
+    /// The continuum this solution is one member of: [`super::continuum::CONT_AXIS1`] and
+    /// [`super::continuum::CONT_WRIST`] bits, 0 for an isolated solution.
+    pub free: u8,
 }
 
 /// The solutions of a pose.
@@ -90,7 +93,7 @@ pub struct Solutions {
 }
 
 impl Solutions {
-    const EMPTY: Solution = Solution {
+    pub(super) const EMPTY: Solution = Solution {
         theta: [0.0; 6],
         config: Config {
             back: false,
@@ -99,9 +102,10 @@ impl Solutions {
             index: 0,
         },
         residual: 0.0,
+        free: 0,
     };
 
-    fn new() -> Solutions {
+    pub(super) fn new() -> Solutions {
         Solutions {
             list: [Self::EMPTY; MAX_SOLUTIONS],
             len: 0,
@@ -132,15 +136,17 @@ impl Solutions {
     /// [`MERGE_TOL_RAD`] (then the one with the smaller residual stays). Those determine θ4
     /// and θ6 through the orientation, which near θ5 = 0 fixes them only to about
     /// 1e-9/|sin θ5| rad each (their sum better), so they are not compared.
-    fn insert(&mut self, s: Solution) {
+    pub(super) fn insert(&mut self, s: Solution) {
         for have in &mut self.list[..self.len] {
             let d = [0, 1, 2, 4]
                 .iter()
                 .fold(0.0f64, |m, &i| m.max(ang_dist(have.theta[i], s.theta[i])));
             if d <= MERGE_TOL_RAD {
+                let free = have.free | s.free;
                 if s.residual < have.residual {
                     *have = s;
                 }
+                have.free = free;
                 return;
             }
         }
@@ -208,6 +214,9 @@ pub fn solve_all(
 ) -> Result<Solutions, TransErr> {
     if super::newton::beyond_reach(arm, par, target) {
         return Err(TransErr::OutOfReach);
+    }
+    if let Some(sigma) = super::continuum::axis1_sign(target) {
+        return super::continuum::solve_axis1(arm, par, target, old, pm, sigma);
     }
     let tg = Target::new(arm, target);
     let mut cands = [Candidate { lam: 1.0, mu: 0.0 }; MAX_CANDIDATES];
@@ -290,6 +299,13 @@ pub fn solve_all(
             &mut out,
             &mut shoulder_singular,
         );
+    }
+    // Two solutions sharing θ5 where the tool axis meets axis 1 (`continuum`).
+    let mut starts = [([0.0; 3], None); 8];
+    let ns = super::continuum::shared_theta5_starts(arm, par, &tg.z6, &tg.o5, &mut starts);
+    for &(q, flip) in &starts[..ns] {
+        let pr = Problem::new(arm, par, target, old, flip);
+        polish_start(&pr, par, q, &mut out, &mut shoulder_singular);
     }
     if shoulder_singular {
         return Err(TransErr::ShoulderSingular);
@@ -418,26 +434,42 @@ fn polish_candidate(
             (c.lam, c.mu, bs[k])
         };
         let q = arm_angles(&b, lam, pm_phi);
-        let r = pr.newton_from(q, par.max_iter);
-        out.starts += 1;
-        out.evaluations = out.evaluations.saturating_add(match &r {
-            Ok(s) => s.iterations as u32,
-            Err(_) => par.max_iter as u32,
-        });
-        match r {
-            Ok(s) => out.insert(Solution {
-                theta: core::array::from_fn(|i| normalise(s.theta[i])),
-                config: Solutions::EMPTY.config,
-                residual: s.error,
-            }),
-            Err(TransErr::ShoulderSingular) => *shoulder_singular = true,
-            Err(_) => {}
-        }
+        polish_start(&pr, par, q, out, shoulder_singular);
+    }
+}
+
+/// Polishes the start `q` (θ1..θ3, rad) by Newton; a converged solution goes into `out`.
+fn polish_start(
+    pr: &Problem,
+    par: &Limits,
+    q: [f64; 3],
+    out: &mut Solutions,
+    shoulder_singular: &mut bool,
+) {
+    let r = pr.newton_from(q, par.max_iter);
+    out.starts += 1;
+    out.evaluations = out.evaluations.saturating_add(match &r {
+        Ok(s) => s.iterations as u32,
+        Err(_) => par.max_iter as u32,
+    });
+    match r {
+        Ok(s) => out.insert(Solution {
+            theta: core::array::from_fn(|i| normalise(s.theta[i])),
+            config: Solutions::EMPTY.config,
+            residual: s.error,
+            free: if libm::fabs(s.sc5.0) <= par.eps_wrist {
+                super::continuum::CONT_WRIST
+            } else {
+                0
+            },
+        }),
+        Err(TransErr::ShoulderSingular) => *shoulder_singular = true,
+        Err(_) => {}
     }
 }
 
 /// Labels (flags with the machine's sign of axis 5, branch indices) and orders `out`.
-fn label(arm: &ArmModel, pm: f64, out: &mut Solutions) {
+pub(super) fn label(arm: &ArmModel, pm: f64, out: &mut Solutions) {
     let n = out.len;
     for s in &mut out.list[..n] {
         s.config = Config::flags(arm, &s.theta, pm);

@@ -16,7 +16,9 @@ mod all;
 pub(crate) mod bernstein;
 pub(crate) mod certify;
 pub mod config;
+pub mod continuum;
 mod limits;
+pub mod minimax;
 mod newton;
 pub(crate) mod univariate;
 

@@ -7,6 +7,7 @@
 //! slot's `TRANS_ERR` and leaves its output untouched on failure.
 
 mod arctan;
+mod continuum;
 mod init;
 mod rtran;
 mod t35;

@@ -168,8 +168,9 @@ impl Reverse {
             (f64::INFINITY, f64::INFINITY),
         ); ik::MAX_SOLUTIONS];
         let n = all.len();
+        let sigma = ik::continuum::axis1_sign(&self.flange).unwrap_or(0.0);
         for (slot, s) in v.iter_mut().zip(all.as_slice()) {
-            let out = to_machine(&self.cp, &s.theta, &self.g_old, &self.mk_old);
+            let out = member(&self.cp, s, &self.g_old, &self.mk_old, sigma);
             *slot = (out, s.config, axis_distance(&out, &self.mk_old));
         }
         // Insertion sort by the RTRAN metric (at most 16).
@@ -239,6 +240,23 @@ pub fn nearer(a: (f64, f64), b: (f64, f64)) -> bool {
     }
 }
 
+/// The machine axes (rad) of solution `s`, unwrapped to the old values; for a member of a
+/// continuum, the member nearest the old values (`continuum::nearest_member`, σ =
+/// `sigma` on the axis-1 set).
+fn member(
+    cp: &Coupling,
+    s: &ik::Solution,
+    g_old: &[f64; 6],
+    mk_old: &[f64; 6],
+    sigma: f64,
+) -> [f64; 6] {
+    let out = to_machine(cp, &s.theta, g_old, mk_old);
+    if s.free == 0 {
+        return out;
+    }
+    super::continuum::nearest_member(cp, &out, mk_old, s.free, sigma)
+}
+
 /// The machine axes (rad) of DH joint variables `theta` unwrapped to the old values.
 fn to_machine(cp: &Coupling, theta: &[f64; 6], g_old: &[f64; 6], mk_old: &[f64; 6]) -> [f64; 6] {
     let th: [f64; 6] = core::array::from_fn(|i| unwrap_near(theta[i], g_old[i]));
@@ -282,9 +300,16 @@ fn nearest_solution_path(
     g_old: &[f64; 6],
     mk_old: &[f64; 6],
 ) -> Result<([f64; 6], i16, RtranPath), TransErr> {
-    let fast = ik::solve_turn_limited(arm, par, flange, g_old, true);
+    // On the axis-1 set, and for a fast-path answer with θ5 = 0, the solution is one member
+    // of a continuum: every solution is computed and each continuum's nearest member taken.
+    let sigma = ik::continuum::axis1_sign(flange);
+    let fast = match sigma {
+        Some(_) => Err(TransErr::NotConverged),
+        None => ik::solve_turn_limited(arm, par, flange, g_old, true),
+    };
     let mut iterations = 0i16;
-    if let Ok(sol) = &fast {
+    let on_wrist_set = matches!(&fast, Ok(s) if libm::fabs(s.sc5.0) <= par.eps_wrist);
+    if let (Ok(sol), false) = (&fast, on_wrist_set) {
         iterations = sol.iterations;
         let out = to_machine(cp, &sol.theta, g_old, mk_old);
         let (d, _) = axis_distance(&out, mk_old);
@@ -318,7 +343,7 @@ fn nearest_solution_path(
     };
     let mut best: Option<([f64; 6], (f64, f64))> = None;
     for s in all.as_slice() {
-        let out = to_machine(cp, &s.theta, g_old, mk_old);
+        let out = member(cp, s, g_old, mk_old, sigma.unwrap_or(0.0));
         let d = axis_distance(&out, mk_old);
         if best.map_or(true, |(_, bd)| nearer(d, bd)) {
             best = Some((out, d));

@@ -1,0 +1,103 @@
+//! The singular-set harness of issue 16: poses exactly on each singular set of piap120 and
+//! of an eccentric arm with couplings, base, tool and PM_1 = −1, each compared with its
+//! neighbour 1e-3 mm away from the same random old values. Prints the table of
+//! docs/kinematics.md ("The singular sets"); run with `--nocapture`.
+//!
+//! Columns: RTRAN fails on the pose while the neighbour solves; RTRAN's result is farther
+//! (L∞, machine-axis degrees) from the old values than the neighbour's by more than
+//! [`FARTHER_DEG`]. Both must be 0.
+#![allow(clippy::needless_range_loop)]
+
+#[path = "common/lcg.rs"]
+mod lcg;
+#[path = "common/sets.rs"]
+mod sets;
+
+use lcg::Lcg;
+use sets::*;
+
+/// A result counts as farther than the neighbour's beyond this (degrees).
+const FARTHER_DEG: f64 = 0.5;
+/// The neighbour's offset along RKS x (mm).
+const NEIGHBOUR_MM: f64 = 1e-3;
+/// A code-0 result reproduces the pose to this (mm) ...
+const TRUE_POS_MM: f64 = 2e-9;
+/// ... and this (rad).
+const TRUE_ROT_RAD: f64 = 1e-8;
+
+#[test]
+fn the_singular_sets_table_is_zero() {
+    let mut rows = Vec::new();
+    let mut bad = Vec::new();
+    for set in Set::ALL {
+        let mut row = (set, [(0usize, 0usize, 0usize); 2]);
+        for (ai, arm) in [piap120(), eccentric()].iter().enumerate() {
+            let mut t = arm.t35();
+            let mut rng = Lcg(16 + ai as u64 * 1000 + set as u64);
+            for k in 0..set.poses() {
+                let p = set_pose(arm, set, k, &mut rng);
+                let old = old_values(&mut rng);
+                let mut rk = [0.0; 20];
+                rk[..6].copy_from_slice(&p.rk);
+                let mut nb = rk;
+                nb[0] += NEIGHBOUR_MM;
+                let mut got = old;
+                let r = t.rtranp35(&rk, &mut got, 1);
+                let mut got_nb = old;
+                let r_nb = t.rtranp35(&nb, &mut got_nb, 1);
+                let c = &mut row.1[ai];
+                c.0 += 1;
+                let id = format!("{} {:?} {k}", arm.name, set);
+                match (&r, &r_nb) {
+                    (Err(e), Ok(_)) => {
+                        c.1 += 1;
+                        bad.push(format!("{id}: code {} ({e}) at rk {:?}", e.code(), p.rk));
+                    }
+                    (Ok(_), Ok(_)) => {
+                        let (dp, dr) = pose_error(&mut t, &got, &p.rk);
+                        assert!(
+                            dp <= TRUE_POS_MM && dr <= TRUE_ROT_RAD,
+                            "{id}: code 0 but not a solution: {dp} mm, {dr} rad (mk {:?})",
+                            &got[..6]
+                        );
+                        let (d, dn) = (linf(&got, &old), linf(&got_nb, &old));
+                        if d > dn + FARTHER_DEG {
+                            c.2 += 1;
+                            bad.push(format!(
+                                "{id}: {d:.3}° from old vs neighbour's {dn:.3}° (old {:?}, got {:?}, nb {:?})",
+                                &old[..6],
+                                &got[..6],
+                                &got_nb[..6]
+                            ));
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        rows.push(row);
+    }
+    println!("| set | poses | fails where the neighbour solves | result farther than the neighbour's (> {FARTHER_DEG}°) |");
+    println!("|---|---|---|---|");
+    for (set, c) in &rows {
+        println!(
+            "| {} | {}, {} | {} (piap120), {} (eccentric) | {}, {} |",
+            set.label(),
+            c[0].0,
+            c[1].0,
+            c[0].1,
+            c[1].1,
+            c[0].2,
+            c[1].2
+        );
+    }
+    for b in bad.iter().take(20) {
+        println!("{b}");
+    }
+    assert!(
+        bad.is_empty(),
+        "{} cases off the rule (first: {})",
+        bad.len(),
+        bad[0]
+    );
+}
