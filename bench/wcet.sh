@@ -38,7 +38,7 @@ awk '{k = $2 " " $3; n[k]++; s[k] += $1; if ($1 > m[k]) {m[k] = $1; w[k] = $4 " 
      END {for (k in n) {split(k, p, " "); printf "%-16s %-12s %6d %9.0f %9d  %s\n", p[1], p[2], n[k], s[k] / n[k], m[k], w[k]}}' \
     "$out/per_call.txt" | sort
 max_iter=30     # DEFAULT_MAX_ITER
-candidates=48   # ik::all::MAX_CANDIDATES
+candidates=56   # ik::all::MAX_CANDIDATES (48) + ik::continuum::MAX_SHARED_STARTS (8)
 awk -v it=$max_iter -v cand=$candidates '
     $2 == "RTRANP35" && $5 >= it && $1 / $5 > c {c = $1 / $5; w = $4 " (" $1 " instructions, " $5 " evaluations)"}
     $2 == "RTRANP35" && $1 > mr {mr = $1}

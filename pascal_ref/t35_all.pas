@@ -46,7 +46,17 @@ CONST
   STEEP_SIN5 :REAL = 0.2;          (* below this ABS(SIN G5) a root is       *)
                                    (* refined on the exact branch product    *)
                                    (* before Newton (ZWEIG_VERFEINERN)       *)
+  (* ik/continuum.rs: the singular sets                                     *)
+  SET_AXIS1_MM :REAL = 1.0E-10;    (* the flange this near axis 1 (MM) ...   *)
+  SET_AXIS1_TILT :REAL = 1.0E-13;  (* ... with Z6 this near vertical: axis 1 *)
+                                   (* free                                   *)
+  SHARED_LINE_MM :REAL = 1.0;      (* the tool axis this near axis 1 (MM):   *)
+                                   (* the starts of GETEILT_STARTS           *)
 {$WRITEABLECONST ON}
+
+CONST
+  CONT_AXIS1 = 1;   (* TLOESUNG.FREI: axis 1 free, axis 6 turns with it     *)
+  CONT_WRIST = 2;   (* TLOESUNG.FREI: G5 = 0, only G4 + G6 determined        *)
 
 TYPE
   TZIEL = RECORD                (* univariate.rs Target                     *)
@@ -72,6 +82,8 @@ TYPE
     THETA :TGELENK;             (* G1..G6 (RAD), NORMALISED TO -PI..PI       *)
     KONFIG :TKONFIG;
     RESIDUUM :REAL;             (* FLANGE POSITION ERROR (MM)                *)
+    FREI :INTEGER;              (* CONT_AXIS1/CONT_WRIST BITS OF ITS         *)
+                                (* CONTINUUM, 0 WHEN ISOLATED                *)
   END;
   TLOESUNGEN = RECORD           (* all.rs Solutions                         *)
     LISTE :ARRAY [1..MAX_LOESUNGEN] OF TLOESUNG;   (* BY CONFIGURATION       *)
@@ -95,6 +107,8 @@ FUNCTION FLAG_BITS (CONST K :TKONFIG) :INTEGER;
 FUNCTION KONFIG_BYTE (CONST K :TKONFIG) :INTEGER;
 FUNCTION ALLE_LOESUNGEN (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
                          CONST ALT :TGELENK; PM :REAL; VAR L :TLOESUNGEN) :INTEGER;
+FUNCTION ACHSE1_VZ (CONST F :THOMO_TRAMA; VAR SIGMA :REAL) :BOOLEAN;
+FUNCTION CLAMP_R (X, LO, HI :REAL) :REAL;
 
 IMPLEMENTATION
 
@@ -433,7 +447,7 @@ END;
 (* them only to about 1E-9/ABS(SIN G5) each: they are not compared.         *)
 PROCEDURE EINFUEGEN (VAR L :TLOESUNGEN; CONST S :TLOESUNG);
 CONST VERGLICHEN :ARRAY [1..4] OF INTEGER = (1, 2, 3, 5);
-VAR K, I :INTEGER;
+VAR K, I, FREI :INTEGER;
     D :REAL;
 BEGIN
   FOR K := 1 TO L.LEN DO
@@ -443,7 +457,10 @@ BEGIN
       D := FMAX_R (D, ANG_DIST (L.LISTE[K].THETA[VERGLICHEN[I]], S.THETA[VERGLICHEN[I]]));
     IF D <= MERGE_TOL_RAD THEN
       BEGIN
+        (* THE MERGED ONE KEEPS EVERY CONTINUUM FLAG *)
+        FREI := L.LISTE[K].FREI OR S.FREI;
         IF S.RESIDUUM < L.LISTE[K].RESIDUUM THEN L.LISTE[K] := S;
+        L.LISTE[K].FREI := FREI;
         EXIT;
       END;
   END;
@@ -485,6 +502,46 @@ BEGIN
   END;
 END;
 
+(* Rust's f64::clamp for LO <= HI: a NaN argument stays NaN               *)
+FUNCTION CLAMP_R (X, LO, HI :REAL) :REAL;
+BEGIN
+  IF X < LO THEN CLAMP_R := LO
+  ELSE IF X > HI THEN CLAMP_R := HI
+  ELSE CLAMP_R := X;
+END;
+
+(* all.rs polish_start: Newton from the arm angles Q (RAD) on the problem   *)
+(* P; a converged solution goes into L, flagged CONT_WRIST at G5 = 0       *)
+PROCEDURE START_POLIEREN (CONSTREF G :TTRAFO_GLOBAL; CONSTREF P :TIK;
+                          CONST Q :TPOS_VEKTOR; FREI :INTEGER; VAR L :TLOESUNGEN;
+                          VAR SCHULTER_SINGULAER :BOOLEAN);
+VAR RC, I :INTEGER;
+    SC :TSC123;
+    LS :TIK_LOESUNG;
+    S :TLOESUNG;
+BEGIN
+  (* ik/newton.rs newton_from *)
+  SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
+  RC := NEWTON (G, P, Q, SC, AUSWERTUNG (G, P, SC), G.MAX_ITER, LS);
+  INC (L.STARTS);
+  IF RC = TE_OK THEN L.EVALUATIONS := L.EVALUATIONS + LS.ITER
+  ELSE L.EVALUATIONS := L.EVALUATIONS + G.MAX_ITER;
+  IF RC = TE_OK THEN
+    BEGIN
+      FOR I := 1 TO 6 DO
+        S.THETA[I] := NORMALISE (LS.GEL[I]);
+      S.KONFIG.BACK := FALSE;
+      S.KONFIG.BELOW := FALSE;
+      S.KONFIG.WRIST_NEG := FALSE;
+      S.KONFIG.INDEX := 0;
+      S.RESIDUUM := LS.FEHLER;
+      S.FREI := FREI;
+      IF ABS (LS.S5) <= G.EPS_WRIST THEN S.FREI := S.FREI OR CONT_WRIST;
+      EINFUEGEN (L, S);
+    END
+  ELSE IF RC = TE_GELENK_2 THEN SCHULTER_SINGULAER := TRUE;
+END;
+
 (* all.rs polish_candidate: the branches vanishing at C, G1..G3 from each,  *)
 (* polished by Newton with the wrist flip held at the sign of SIN G5 (near  *)
 (* G5 = 0 and +-180 degrees from the root refined on the exact branch       *)
@@ -496,16 +553,13 @@ VAR BS :TZWEIGE;
     REL :ARRAY [1..4] OF REAL;           (* tries: relative residual,       *)
     ZW :ARRAY [1..4] OF INTEGER;         (* shoulder branch,                *)
     PHI :ARRAY [1..4] OF REAL;           (* PHI branch                      *)
-    N, K, T, RC, I :INTEGER;
+    N, K, T :INTEGER;
     PM_PHI, E, EMAG, BEST, S5, LAM, MU :REAL;
     B :TZWEIG;
     MIT_VZ :BOOLEAN;
     VZ :REAL;
     P :TIK;
     Q :TPOS_VEKTOR;
-    SC :TSC123;
-    LS :TIK_LOESUNG;
-    S :TLOESUNG;
 BEGIN
   IF NOT ZWEIGE (G, TG, C.LAM, C.MU, BS) THEN EXIT;
   N := 0;
@@ -549,24 +603,7 @@ BEGIN
     B := BS[ZW[T]];
     IF ABS (S5) < STEEP_SIN5 THEN ZWEIG_VERFEINERN (G, TG, ZW[T], LAM, MU, B);
     Q := ARM_WINKEL (B, LAM, PHI[T]);
-    (* ik/newton.rs newton_from *)
-    SC := SC123 (Q.VEC[1], Q.VEC[2], Q.VEC[3]);
-    RC := NEWTON (G, P, Q, SC, AUSWERTUNG (G, P, SC), G.MAX_ITER, LS);
-    INC (L.STARTS);
-    IF RC = TE_OK THEN L.EVALUATIONS := L.EVALUATIONS + LS.ITER
-    ELSE L.EVALUATIONS := L.EVALUATIONS + G.MAX_ITER;
-    IF RC = TE_OK THEN
-      BEGIN
-        FOR I := 1 TO 6 DO
-          S.THETA[I] := NORMALISE (LS.GEL[I]);
-        S.KONFIG.BACK := FALSE;
-        S.KONFIG.BELOW := FALSE;
-        S.KONFIG.WRIST_NEG := FALSE;
-        S.KONFIG.INDEX := 0;
-        S.RESIDUUM := LS.FEHLER;
-        EINFUEGEN (L, S);
-      END
-    ELSE IF RC = TE_GELENK_2 THEN SCHULTER_SINGULAER := TRUE;
+    START_POLIEREN (G, P, Q, 0, L, SCHULTER_SINGULAER);
   END;
 END;
 
@@ -644,6 +681,222 @@ BEGIN
   LEER_KLASSIFIZIEREN := TE_INNERE_GRENZE;
 END;
 
+(*--------------------------------------------------------------------------*)
+(* ik/continuum.rs: the continua of solutions on the singular sets         *)
+(*--------------------------------------------------------------------------*)
+
+(* axis1_sign: TRUE with SIGMA = Z6.Z0 (+-1) when the flange frame F lies   *)
+(* on the axis-1 set (Z6 vertical, the flange on axis 1): axis 1 free      *)
+FUNCTION ACHSE1_VZ (CONST F :THOMO_TRAMA; VAR SIGMA :REAL) :BOOLEAN;
+VAR RHO, TILT :REAL;
+BEGIN
+  RHO := SQRT (F.POS.VEC[1]*F.POS.VEC[1] + F.POS.VEC[2]*F.POS.VEC[2]);
+  TILT := SQRT (F.ORI.MAT[1,3]*F.ORI.MAT[1,3] + F.ORI.MAT[2,3]*F.ORI.MAT[2,3]);
+  IF (RHO <= SET_AXIS1_MM) AND (TILT <= SET_AXIS1_TILT)
+  THEN
+    BEGIN
+      IF F.ORI.MAT[3,3] > 0.0 THEN SIGMA := 1.0 ELSE SIGMA := -1.0;
+      ACHSE1_VZ := TRUE;
+    END
+  ELSE
+    BEGIN
+      SIGMA := 0.0;
+      ACHSE1_VZ := FALSE;
+    END;
+END;
+
+TYPE
+  TSCHLUSS = RECORD             (* close_arm: N OF (PSI, G2) ARE VALID       *)
+    PSI, T2 :ARRAY [1..2] OF REAL;
+    N :INTEGER;
+  END;
+
+(* close_arm: the PSI (RAD) at which the upper arm L2*(SIN G2, COS G2) =    *)
+(* (A0, B0) + ROT(-PSI)*(M, K) closes, by the law of cosines, with their G2 *)
+(* (a double root counts once). Returns 0, or 1 beyond reach, 2 when one   *)
+(* circle lies inside the other                                             *)
+FUNCTION ARM_SCHLIESSEN (CONSTREF G :TTRAFO_GLOBAL; A0, B0, M, K :REAL;
+                         VAR R :TSCHLUSS) :INTEGER;
+VAR RF, D, KAPPA, GAMMA, BETA, W, PM_ROOT, PSI, S, C, AA, BB, L2 :REAL;
+    T :INTEGER;
+BEGIN
+  R.N := 0;
+  L2 := G.ARM.L2;
+  RF := SQRT (M*M + K*K);
+  D := SQRT (A0*A0 + B0*B0);
+  IF NOT ((D > 0.0) AND (RF > 0.0)) THEN
+    BEGIN
+      ARM_SCHLIESSEN := 2;
+      EXIT;
+    END;
+  KAPPA := (L2*L2 - D*D - RF*RF)/(2.0*RF*D);
+  IF KAPPA < -1.0 - G.EPS_AUSGESTRECKT THEN
+    BEGIN
+      IF D > RF THEN ARM_SCHLIESSEN := 1 ELSE ARM_SCHLIESSEN := 2;
+      EXIT;
+    END;
+  IF NOT (KAPPA <= 1.0 + G.EPS_EINGEKLAFFT) THEN
+    BEGIN
+      ARM_SCHLIESSEN := 2;
+      EXIT;
+    END;
+  KAPPA := CLAMP_R (KAPPA, -1.0, 1.0);
+  GAMMA := ATAN2_R (B0, A0);
+  BETA := ATAN2_R (K, M);
+  W := ATAN2_R (SQRT (1.0 - KAPPA*KAPPA), KAPPA);
+  PM_ROOT := 1.0;
+  FOR T := 1 TO 2 DO
+  BEGIN
+    IF NOT ((W = 0.0) AND (PM_ROOT < 0.0)) THEN
+      BEGIN
+        PSI := BETA - (GAMMA + PM_ROOT*W);
+        S := SIN_R (PSI);
+        C := COS_R (PSI);
+        AA := A0 + K*S + M*C;
+        BB := B0 + K*C - M*S;
+        INC (R.N);
+        R.PSI[R.N] := PSI;
+        R.T2[R.N] := ATAN2_R (AA, BB);
+      END;
+    PM_ROOT := -1.0;
+  END;
+  ARM_SCHLIESSEN := 0;
+END;
+
+(* solve_axis1: every solution of a flange pose ZIEL on the axis-1 set      *)
+(* (SIGMA), G1 held at its old value ALT[1], each one member of its         *)
+(* continuum flagged CONT_AXIS1 (and CONT_WRIST at G5 = 0). Returns 0, or   *)
+(* 2, 3 (no branch reaches), 4 (W on axis 2), 6 (no root polished)          *)
+FUNCTION LOESEN_ACHSE1 (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
+                        CONST ALT :TGELENK; PM, SIGMA :REAL;
+                        VAR L :TLOESUNGEN) :INTEGER;
+VAR H, FP, K, A0, B0, C, T3 :REAL;
+    F, J, RC :INTEGER;
+    FAR, SCHULTER_SINGULAER, MIT_VZ :BOOLEAN;
+    ROOTS :LONGINT;
+    R :TSCHLUSS;
+    VZ :REAL;
+    P :TIK;
+BEGIN
+  H := ZIEL.POS.VEC[3];
+  FAR := FALSE;
+  ROOTS := 0;
+  SCHULTER_SINGULAER := FALSE;
+  FP := 1.0;
+  FOR F := 1 TO 2 DO
+  BEGIN
+    WITH G.ARM DO
+    BEGIN
+      K := L6*FP*SIGMA - L4;
+      A0 := L3 - L6*FP;
+      B0 := H - L7*SIGMA - L1;
+      RC := ARM_SCHLIESSEN (G, A0, B0, L5, K, R);
+    END;
+    IF RC <> 0 THEN
+      BEGIN
+        IF RC = 1 THEN FAR := TRUE;
+      END
+    ELSE
+      FOR J := 1 TO R.N DO
+      BEGIN
+        INC (ROOTS);
+        T3 := R.PSI[J] - R.T2[J];
+        C := COS_R (R.PSI[J]);
+        (* SIN G5 = F*ABS(COS PSI) WITH F' = F*SIGN(COS PSI): THE FLIP IS  *)
+        (* FP*SIGN(COS PSI)                                                *)
+        MIT_VZ := TRUE;
+        IF ABS (C) <= G.EPS_WRIST THEN
+          BEGIN
+            MIT_VZ := FALSE;
+            VZ := 0.0;
+          END
+        ELSE IF C > 0.0 THEN VZ := FP
+        ELSE VZ := -FP;
+        P := IK_PROBLEM (ZIEL, ALT, MIT_VZ, VZ);
+        START_POLIEREN (G, P, VEC3 (ALT[1], R.T2[J], T3), CONT_AXIS1, L,
+                        SCHULTER_SINGULAER);
+      END;
+    FP := -1.0;
+  END;
+  IF SCHULTER_SINGULAER THEN LOESEN_ACHSE1 := TE_GELENK_2
+  ELSE IF L.LEN = 0 THEN
+    BEGIN
+      IF ROOTS > 0 THEN LOESEN_ACHSE1 := TE_KEINE_KONV
+      ELSE IF FAR THEN LOESEN_ACHSE1 := TE_AUSSER_REICHW
+      ELSE LOESEN_ACHSE1 := TE_INNERE_GRENZE;
+    END
+  ELSE
+    BEGIN
+      BESCHRIFTEN (G, PM, L);
+      LOESEN_ACHSE1 := TE_OK;
+    END;
+END;
+
+TYPE
+  TSTARTS8 = RECORD             (* shared_theta5_starts: N STARTS           *)
+    Q :ARRAY [1..8] OF TPOS_VEKTOR;
+    MIT_VZ :ARRAY [1..8] OF BOOLEAN;
+    VZ :ARRAY [1..8] OF REAL;
+    N :INTEGER;
+  END;
+
+(* shared_theta5_starts: where the tool axis (Z6 through O5) meets axis 1   *)
+(* at X = O5 + LAM*Z6, two solutions share G2, G3 and G5 (L6*TAN(G5/2) =    *)
+(* LAM) and differ in G1, a root of H that its isolation cannot see (every  *)
+(* pose with G5 = 0 has one). The Newton starts (G1, G2, G3, flip) when the *)
+(* lines are within SHARED_LINE_MM                                          *)
+PROCEDURE GETEILT_STARTS (CONSTREF G :TTRAFO_GLOBAL; CONST Z6, O5 :TPOS_VEKTOR;
+                          VAR ST :TSTARTS8);
+VAR ZXY2, ZXY, CZ, LAM, XZ, TAU, C5, LT, BETA, S, C, V, A, T1 :REAL;
+    MIT_VZ :BOOLEAN;
+    VZ :REAL;
+    R :TSCHLUSS;
+    J, T :INTEGER;
+BEGIN
+  ST.N := 0;
+  ZXY2 := Z6.VEC[1]*Z6.VEC[1] + Z6.VEC[2]*Z6.VEC[2];
+  IF (NOT (ZXY2 > SET_AXIS1_TILT*SET_AXIS1_TILT)) OR (G.ARM.L6 = 0.0) THEN EXIT;
+  ZXY := SQRT (ZXY2);
+  CZ := Z6.VEC[1]*O5.VEC[2] - Z6.VEC[2]*O5.VEC[1];
+  IF NOT (ABS (CZ)/ZXY <= SHARED_LINE_MM) THEN EXIT;
+  LAM := -(O5.VEC[1]*Z6.VEC[1] + O5.VEC[2]*Z6.VEC[2])/ZXY2;
+  XZ := O5.VEC[3] + LAM*Z6.VEC[3];
+  TAU := LAM/G.ARM.L6;
+  C5 := (1.0 - TAU*TAU)/(1.0 + TAU*TAU);
+  MIT_VZ := TRUE;
+  IF TAU > 0.0 THEN VZ := 1.0
+  ELSE IF TAU < 0.0 THEN VZ := -1.0
+  ELSE
+    BEGIN
+      MIT_VZ := FALSE;
+      VZ := 0.0;
+    END;
+  WITH G.ARM DO
+  BEGIN
+    LT := L6*TAU;
+    IF ARM_SCHLIESSEN (G, L3, XZ - L1, L5 - LT, -L4, R) <> 0 THEN EXIT;
+  END;
+  (* Z3.Z6 = COS PSI*(-S1*Z6X + C1*Z6Y) + SIN PSI*Z6Z, AND -S1*Z6X + C1*Z6Y *)
+  (* = ABS(Z6XY)*SIN(BETA - G1)                                             *)
+  BETA := ATAN2_R (Z6.VEC[2], Z6.VEC[1]);
+  FOR J := 1 TO R.N DO
+  BEGIN
+    S := SIN_R (R.PSI[J]);
+    C := COS_R (R.PSI[J]);
+    IF ABS (C) <= G.EPS_WRIST THEN CONTINUE;
+    V := CLAMP_R ((C5 - S*Z6.VEC[3])/(C*ZXY), -1.0, 1.0);
+    A := ATAN2_R (V, SQRT (1.0 - V*V));
+    FOR T := 1 TO 2 DO
+    BEGIN
+      IF T = 1 THEN T1 := BETA - A ELSE T1 := BETA - PI_D + A;
+      INC (ST.N);
+      ST.Q[ST.N] := VEC3 (T1, R.T2[J], R.PSI[J] - R.T2[J]);
+      ST.MIT_VZ[ST.N] := MIT_VZ;
+      ST.VZ[ST.N] := VZ;
+    END;
+  END;
+END;
+
 (* all.rs solve_all: every solution of the flange frame ZIEL (robot-foot    *)
 (* frame). ALT (old G1..G6, RAD) only fixes G4 where G5 = 0 leaves it free; *)
 (* PM is PM_1. Returns 0 with L, or code 2 or 3 (no solution), 4 (W on      *)
@@ -663,6 +916,9 @@ VAR TG :TZIEL;
     ST :TSTUECKE;
     CERTIFIED :LONGINT;
     SCHULTER_SINGULAER :BOOLEAN;
+    SIGMA :REAL;
+    ST8 :TSTARTS8;
+    P :TIK;
 BEGIN
   L.LEN := 0;
   L.EVALUATIONS := 0;
@@ -673,6 +929,11 @@ BEGIN
   IF AUSSER_REICHWEITE (G, ZIEL) THEN
     BEGIN
       CODE := TE_AUSSER_REICHW;
+      GOTO 99;
+    END;
+  IF ACHSE1_VZ (ZIEL, SIGMA) THEN
+    BEGIN
+      CODE := LOESEN_ACHSE1 (G, ZIEL, ALT, PM, SIGMA, L);
       GOTO 99;
     END;
   TG := ZIEL_AUS (G, ZIEL);
@@ -746,6 +1007,13 @@ BEGIN
   SCHULTER_SINGULAER := FALSE;
   FOR I := 1 TO CANDS.LEN DO
     POLIEREN (G, ZIEL, ALT, TG, CANDS.LISTE[I], L, SCHULTER_SINGULAER);
+  (* TWO SOLUTIONS SHARING G5 WHERE THE TOOL AXIS MEETS AXIS 1 (continuum.rs) *)
+  GETEILT_STARTS (G, TG.Z6, TG.O5, ST8);
+  FOR I := 1 TO ST8.N DO
+  BEGIN
+    P := IK_PROBLEM (ZIEL, ALT, ST8.MIT_VZ[I], ST8.VZ[I]);
+    START_POLIEREN (G, P, ST8.Q[I], 0, L, SCHULTER_SINGULAER);
+  END;
   IF SCHULTER_SINGULAER THEN
     BEGIN
       CODE := TE_GELENK_2;
@@ -775,4 +1043,7 @@ INITIALIZATION
   KONSTANTE_PRUEFEN ('REFINE_HALF_C', REFINE_HALF_C, $3FEFFFFFFFFFFFF0);
   KONSTANTE_PRUEFEN ('REFINE_HALF_S', REFINE_HALF_S, $3E6FFFFFFFFFFFFB);
   KONSTANTE_PRUEFEN ('REFINE_MAX_RAD', REFINE_MAX_RAD, $3F50624DD2F1A9FC);
+  KONSTANTE_PRUEFEN ('SET_AXIS1_MM', SET_AXIS1_MM, $3DDB7CDFD9D7BDBB);
+  KONSTANTE_PRUEFEN ('SET_AXIS1_TILT', SET_AXIS1_TILT, $3D3C25C268497682);
+  KONSTANTE_PRUEFEN ('SHARED_LINE_MM', SHARED_LINE_MM, $3FF0000000000000);
 END.

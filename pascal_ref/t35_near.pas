@@ -353,6 +353,358 @@ BEGIN
   IF ITER + SPENT > 32767 THEN ITER_PLUS := 32767 ELSE ITER_PLUS := ITER + SPENT;
 END;
 
+(*--------------------------------------------------------------------------*)
+(* ik/minimax.rs: the nearest member of a continuum, exactly               *)
+(*--------------------------------------------------------------------------*)
+
+TYPE
+  TRICHT = ARRAY [1..2] OF TGELENK;   (* the free directions A_J (RAD/RAD)   *)
+  TPARAM = ARRAY [1..2] OF REAL;      (* the free parameters X               *)
+
+(* minimax.rs nearer: smaller L-infinity, ties within TIE by L2             *)
+FUNCTION NAEHER_TIE (CONST A, B :TABSTAND; TIE :REAL) :BOOLEAN;
+BEGIN
+  IF ABS (A.LINF - B.LINF) <= TIE
+  THEN NAEHER_TIE := A.L2 < B.L2
+  ELSE NAEHER_TIE := A.LINF < B.LINF;
+END;
+
+(* minimax.rs norms of changes: (L-INFINITY, L2) of B + SUM_J X_J*A_J       *)
+FUNCTION AFFIN_ABSTAND (CONST B :TGELENK; CONST A :TRICHT; M :INTEGER;
+                        CONST X :TPARAM) :TABSTAND;
+VAR I, J :INTEGER;
+    V, INF, TWO :REAL;
+    D :TABSTAND;
+BEGIN
+  INF := 0.0;
+  TWO := 0.0;
+  FOR I := 1 TO 6 DO
+  BEGIN
+    V := B[I];
+    FOR J := 1 TO M DO
+      V := V + A[J][I]*X[J];
+    INF := FMAX_R (INF, ABS (V));
+    TWO := TWO + V*V;
+  END;
+  D.LINF := INF;
+  D.L2 := SQRT (TWO);
+  AFFIN_ABSTAND := D;
+END;
+
+(* minimax.rs nearest_affine: the parameters X of the member nearest by    *)
+(* RTRAN's rule for axis changes B + SUM_J X_J*A_J (M = 1 or 2 free         *)
+(* parameters; RAD) and its distance D; TIE is the L-infinity tie width     *)
+PROCEDURE NAECHSTES_AFFIN (CONST B :TGELENK; CONST A :TRICHT; M :INTEGER; TIE :REAL;
+                           VAR X :TPARAM; VAR D :TABSTAND);
+VAR BEST, Y, PX :TPARAM;
+    BD, PD :TABSTAND;
+    I, J, P, Q, R, K :INTEGER;
+    AI, SG, DEN, ZP, LO, HI, T1, T2, T, DET, NN, ND, REST, DGD, LIN, U :REAL;
+    BP, AP0, AP1, BQ, AQ0, AQ1, BR, AR0, AR1, M00, M01, C0, M10, M11, C1 :REAL;
+    G :ARRAY [1..2, 1..2] OF REAL;
+    H, N, XP, DD, NQ, GD, GX :TPARAM;
+    CC, CQ :REAL;
+    EMPTY :BOOLEAN;
+
+  PROCEDURE ERWAEGEN (CONST Z :TPARAM);   (* consider: strictly smaller L-inf *)
+  VAR E :TABSTAND;
+  BEGIN
+    IF NOT (FINITE_R (Z[1]) AND FINITE_R (Z[2])) THEN EXIT;
+    E := AFFIN_ABSTAND (B, A, M, Z);
+    IF E.LINF < BD.LINF THEN
+      BEGIN
+        BEST := Z;
+        BD := E;
+      END;
+  END;
+
+  PROCEDURE ANBIETEN (CONST Z :TPARAM);   (* offer: a tie nearer by L2       *)
+  VAR E :TABSTAND;
+  BEGIN
+    IF NOT (FINITE_R (Z[1]) AND FINITE_R (Z[2])) THEN EXIT;
+    E := AFFIN_ABSTAND (B, A, M, Z);
+    IF (E.LINF <= ZP) AND NAEHER_TIE (E, PD, TIE) THEN
+      BEGIN
+        PX := Z;
+        PD := E;
+      END;
+  END;
+
+  PROCEDURE STUECK (P :INTEGER; VAR BB, A0, A1 :REAL);   (* piece P (0..11) *)
+  VAR S :REAL;
+      II :INTEGER;
+  BEGIN
+    II := P DIV 2 + 1;
+    IF P MOD 2 = 0 THEN S := 1.0 ELSE S := -1.0;
+    BB := S*B[II];
+    A0 := S*A[1][II];
+    A1 := S*A[2][II];
+  END;
+
+  PROCEDURE BEDINGUNG (P :INTEGER; VAR NV :TPARAM; VAR CV :REAL);   (* cons *)
+  VAR S :REAL;
+      II :INTEGER;
+  BEGIN
+    II := P DIV 2 + 1;
+    IF P MOD 2 = 0 THEN S := 1.0 ELSE S := -1.0;
+    NV[1] := S*A[1][II];
+    NV[2] := S*A[2][II];
+    CV := ZP - S*B[II];
+  END;
+
+BEGIN
+  IF M < 1 THEN M := 1;
+  IF M > 2 THEN M := 2;
+  BEST[1] := 0.0;
+  BEST[2] := 0.0;
+  BD := AFFIN_ABSTAND (B, A, M, BEST);
+  IF M = 1 THEN
+    BEGIN
+      FOR I := 1 TO 6 DO
+      BEGIN
+        AI := A[1][I];
+        IF AI <> 0.0 THEN
+          BEGIN
+            Y[1] := -B[I]/AI;
+            Y[2] := 0.0;
+            ERWAEGEN (Y);
+          END;
+        FOR J := I + 1 TO 6 DO
+        BEGIN
+          SG := 1.0;
+          FOR K := 1 TO 2 DO
+          BEGIN
+            DEN := AI - SG*A[1][J];
+            IF DEN <> 0.0 THEN
+              BEGIN
+                Y[1] := -(B[I] - SG*B[J])/DEN;
+                Y[2] := 0.0;
+                ERWAEGEN (Y);
+              END;
+            SG := -1.0;
+          END;
+        END;
+      END;
+    END
+  ELSE
+    FOR P := 0 TO 11 DO
+    BEGIN
+      STUECK (P, BP, AP0, AP1);
+      FOR Q := P + 1 TO 11 DO
+      BEGIN
+        STUECK (Q, BQ, AQ0, AQ1);
+        FOR R := Q + 1 TO 11 DO
+        BEGIN
+          STUECK (R, BR, AR0, AR1);
+          M00 := AP0 - AQ0;
+          M01 := AP1 - AQ1;
+          C0 := BQ - BP;
+          M10 := AP0 - AR0;
+          M11 := AP1 - AR1;
+          C1 := BR - BP;
+          DET := M00*M11 - M01*M10;
+          IF DET <> 0.0 THEN
+            BEGIN
+              Y[1] := (C0*M11 - M01*C1)/DET;
+              Y[2] := (M00*C1 - C0*M10)/DET;
+              ERWAEGEN (Y);
+            END;
+        END;
+      END;
+    END;
+  ZP := BD.LINF + TIE;
+  PX := BEST;
+  PD := BD;
+  (* LEAST SQUARES: G*X = -H WITH G = SUM A_I A_I', H = SUM B_I A_I *)
+  FOR J := 1 TO 2 DO
+  BEGIN
+    H[J] := 0.0;
+    FOR K := 1 TO 2 DO
+      G[J, K] := 0.0;
+  END;
+  FOR I := 1 TO 6 DO
+    FOR J := 1 TO M DO
+    BEGIN
+      H[J] := H[J] + B[I]*A[J][I];
+      FOR K := 1 TO M DO
+        G[J, K] := G[J, K] + A[J][I]*A[K][I];
+    END;
+  IF M = 1 THEN
+    BEGIN
+      IF G[1, 1] > 0.0 THEN
+        BEGIN
+          (* THE TIE INTERVAL OF T, THEN THE LEAST-SQUARES T CLAMPED INTO IT *)
+          LO := NEGINFINITY;
+          HI := INFINITY;
+          FOR I := 1 TO 6 DO
+          BEGIN
+            AI := A[1][I];
+            IF AI <> 0.0 THEN
+              BEGIN
+                T1 := (-ZP - B[I])/AI;
+                T2 := (ZP - B[I])/AI;
+                LO := FMAX_R (LO, FMIN_R (T1, T2));
+                HI := FMIN_R (HI, FMAX_R (T1, T2));
+              END;
+          END;
+          IF LO <= HI THEN
+            BEGIN
+              T := CLAMP_R (-H[1]/G[1, 1], LO, HI);
+              Y[1] := T;
+              Y[2] := 0.0;
+              ANBIETEN (Y);
+            END;
+        END;
+      X := PX;
+      D := PD;
+      EXIT;
+    END;
+  DET := G[1, 1]*G[2, 2] - G[1, 2]*G[2, 1];
+  IF DET <> 0.0 THEN
+    BEGIN
+      Y[1] := (-H[1]*G[2, 2] + H[2]*G[1, 2])/DET;
+      Y[2] := (-H[2]*G[1, 1] + H[1]*G[2, 1])/DET;
+      ANBIETEN (Y);
+    END;
+  (* THE EDGES OF THE TIE POLYGON: N.X <= C FOR N = S*A_I, C = ZP - S*B_I *)
+  FOR P := 0 TO 11 DO
+  BEGIN
+    BEDINGUNG (P, N, CC);
+    NN := N[1]*N[1] + N[2]*N[2];
+    IF NN = 0.0 THEN CONTINUE;
+    XP[1] := N[1]*CC/NN;
+    XP[2] := N[2]*CC/NN;
+    DD[1] := -N[2];
+    DD[2] := N[1];
+    LO := NEGINFINITY;
+    HI := INFINITY;
+    EMPTY := FALSE;
+    FOR Q := 0 TO 11 DO
+    BEGIN
+      IF Q = P THEN CONTINUE;
+      BEDINGUNG (Q, NQ, CQ);
+      ND := NQ[1]*DD[1] + NQ[2]*DD[2];
+      REST := CQ - (NQ[1]*XP[1] + NQ[2]*XP[2]);
+      IF ND > 0.0 THEN HI := FMIN_R (HI, REST/ND)
+      ELSE IF ND < 0.0 THEN LO := FMAX_R (LO, REST/ND)
+      ELSE IF REST < 0.0 THEN EMPTY := TRUE;
+    END;
+    IF EMPTY OR NOT (LO <= HI) THEN CONTINUE;
+    GD[1] := G[1, 1]*DD[1] + G[1, 2]*DD[2];
+    GD[2] := G[2, 1]*DD[1] + G[2, 2]*DD[2];
+    DGD := DD[1]*GD[1] + DD[2]*GD[2];
+    GX[1] := G[1, 1]*XP[1] + G[1, 2]*XP[2] + H[1];
+    GX[2] := G[2, 1]*XP[1] + G[2, 2]*XP[2] + H[2];
+    LIN := DD[1]*GX[1] + DD[2]*GX[2];
+    IF DGD > 0.0 THEN U := -LIN/DGD ELSE U := 0.0;
+    U := CLAMP_R (U, LO, HI);
+    Y[1] := XP[1] + U*DD[1];
+    Y[2] := XP[2] + U*DD[2];
+    ANBIETEN (Y);
+  END;
+  X := PX;
+  D := PD;
+END;
+
+(*--------------------------------------------------------------------------*)
+(* trafo/continuum.rs: RTRAN's rule on a continuum                          *)
+(*--------------------------------------------------------------------------*)
+
+(* machine_dir: the machine-axis change (RAD) of a DH change D (RAD), the   *)
+(* linear part of the decoupling                                            *)
+FUNCTION MASCHINEN_RICHTUNG (CONSTREF G :TTRAFO_GLOBAL; CONST D :TGELENK) :TGELENK;
+VAR PM, M2, M4, M5 :REAL;
+    R :TGELENK;
+BEGIN
+  PM := G.PM_1;
+  M2 := PM*D[2];
+  M4 := PM*D[4];
+  M5 := PM*D[5] - G.KOPPL.F1*M4;
+  R[1] := PM*D[1];
+  R[2] := M2;
+  R[3] := PM*D[3] - G.KOPPL.F4*M2;
+  R[4] := M4;
+  R[5] := M5;
+  R[6] := PM*D[6] - G.KOPPL.F2*M4 - G.KOPPL.F3*M5;
+  MASCHINEN_RICHTUNG := R;
+END;
+
+(* nearest_member: the member (machine axes, RAD) nearest MK_ALT of the     *)
+(* continuum through MK (one member, unwrapped) with the free bits FREI,    *)
+(* over the 2*PI-shifts -1..1 of axes 5 and 6                               *)
+FUNCTION NAECHSTES_MITGLIED (CONSTREF G :TTRAFO_GLOBAL; CONST MK, MK_ALT :TGELENK;
+                             FREI :INTEGER; SIGMA :REAL) :TGELENK;
+CONST SHIFTS = 1;
+VAR A :TRICHT;
+    E, B0, B, OUT, BEST :TGELENK;
+    M, I, J, K5, K6 :INTEGER;
+    X :TPARAM;
+    D, BD :TABSTAND;
+    HAVE :BOOLEAN;
+    V :REAL;
+BEGIN
+  FOR J := 1 TO 2 DO
+    FOR I := 1 TO 6 DO
+      A[J][I] := 0.0;
+  M := 0;
+  IF (FREI AND CONT_AXIS1) <> 0 THEN
+    BEGIN
+      E[1] := 1.0; E[2] := 0.0; E[3] := 0.0; E[4] := 0.0; E[5] := 0.0; E[6] := -SIGMA;
+      INC (M);
+      A[M] := MASCHINEN_RICHTUNG (G, E);
+    END;
+  IF (FREI AND CONT_WRIST) <> 0 THEN
+    BEGIN
+      E[1] := 0.0; E[2] := 0.0; E[3] := 0.0; E[4] := 1.0; E[5] := 0.0; E[6] := -1.0;
+      INC (M);
+      A[M] := MASCHINEN_RICHTUNG (G, E);
+    END;
+  IF M = 0 THEN
+    BEGIN
+      NAECHSTES_MITGLIED := MK;
+      EXIT;
+    END;
+  FOR I := 1 TO 6 DO
+    B0[I] := MK[I] - MK_ALT[I];
+  HAVE := FALSE;
+  BD.LINF := INFINITY;
+  BD.L2 := INFINITY;
+  BEST := MK;
+  FOR K5 := -SHIFTS TO SHIFTS DO
+    FOR K6 := -SHIFTS TO SHIFTS DO
+    BEGIN
+      B := B0;
+      B[5] := B[5] + 2.0*PI_D*K5;
+      B[6] := B[6] + 2.0*PI_D*K6;
+      NAECHSTES_AFFIN (B, A, M, NEAREST_TIE_RAD, X, D);
+      IF (NOT HAVE) OR NAEHER (D, BD) THEN
+        BEGIN
+          FOR I := 1 TO 6 DO
+          BEGIN
+            V := B[I];
+            FOR J := 1 TO M DO
+              V := V + A[J][I]*X[J];
+            OUT[I] := MK_ALT[I] + V;
+          END;
+          BEST := OUT;
+          BD := D;
+          HAVE := TRUE;
+        END;
+    END;
+  NAECHSTES_MITGLIED := BEST;
+END;
+
+(* rtran.rs member: the machine axes (RAD) of solution S unwrapped to the   *)
+(* old values; for a member of a continuum the nearest member               *)
+FUNCTION MITGLIED (CONSTREF G :TTRAFO_GLOBAL; CONST S :TLOESUNG;
+                   CONST G_ALT, MK_ALT :TGELENK; SIGMA :REAL) :TGELENK;
+VAR AUS :TGELENK;
+BEGIN
+  AUS := ZU_MASCHINE (G, S.THETA, G_ALT, MK_ALT);
+  IF S.FREI = 0 THEN MITGLIED := AUS
+  ELSE MITGLIED := NAECHSTES_MITGLIED (G, AUS, MK_ALT, S.FREI, SIGMA);
+END;
+
 FUNCTION NAECHSTE_LOESUNG_PFAD (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
                                 CONST G_ALT, MK_ALT :TGELENK; VAR MK :TGELENK;
                                 VAR ITER :INTEGER; VAR PFAD :TPFAD) :INTEGER;
@@ -362,12 +714,17 @@ VAR SOL :TIK_LOESUNG;
     D, BD :TABSTAND;
     L :TLOESUNGEN;
     HAVE :BOOLEAN;
+    SIGMA :REAL;
 BEGIN
-  RC_FAST := IK_LOESEN_BEGRENZT (G, ZIEL, G_ALT, TRUE, SOL);
+  (* ON THE AXIS-1 SET, AND FOR A FAST-PATH ANSWER WITH G5 = 0, THE SOLUTION *)
+  (* IS ONE MEMBER OF A CONTINUUM: EVERY SOLUTION IS COMPUTED AND EACH       *)
+  (* CONTINUUM'S NEAREST MEMBER TAKEN                                        *)
+  IF ACHSE1_VZ (ZIEL, SIGMA) THEN RC_FAST := TE_KEINE_KONV
+  ELSE RC_FAST := IK_LOESEN_BEGRENZT (G, ZIEL, G_ALT, TRUE, SOL);
   ITER := 0;
-  IF RC_FAST = TE_OK THEN
+  IF RC_FAST = TE_OK THEN ITER := SOL.ITER;
+  IF (RC_FAST = TE_OK) AND NOT (ABS (SOL.S5) <= G.EPS_WRIST) THEN
     BEGIN
-      ITER := SOL.ITER;
       AUS := ZU_MASCHINE (G, SOL.GEL, G_ALT, MK_ALT);
       D := ACHS_ABSTAND (AUS, MK_ALT);
       (* ANY SOLUTION AT MOST AS NEAR LIES WITHIN D OF THE OLD AXES ON EVERY *)
@@ -422,7 +779,7 @@ BEGIN
   BD.L2 := INFINITY;
   FOR K := 1 TO L.LEN DO
   BEGIN
-    AUS := ZU_MASCHINE (G, L.LISTE[K].THETA, G_ALT, MK_ALT);
+    AUS := MITGLIED (G, L.LISTE[K], G_ALT, MK_ALT, SIGMA);
     D := ACHS_ABSTAND (AUS, MK_ALT);
     IF (NOT HAVE) OR NAEHER (D, BD) THEN
       BEGIN
@@ -471,6 +828,7 @@ VAR I, J, K, N, CODE :INTEGER;
     ERG :REALFELD;
     TC :INTEGER;
     TD :TABSTAND;
+    SIGMA :REAL;
 BEGIN
   IF (KIN < 1) OR (KIN > MAX_KIN)
   THEN
@@ -515,9 +873,10 @@ BEGIN
 
     CODE := ALLE_LOESUNGEN (TRAFO_GLOBAL[KIN], R2, G_ALT, PM, L);
     IF CODE <> TE_OK THEN GOTO 99;
+    IF NOT ACHSE1_VZ (R2, SIGMA) THEN SIGMA := 0.0;
     FOR K := 1 TO L.LEN DO
     BEGIN
-      SOL[K] := ZU_MASCHINE (TRAFO_GLOBAL[KIN], L.LISTE[K].THETA, G_ALT, MK_A);
+      SOL[K] := MITGLIED (TRAFO_GLOBAL[KIN], L.LISTE[K], G_ALT, MK_A, SIGMA);
       CFG[K] := KONFIG_BYTE (L.LISTE[K].KONFIG);
       DIST[K] := ACHS_ABSTAND (SOL[K], MK_A);
     END;

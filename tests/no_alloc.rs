@@ -3,8 +3,9 @@
 //! A counting global allocator (the `allocation-counter` crate) replaces the allocator of
 //! this test binary; every VTRANP35 and RTRANP35 call below, successes and every kind of
 //! failure, must make zero allocations. The bound: `RTRANP35` reports at most
-//! `rtran_iteration_bound(MAX_ITER)` = (2 + 48)·`MAX_ITER` iterations (two fast-path starts,
-//! at most 48 polished candidates after a fallback; docs/kinematics.md) or fails with code 6.
+//! `rtran_iteration_bound(MAX_ITER)` = (2 + 48 + 8)·`MAX_ITER` iterations (two fast-path starts,
+//! at most 48 polished candidates and 8 starts where the tool axis meets axis 1 after a
+//! fallback; docs/kinematics.md) or fails with code 6.
 //!
 //! One interpolation cycle of every kind of move (`cp_step` of LIN with each orientation
 //! mode and of CIRC, `ptp_step`) is measured the same way, planned outside the measurement.

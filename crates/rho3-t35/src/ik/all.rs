@@ -301,7 +301,7 @@ pub fn solve_all(
         );
     }
     // Two solutions sharing θ5 where the tool axis meets axis 1 (`continuum`).
-    let mut starts = [([0.0; 3], None); 8];
+    let mut starts = [([0.0; 3], None); super::continuum::MAX_SHARED_STARTS];
     let ns = super::continuum::shared_theta5_starts(arm, par, &tg.z6, &tg.o5, &mut starts);
     for &(q, flip) in &starts[..ns] {
         let pr = Problem::new(arm, par, target, old, flip);

@@ -41,6 +41,9 @@ pub const SET_AXIS1_MM: f64 = 1e-10;
 /// z6 counts as vertical when its horizontal part is at most this (dimensionless): 1e-13
 /// rad of tilt moves a member 3 m from the flange by 3e-10 mm at most.
 pub const SET_AXIS1_TILT: f64 = 1e-13;
+/// Most Newton starts [`shared_theta5_starts`] gives: two θ1 for each of two ψ... for each
+/// closing of the arm (two ψ), so 2 × 2, and the capacity is 8.
+pub const MAX_SHARED_STARTS: usize = 8;
 /// The tool axis counts as passing through axis 1 when the two lines are at most this far
 /// apart (mm); [`shared_theta5_starts`] then gives its starts.
 pub const SHARED_LINE_MM: f64 = 1.0;
@@ -198,7 +201,7 @@ pub(crate) fn shared_theta5_starts(
     par: &Limits,
     z6: &Vec3,
     o5: &Vec3,
-    out: &mut [([f64; 3], Option<f64>); 8],
+    out: &mut [([f64; 3], Option<f64>); MAX_SHARED_STARTS],
 ) -> usize {
     let zxy2 = z6[0] * z6[0] + z6[1] * z6[1];
     if !(zxy2 > SET_AXIS1_TILT * SET_AXIS1_TILT) || arm.l6 == 0.0 {

@@ -209,9 +209,11 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
 
 /// The bound on the iterations RTRANP35 reports (and stores in `IK_ITER`) for an iteration
 /// bound `max_iter` per Newton start: the fast path makes at most two starts; a fallback to
-/// every solution polishes at most [`ik::MAX_CANDIDATES`] more.
+/// every solution polishes at most [`ik::MAX_CANDIDATES`] more, and at most
+/// [`ik::continuum::MAX_SHARED_STARTS`] where the tool axis meets axis 1 (on the axis-1 set
+/// at most 4 starts, fewer).
 pub const fn rtran_iteration_bound(max_iter: i16) -> i32 {
-    (2 + ik::MAX_CANDIDATES as i32) * max_iter as i32
+    (2 + ik::MAX_CANDIDATES as i32 + ik::continuum::MAX_SHARED_STARTS as i32) * max_iter as i32
 }
 
 /// Two machine-axis distances (L∞, rad) within this are a tie, broken by the Euclidean
@@ -308,9 +310,11 @@ fn nearest_solution_path(
         None => ik::solve_turn_limited(arm, par, flange, g_old, true),
     };
     let mut iterations = 0i16;
+    if let Ok(sol) = &fast {
+        iterations = sol.iterations;
+    }
     let on_wrist_set = matches!(&fast, Ok(s) if libm::fabs(s.sc5.0) <= par.eps_wrist);
     if let (Ok(sol), false) = (&fast, on_wrist_set) {
-        iterations = sol.iterations;
         let out = to_machine(cp, &sol.theta, g_old, mk_old);
         let (d, _) = axis_distance(&out, mk_old);
         // Any solution at most as near lies within d of the old axes on every machine axis,
@@ -387,7 +391,7 @@ mod tests {
         assert!(nearer((0.2 + 0.5 * NEAREST_TIE_RAD, 0.3), (0.2, 0.4)));
         assert!(!nearer((0.2, 0.4), (0.2 + 0.5 * NEAREST_TIE_RAD, 0.3)));
         assert!(!nearer((0.2 + 2.0 * NEAREST_TIE_RAD, 0.1), (0.2, 0.4)));
-        assert_eq!(rtran_iteration_bound(30), (2 + 48) * 30);
+        assert_eq!(rtran_iteration_bound(30), (2 + 48 + 8) * 30);
     }
 
     #[test]
