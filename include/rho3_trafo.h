@@ -164,6 +164,12 @@
 #define RHO3_CFG_INDEX_SHIFT 3
 
 /**
+ * Bit of a free-axes byte (`rho3_rtran_all_free`) for machine axis 1; axis i has bit
+ * `i − 1`. A byte of 0 is an isolated solution.
+ */
+#define RHO3_FREE_AXIS1 1
+
+/**
  * `REALFELD = ARRAY [1..MAX_ACHS] OF REAL`: machine axes (MK) or space coordinates (RK).
  */
 typedef double REALFELD[MAX_ACHS];
@@ -1003,7 +1009,9 @@ void RTRANP35(REALFELD *rk, REALFELD *mk, int8_t kin);
  * axes in degrees, unwrapped to the old axes, external axes copied from `rk`) and its
  * configuration byte to `cfg_out[k]` (`RHO3_CFG_*` bits, branch index in bits 3..7),
  * nearest first by RTRANP35's metric: the largest axis change, ties within 1e-9° broken by
- * the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`.
+ * the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`. A solution on a
+ * singular set stands for a continuum and is written as its member nearest the old axes;
+ * `rho3_rtran_all_free` also says which axes are free.
  *
  * Returns the number of solutions (0..16; at most `cap` are written, the rest are counted
  * only), or a negative code: −8, −11 (a NULL pointer, or `cap` < 1, which leaves no room
@@ -1017,6 +1025,20 @@ void RTRANP35(REALFELD *rk, REALFELD *mk, int8_t kin);
  * `kin` runs at the same time.
  */
 int16_t rho3_rtran_all(int8_t kin, const REALFELD *rk, REALFELD *mk_out, uint8_t *cfg_out, int16_t cap);
+
+/**
+ * `rho3_rtran_all`, and `free_out[k]` the machine axes free at solution k: on a singular set
+ * (docs/kinematics.md, "The singular sets") a solution stands for a continuum, written as its
+ * member nearest the old axes, and bit `i − 1` is set for every axis i that moves along it:
+ * 33 (axes 1 and 6) where the tool axis is vertical with the flange on axis 1, 40 (axes 4
+ * and 6) at θ5 = 0, 56 when the coupling F1 moves axis 5 with them, their union where both
+ * hold. 0 for an isolated solution. Same returns and codes as `rho3_rtran_all`; a NULL
+ * `free_out` is −11.
+ *
+ * # Safety
+ * As `rho3_rtran_all`; `free_out` is NULL or points to `cap` writable bytes.
+ */
+int16_t rho3_rtran_all_free(int8_t kin, const REALFELD *rk, REALFELD *mk_out, uint8_t *cfg_out, uint8_t *free_out, int16_t cap);
 
 /**
  * `TRAFO_INIT35(TRAN, KIN)`: validates the machine data `tran` and initialises the slot of

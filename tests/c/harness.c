@@ -433,6 +433,39 @@ static void check_rtran_all(void)
     check(same_bits(probe, sol[0]), "failures leave mk_out alone");
 }
 
+/* rho3_rtran_all_free: the tool straight down with the flange on axis 1 (issue 16) is a
+ * continuum in axis 1: code 0, every solution flagged with axes 1 and 6 free, the same axes as
+ * rho3_rtran_all, the first one RTRANP35's answer; a NULL free_out is -11. */
+static void check_rtran_all_free(void)
+{
+    REALFELD rk, sol[RHO3_MAX_SOLUTIONS], sol2[RHO3_MAX_SOLUTIONS], back;
+    uint8_t cfg[RHO3_MAX_SOLUTIONS], cfg2[RHO3_MAX_SOLUTIONS], fr[RHO3_MAX_SOLUTIONS];
+    int i, k, n, n2;
+    memset(rk, 0, sizeof rk);
+    rk[2] = 1800.0;
+    rk[5] = 180.0;
+    memset(sol, 0, sizeof sol);
+    sol[0][4] = 90.0;
+    memcpy(sol2, sol, sizeof sol);
+    memcpy(back, sol[0], sizeof back);
+    memset(fr, 255, sizeof fr);
+    n = rho3_rtran_all_free(1, (const REALFELD *)&rk, sol, cfg, fr, RHO3_MAX_SOLUTIONS);
+    check(n >= 2 && TRANS_ERR == 0, "rtran_all_free on the axis-1 set: %d, %d", n, TRANS_ERR);
+    n2 = rho3_rtran_all(1, (const REALFELD *)&rk, sol2, cfg2, RHO3_MAX_SOLUTIONS);
+    check(n2 == n, "rtran_all_free and rtran_all count alike: %d vs %d", n, n2);
+    for (k = 0; k < n && k < RHO3_MAX_SOLUTIONS; k++) {
+        check(fr[k] == (RHO3_FREE_AXIS1 | RHO3_FREE_AXIS1 << 5), "solution %d: free axes %u", k,
+              fr[k]);
+        check(cfg[k] == cfg2[k] && same_bits(sol[k], sol2[k]), "solution %d as rtran_all", k);
+    }
+    RTRANP35(&rk, &back, 1);
+    check(TRANS_ERR == 0, "RTRANP35 on the axis-1 set: %d", TRANS_ERR);
+    for (i = 0; i < 6; i++)
+        check(fabs(back[i] - sol[0][i]) < 1e-7, "rtran_all_free first = RTRAN, axis %d", i + 1);
+    check(rho3_rtran_all_free(1, (const REALFELD *)&rk, sol, cfg, NULL, 4) ==
+              -RHO3_TRANS_ERR_NULL_POINTER, "rtran_all_free NULL free_out");
+}
+
 static void check_trf_cnt(void)
 {
     REALFELD mk, rk;
@@ -828,6 +861,7 @@ int main(int argc, char **argv)
     check_non_finite();
     check_round_trip_and_aliasing();
     check_rtran_all();
+    check_rtran_all_free();
     check_domain();
     check_broken_toml();
     check_trf_cnt();

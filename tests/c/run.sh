@@ -47,7 +47,7 @@ if [ "${RHO3_NO_CARGO:-0}" != 1 ]; then
     cargo build --release -p rho3-ffi --quiet
 fi
 [ -f "$lib" ] && [ -f "$so" ] || { echo "missing $lib / $so: cargo build --release -p rho3-ffi"; exit 1; }
-expected="ARC_TAN RTRANP35 TRAFO_GLOBAL TRAFO_INIT35 TRANS_ERR TRF_CNT VTRANP35 rho3_md_load_toml rho3_rtran_all rho3_trans_err_text"
+expected="ARC_TAN RTRANP35 TRAFO_GLOBAL TRAFO_INIT35 TRANS_ERR TRF_CNT VTRANP35 rho3_md_load_toml rho3_rtran_all rho3_rtran_all_free rho3_trans_err_text"
 so_syms=$(nm -D --defined-only "$so" | awk '{print $3}' | sort | tr '\n' ' ' | sed 's/ $//')
 if [ "$so_syms" = "$expected" ]; then ok "librho3_trafo.so exports exactly: $so_syms"; else
     bad "librho3_trafo.so exports: $so_syms (expected: $expected)"; fi

@@ -62,7 +62,8 @@ pub struct RtranArgs {
     pub t: TrafoArgs,
     /// Every solution of each pose, nearest first: one output row per solution (id
     /// `ID.RANK`), with columns n, rank, cfg, back, below, wrist_neg, index, kuka_s, abb_cfx,
-    /// abb_cf1, abb_cf4, abb_cf6 after `iter`.
+    /// abb_cf1, abb_cf4, abb_cf6, free after `iter` (free: the machine axes free on a singular
+    /// set, bit i for axis i + 1; the row is the continuum's member nearest the old axes).
     #[arg(long, conflicts_with = "cfg")]
     pub all: bool,
     /// The nearest solution in one configuration: `front|back,up|down,pos|neg[,INDEX]`,

@@ -352,7 +352,7 @@ fn rtran_all_and_cfg() {
         all[0].join(","),
         format!(
             "id,trans_err,iter,n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,\
-             abb_cf4,abb_cf6,{}",
+             abb_cf4,abb_cf6,free,{}",
             cols("mk", 6)
         )
     );
@@ -367,7 +367,7 @@ fn rtran_all_and_cfg() {
             let near = nearest.iter().find(|r| r[0] == id).unwrap();
             for k in 0..6 {
                 let (a, b): (f64, f64) =
-                    (row[15 + k].parse().unwrap(), near[3 + k].parse().unwrap());
+                    (row[16 + k].parse().unwrap(), near[3 + k].parse().unwrap());
                 assert!(
                     (a - b).abs() < 1e-7,
                     "{id} axis {}: --all {a} vs rtran {b}",
@@ -375,7 +375,7 @@ fn rtran_all_and_cfg() {
                 );
             }
         }
-        let _ = writeln!(vin, "{},1,{},0,0,0,0,0,0", row[0], row[15..21].join(","));
+        let _ = writeln!(vin, "{},1,{},0,0,0,0,0,0", row[0], row[16..22].join(","));
         let flags = ["front", "back"][row[6].parse::<usize>().unwrap()].to_string()
             + ","
             + ["up", "down"][row[7].parse::<usize>().unwrap()]
@@ -383,7 +383,7 @@ fn rtran_all_and_cfg() {
             + ["pos", "neg"][row[8].parse::<usize>().unwrap()]
             + ","
             + &row[9];
-        labels.push((id.to_string(), flags, row[15..21].to_vec()));
+        labels.push((id.to_string(), flags, row[16..22].to_vec()));
     }
     // Every solution is one: VTRAN gives the pose back.
     std::fs::write(p("back_in.csv"), vin).unwrap();

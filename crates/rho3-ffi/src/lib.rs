@@ -323,7 +323,9 @@ const _: () = assert!(
 /// axes in degrees, unwrapped to the old axes, external axes copied from `rk`) and its
 /// configuration byte to `cfg_out[k]` (`RHO3_CFG_*` bits, branch index in bits 3..7),
 /// nearest first by RTRANP35's metric: the largest axis change, ties within 1e-9° broken by
-/// the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`.
+/// the Euclidean norm. The old axes are the incoming `mk_out[0][0..5]`. A solution on a
+/// singular set stands for a continuum and is written as its member nearest the old axes;
+/// `rho3_rtran_all_free` also says which axes are free.
 ///
 /// Returns the number of solutions (0..16; at most `cap` are written, the rest are counted
 /// only), or a negative code: −8, −11 (a NULL pointer, or `cap` < 1, which leaves no room
@@ -343,10 +345,61 @@ pub unsafe extern "C" fn rho3_rtran_all(
     cfg_out: *mut u8,
     cap: i16,
 ) -> i16 {
+    // SAFETY: the caller's contract is this function's, with no free axes requested.
+    unsafe { rtran_all_impl(kin, rk, mk_out, cfg_out, core::ptr::null_mut(), false, cap) }
+}
+
+/// Bit of a free-axes byte (`rho3_rtran_all_free`) for machine axis 1; axis i has bit
+/// `i − 1`. A byte of 0 is an isolated solution.
+pub const RHO3_FREE_AXIS1: u8 = 1;
+
+/// `rho3_rtran_all`, and `free_out[k]` the machine axes free at solution k: on a singular set
+/// (docs/kinematics.md, "The singular sets") a solution stands for a continuum, written as its
+/// member nearest the old axes, and bit `i − 1` is set for every axis i that moves along it:
+/// 33 (axes 1 and 6) where the tool axis is vertical with the flange on axis 1, 40 (axes 4
+/// and 6) at θ5 = 0, 56 when the coupling F1 moves axis 5 with them, their union where both
+/// hold. 0 for an isolated solution. Same returns and codes as `rho3_rtran_all`; a NULL
+/// `free_out` is −11.
+///
+/// # Safety
+/// As `rho3_rtran_all`; `free_out` is NULL or points to `cap` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn rho3_rtran_all_free(
+    kin: i8,
+    rk: *const REALFELD,
+    mk_out: *mut REALFELD,
+    cfg_out: *mut u8,
+    free_out: *mut u8,
+    cap: i16,
+) -> i16 {
+    // SAFETY: the caller's contract is this function's.
+    unsafe { rtran_all_impl(kin, rk, mk_out, cfg_out, free_out, true, cap) }
+}
+
+/// The body of `rho3_rtran_all` (`want_free` false, `free_out` unused) and
+/// `rho3_rtran_all_free`.
+///
+/// # Safety
+/// As `rho3_rtran_all_free` when `want_free`, else as `rho3_rtran_all`.
+unsafe fn rtran_all_impl(
+    kin: i8,
+    rk: *const REALFELD,
+    mk_out: *mut REALFELD,
+    cfg_out: *mut u8,
+    free_out: *mut u8,
+    want_free: bool,
+    cap: i16,
+) -> i16 {
     guard(kin, -RHO3_TRANS_ERR_INTERNAL, || {
         let r = match Slot::of(kin) {
             Err(code) => -code,
-            Ok(slot) if rk.is_null() || mk_out.is_null() || cfg_out.is_null() || cap < 1 => {
+            Ok(slot)
+                if rk.is_null()
+                    || mk_out.is_null()
+                    || cfg_out.is_null()
+                    || (want_free && free_out.is_null())
+                    || cap < 1 =>
+            {
                 -slot.fail(RHO3_TRANS_ERR_NULL_POINTER)
             }
             Ok(slot) => {
@@ -355,19 +408,24 @@ pub unsafe extern "C" fn rho3_rtran_all(
                 let (rk_in, old) = unsafe { (rk.read_unaligned(), mk_out.read_unaligned()) };
                 let mut out = [[0.0f64; MAX_ACHS]; rho3_t35::ik::MAX_SOLUTIONS];
                 let mut cfg = [rho3_t35::ik::Config::from_byte(0); rho3_t35::ik::MAX_SOLUTIONS];
+                let mut free = [0u8; rho3_t35::ik::MAX_SOLUTIONS];
                 let mut n = 0usize;
                 let code = slot.run(|g| {
-                    n = g.rtran_all(&rk_in, &old, &mut out, &mut cfg)?;
+                    n = g.rtran_all_free(&rk_in, &old, &mut out, &mut cfg, &mut free)?;
                     Ok(())
                 });
                 if code == RHO3_TRANS_OK {
                     let w = n.min(cap as usize);
                     for k in 0..w {
-                        // SAFETY: k < cap: `mk_out` and `cfg_out` have `cap` writable
-                        // elements (contract); `wrapping_add` stays inside them.
+                        // SAFETY: k < cap: `mk_out`, `cfg_out` (and `free_out` when wanted)
+                        // have `cap` writable elements (contract); `wrapping_add` stays
+                        // inside them.
                         unsafe {
                             mk_out.wrapping_add(k).write_unaligned(out[k]);
                             cfg_out.wrapping_add(k).write(cfg[k].to_byte());
+                            if want_free {
+                                free_out.wrapping_add(k).write(free[k]);
+                            }
                         }
                     }
                     n as i16

@@ -251,9 +251,10 @@ fn vtran_output_axes(header: &[String]) -> Option<usize> {
 
 /// The columns `rho3 rtran --all` adds after `iter`: the number of solutions, the rank
 /// (0 = nearest), the configuration byte and its flags, the branch index, KUKA's Status,
-/// ABB's cfx and the quadrants cf1, cf4, cf6 of the axes.
+/// ABB's cfx, the quadrants cf1, cf4, cf6 of the axes and the free axes (bit i: axis i + 1
+/// moves along the continuum the solution is the nearest member of; 0 when isolated).
 const ALL_COLUMNS: &str =
-    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,abb_cf4,abb_cf6";
+    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,abb_cf4,abb_cf6,free";
 
 /// `rho3 rtran --all` for one point: its rows (id `ID.RANK`), and the code.
 fn all_rows(
@@ -266,20 +267,21 @@ fn all_rows(
 ) -> (i16, String) {
     let mut sols = [[0.0; 20]; ik::MAX_SOLUTIONS];
     let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
-    let r = kin.and_then(|k| t35.rtranp35_all(rk, old, &mut sols, &mut cfg, k));
+    let mut free = [0u8; ik::MAX_SOLUTIONS];
+    let r = kin.and_then(|k| t35.rtranp35_all_free(rk, old, &mut sols, &mut cfg, &mut free, k));
     let mut s = String::new();
     let row = |s: &mut String,
                rank: usize,
                code: i16,
                count: usize,
-               c: Option<&ik::Config>,
+               c: Option<(&ik::Config, u8)>,
                mk: &REALFELD| {
         s.push_str(&format!("{id}.{rank},{code},0,{count},{rank}"));
         match c {
-            Some(c) => {
+            Some((c, f)) => {
                 let quadrant = |x: f64| (x / 90.0).floor() as i64;
                 s.push_str(&format!(
-                    ",{},{},{},{},{},{},{},{},{},{}",
+                    ",{},{},{},{},{},{},{},{},{},{},{f}",
                     c.to_byte(),
                     c.back as u8,
                     c.below as u8,
@@ -292,7 +294,7 @@ fn all_rows(
                     quadrant(mk[5])
                 ));
             }
-            None => s.push_str(",0,0,0,0,0,0,0,0,0,0"),
+            None => s.push_str(",0,0,0,0,0,0,0,0,0,0,0"),
         }
         for &x in &mk[..n] {
             s.push(',');
@@ -303,7 +305,7 @@ fn all_rows(
     match r {
         Ok(count) => {
             for k in 0..count.min(ik::MAX_SOLUTIONS) {
-                row(&mut s, k, 0, count, Some(&cfg[k]), &sols[k]);
+                row(&mut s, k, 0, count, Some((&cfg[k], free[k])), &sols[k]);
             }
             (0, s)
         }

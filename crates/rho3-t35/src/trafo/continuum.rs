@@ -48,6 +48,28 @@ pub(crate) fn machine_dir(cp: &Coupling, d: &[f64; 6]) -> [f64; 6] {
     ]
 }
 
+/// The machine axes that move along a continuum with the free bits `free` (σ = `sigma`): bit
+/// i for axis i + 1 (so 33 for axes 1 and 6, 40 for axes 4 and 6, 56 when a coupling F1 moves
+/// axis 5 with axis 4); 0 for an isolated solution.
+pub(crate) fn free_axes(cp: &Coupling, free: u8, sigma: f64) -> u8 {
+    let mut mask = 0u8;
+    let mut add = |d: [f64; 6]| {
+        let m = machine_dir(cp, &d);
+        for (i, v) in m.iter().enumerate() {
+            if *v != 0.0 {
+                mask |= 1 << i;
+            }
+        }
+    };
+    if free & CONT_AXIS1 != 0 {
+        add([1.0, 0.0, 0.0, 0.0, 0.0, -sigma]);
+    }
+    if free & CONT_WRIST != 0 {
+        add([0.0, 0.0, 0.0, 1.0, 0.0, -1.0]);
+    }
+    mask
+}
+
 /// The nearest member (machine axes, rad) of the continuum through `mk` (machine axes of one
 /// member, unwrapped to `mk_old`, rad) with the free bits `free` and σ = `sigma`.
 /// `mk` itself when nothing is free.

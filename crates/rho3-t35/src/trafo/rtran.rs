@@ -50,6 +50,21 @@ impl TTRAFO_GLOBAL {
         out: &mut [REALFELD],
         cfg: &mut [ik::Config],
     ) -> Result<usize, TransErr> {
+        self.rtran_all_free(rk, mk_old, out, cfg, &mut [])
+    }
+
+    /// [`Self::rtran_all`], and `free[k]` the machine axes that are free at solution k: a
+    /// solution on a singular set is the nearest member of a continuum (docs/kinematics.md,
+    /// "The singular sets"), and bit i of `free[k]` is set when axis i + 1 moves along it
+    /// (0 for an isolated solution). Entries beyond `free.len()` are not written.
+    pub fn rtran_all_free(
+        &mut self,
+        rk: &REALFELD,
+        mk_old: &REALFELD,
+        out: &mut [REALFELD],
+        cfg: &mut [ik::Config],
+        free: &mut [u8],
+    ) -> Result<usize, TransErr> {
         let g = &*self;
         let r = (|| {
             let rv = Reverse::new(g, rk, mk_old)?;
@@ -62,6 +77,9 @@ impl TTRAFO_GLOBAL {
                 *o = *mk_old;
                 rv.write(g, &v[k].0, rk, o)?;
                 *c = v[k].1;
+            }
+            for (f, s) in free.iter_mut().zip(&v[..n]) {
+                *f = s.3;
             }
             Ok(n)
         })();
@@ -85,7 +103,7 @@ impl TTRAFO_GLOBAL {
             let (v, n) = rv.all()?;
             let hit = v[..n]
                 .iter()
-                .find(|(_, c, _)| c.same_flags(&want) && (!with_index || c.index == want.index))
+                .find(|(_, c, _, _)| c.same_flags(&want) && (!with_index || c.index == want.index))
                 .ok_or(TransErr::ConfigNotFound)?;
             rv.write(g, &hit.0, rk, mk)
         })();
@@ -158,20 +176,23 @@ impl Reverse {
         Ok(())
     }
 
-    /// Every solution in machine axes (rad, unwrapped to the old ones), with its label and
-    /// distance, nearest first; `len` of them are valid.
+    /// Every solution in machine axes (rad, unwrapped to the old ones; a continuum's nearest
+    /// member), with its label, distance and free machine axes, nearest first; `len` of them
+    /// are valid.
     fn all(&self) -> Result<(Sorted, usize), TransErr> {
         let all = ik::solve_all(&self.arm, &self.par, &self.flange, &self.g_old, self.cp.pm)?;
         let mut v = [(
             [0.0; 6],
             ik::Config::from_byte(0),
             (f64::INFINITY, f64::INFINITY),
+            0u8,
         ); ik::MAX_SOLUTIONS];
         let n = all.len();
         let sigma = ik::continuum::axis1_sign(&self.flange).unwrap_or(0.0);
         for (slot, s) in v.iter_mut().zip(all.as_slice()) {
             let out = member(&self.cp, s, &self.g_old, &self.mk_old, sigma);
-            *slot = (out, s.config, axis_distance(&out, &self.mk_old));
+            let mask = super::continuum::free_axes(&self.cp, s.free, sigma);
+            *slot = (out, s.config, axis_distance(&out, &self.mk_old), mask);
         }
         // Insertion sort by the RTRAN metric (at most 16).
         for i in 1..n {
@@ -185,8 +206,9 @@ impl Reverse {
     }
 }
 
-/// Solutions in machine axes (rad) with label and distance, see [`Reverse::all`].
-type Sorted = [([f64; 6], ik::Config, (f64, f64)); ik::MAX_SOLUTIONS];
+/// Solutions in machine axes (rad) with label, distance and free machine axes, see
+/// [`Reverse::all`].
+type Sorted = [([f64; 6], ik::Config, (f64, f64), u8); ik::MAX_SOLUTIONS];
 
 fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Result<i16, TransErr> {
     let rv = Reverse::new(g, rk, mk)?;

@@ -95,6 +95,23 @@ impl T35 {
         self.finish(r)
     }
 
+    /// Every solution with the free machine axes of each
+    /// ([`TTRAFO_GLOBAL::rtran_all_free`]).
+    pub fn rtranp35_all_free(
+        &mut self,
+        rk: &REALFELD,
+        mk_old: &REALFELD,
+        out: &mut [REALFELD],
+        cfg: &mut [ik::Config],
+        free: &mut [u8],
+        kin: i8,
+    ) -> Result<usize, TransErr> {
+        let r = self
+            .slot_mut(kin)
+            .and_then(|g| g.rtran_all_free(rk, mk_old, out, cfg, free));
+        self.finish(r)
+    }
+
     /// RTRAN in one configuration ([`TTRAFO_GLOBAL::rtran_cfg`]).
     pub fn rtranp35_cfg(
         &mut self,
