@@ -50,6 +50,8 @@ CONST
   SET_AXIS1_MM :REAL = 1.0E-10;    (* the flange this near axis 1 (MM) ...   *)
   SET_AXIS1_TILT :REAL = 1.0E-13;  (* ... with Z6 this near vertical: axis 1 *)
                                    (* free                                   *)
+  NEAR_AXIS1_MM :REAL = 1.0;       (* beside the axis-1 set: the flange this *)
+  NEAR_AXIS1_TILT :REAL = 1.0E-12; (* near axis 1 (MM), Z6 this near vertical *)
   SHARED_LINE_MM :REAL = 1.0;      (* the tool axis this near axis 1 (MM):   *)
                                    (* the starts of GETEILT_STARTS           *)
 {$WRITEABLECONST ON}
@@ -763,32 +765,77 @@ BEGIN
   ARM_SCHLIESSEN := 0;
 END;
 
+(* near_axis1_sign: TRUE with SIGMA when ZIEL lies beside the axis-1 set:   *)
+(* Z6 within NEAR_AXIS1_TILT of vertical, the flange farther than           *)
+(* SET_AXIS1_MM but at most NEAR_AXIS1_MM from axis 1                       *)
+FUNCTION ACHSE1_NAH_VZ (CONST F :THOMO_TRAMA; VAR SIGMA :REAL) :BOOLEAN;
+VAR RHO, TILT :REAL;
+BEGIN
+  RHO := SQRT (F.POS.VEC[1]*F.POS.VEC[1] + F.POS.VEC[2]*F.POS.VEC[2]);
+  TILT := SQRT (F.ORI.MAT[1,3]*F.ORI.MAT[1,3] + F.ORI.MAT[2,3]*F.ORI.MAT[2,3]);
+  IF (RHO > SET_AXIS1_MM) AND (RHO <= NEAR_AXIS1_MM) AND (TILT <= NEAR_AXIS1_TILT)
+  THEN
+    BEGIN
+      IF F.ORI.MAT[3,3] > 0.0 THEN SIGMA := 1.0 ELSE SIGMA := -1.0;
+      ACHSE1_NAH_VZ := TRUE;
+    END
+  ELSE
+    BEGIN
+      SIGMA := 0.0;
+      ACHSE1_NAH_VZ := FALSE;
+    END;
+END;
+
 (* solve_axis1: every solution of a flange pose ZIEL on the axis-1 set      *)
-(* (SIGMA), G1 held at its old value ALT[1], each one member of its         *)
-(* continuum flagged CONT_AXIS1 (and CONT_WRIST at G5 = 0). Returns 0, or   *)
-(* 2, 3 (no branch reaches), 4 (W on axis 2), 6 (no root polished)          *)
+(* (SIGMA, NEAR false), G1 held at its old value ALT[1], each one member of *)
+(* its continuum flagged CONT_AXIS1 (and CONT_WRIST at G5 = 0); or beside   *)
+(* it (NEAR): G1 turning the arm's plane through the flange, front and      *)
+(* back, each solution isolated. Returns 0, or 2, 3 (no branch reaches), 4  *)
+(* (W on axis 2), 6 (no root polished)                                      *)
 FUNCTION LOESEN_ACHSE1 (CONSTREF G :TTRAFO_GLOBAL; CONST ZIEL :THOMO_TRAMA;
-                        CONST ALT :TGELENK; PM, SIGMA :REAL;
+                        CONST ALT :TGELENK; PM, SIGMA :REAL; NEAR :BOOLEAN;
                         VAR L :TLOESUNGEN) :INTEGER;
-VAR H, FP, K, A0, B0, C, T3 :REAL;
-    F, J, RC :INTEGER;
+VAR H, FP, K, A0, B0, C, T3, X, Y, RHO :REAL;
+    F, J, RC, SEITE, NSEITEN, CONT :INTEGER;
     FAR, SCHULTER_SINGULAER, MIT_VZ :BOOLEAN;
     ROOTS :LONGINT;
     R :TSCHLUSS;
     VZ :REAL;
     P :TIK;
+    S_T1, S_RHO :ARRAY [1..2] OF REAL;
 BEGIN
   H := ZIEL.POS.VEC[3];
   FAR := FALSE;
   ROOTS := 0;
   SCHULTER_SINGULAER := FALSE;
+  X := ZIEL.POS.VEC[1];
+  Y := ZIEL.POS.VEC[2];
+  RHO := SQRT (X*X + Y*Y);
+  IF NEAR THEN
+    BEGIN
+      S_T1[1] := ATAN2_R (-X, Y);
+      S_RHO[1] := RHO;
+      S_T1[2] := ATAN2_R (X, -Y);
+      S_RHO[2] := -RHO;
+      NSEITEN := 2;
+      CONT := 0;
+    END
+  ELSE
+    BEGIN
+      S_T1[1] := ALT[1];
+      S_RHO[1] := 0.0;
+      NSEITEN := 1;
+      CONT := CONT_AXIS1;
+    END;
+  FOR SEITE := 1 TO NSEITEN DO
+  BEGIN
   FP := 1.0;
   FOR F := 1 TO 2 DO
   BEGIN
     WITH G.ARM DO
     BEGIN
       K := L6*FP*SIGMA - L4;
-      A0 := L3 - L6*FP;
+      A0 := L3 - L6*FP - S_RHO[SEITE];
       B0 := H - L7*SIGMA - L1;
       RC := ARM_SCHLIESSEN (G, A0, B0, L5, K, R);
     END;
@@ -813,10 +860,11 @@ BEGIN
         ELSE IF C > 0.0 THEN VZ := FP
         ELSE VZ := -FP;
         P := IK_PROBLEM (ZIEL, ALT, MIT_VZ, VZ);
-        START_POLIEREN (G, P, VEC3 (ALT[1], R.T2[J], T3), CONT_AXIS1, L,
+        START_POLIEREN (G, P, VEC3 (S_T1[SEITE], R.T2[J], T3), CONT, L,
                         SCHULTER_SINGULAER);
       END;
     FP := -1.0;
+  END;
   END;
   IF SCHULTER_SINGULAER THEN LOESEN_ACHSE1 := TE_GELENK_2
   ELSE IF L.LEN = 0 THEN
@@ -933,7 +981,12 @@ BEGIN
     END;
   IF ACHSE1_VZ (ZIEL, SIGMA) THEN
     BEGIN
-      CODE := LOESEN_ACHSE1 (G, ZIEL, ALT, PM, SIGMA, L);
+      CODE := LOESEN_ACHSE1 (G, ZIEL, ALT, PM, SIGMA, FALSE, L);
+      GOTO 99;
+    END;
+  IF ACHSE1_NAH_VZ (ZIEL, SIGMA) THEN
+    BEGIN
+      CODE := LOESEN_ACHSE1 (G, ZIEL, ALT, PM, SIGMA, TRUE, L);
       GOTO 99;
     END;
   TG := ZIEL_AUS (G, ZIEL);
@@ -1046,4 +1099,6 @@ INITIALIZATION
   KONSTANTE_PRUEFEN ('SET_AXIS1_MM', SET_AXIS1_MM, $3DDB7CDFD9D7BDBB);
   KONSTANTE_PRUEFEN ('SET_AXIS1_TILT', SET_AXIS1_TILT, $3D3C25C268497682);
   KONSTANTE_PRUEFEN ('SHARED_LINE_MM', SHARED_LINE_MM, $3FF0000000000000);
+  KONSTANTE_PRUEFEN ('NEAR_AXIS1_MM', NEAR_AXIS1_MM, $3FF0000000000000);
+  KONSTANTE_PRUEFEN ('NEAR_AXIS1_TILT', NEAR_AXIS1_TILT, $3D719799812DEA11);
 END.

@@ -1028,7 +1028,7 @@ BEGIN
   SAME_ALL := TRUE;
 END;
 
-FUNCTION ALL_STABLE (CONST RK, ALT :REALFELD) :BOOLEAN;
+FUNCTION ALL_STABLE (CONST RK, ALT :REALFELD; CHECK_G5 :BOOLEAN) :BOOLEAN;
 VAR A0, A1 :TALLE_MK;
     K0, K1 :TALLE_KFG;
     N0, N1, K, I :INTEGER;
@@ -1056,6 +1056,7 @@ BEGIN
   IF NOT SAME_ALL (N0, A0, K0, N1, A1, K1) THEN BEGIN INC (WHY_ALL[2]); EXIT; END;
   FOR K := 1 TO N0 - 1 DO
     IF NOT UNTIED (A0[K], A0[K + 1], ALT) THEN BEGIN INC (WHY_ALL[3]); EXIT; END;
+  IF CHECK_G5 THEN
   WITH TRAFO_GLOBAL[1] DO
     FOR K := 1 TO N0 DO
       IF NOT (ABS (SIN_R (PM_1 * (A0[K][5] + KOPPL.F1*A0[K][4]) * DEG_TO_RAD)) >= SIN5_MIN) THEN
@@ -1066,9 +1067,9 @@ BEGIN
   ALL_STABLE := TRUE;
 END;
 
-PROCEDURE WRITE_A (CONST CAT :ANSISTRING; CONST RK, MK_ALT :REALFELD);
+PROCEDURE WRITE_A (CONST CAT :ANSISTRING; CONST RK, MK_ALT :REALFELD; CHECK_G5 :BOOLEAN);
 BEGIN
-  IF NOT ALL_STABLE (RK, MK_ALT) THEN
+  IF NOT ALL_STABLE (RK, MK_ALT, CHECK_G5) THEN
     BEGIN
       COUNT_DROP (CAT);
       EXIT;
@@ -1110,7 +1111,7 @@ BEGIN
           END;
     END;
     RAND_EXT (ALT);
-    WRITE_A (CAT, RK, ALT);
+    WRITE_A (CAT, RK, ALT, TRUE);
   END;
   FOR I := 1 TO 150 DO
   BEGIN
@@ -1126,7 +1127,133 @@ BEGIN
     IF NOT POSE (MK, RK) THEN CONTINUE;
     RAND_EXT (RK);
     PERTURB (MK, 20.0 * DEG_TO_RAD, ALT);
-    WRITE_A ('allsg', RK, ALT);
+    WRITE_A ('allsg', RK, ALT, TRUE);
+  END;
+END;
+
+(*--------------------------------------------------------------------------*)
+(* Issue 16: poses on the singular sets and beside them (docs/kinematics.md, *)
+(* "The singular sets"), from near and far old values. s1z: the tool axis   *)
+(* vertical (up or down) with the flange on axis 1 at a round height and a  *)
+(* round turn O; s1n: the same flange moved 1E-9, 1E-6 or 1E-3 MM sideways.  *)
+(* s5z: G5 = 0 from far old values (w5z has near ones); s5n: G5 = +-1E-9,    *)
+(* 1E-6 or 1E-3 degrees. s2z: both (axes 1, 4 and 6 in line: G2 + G3 =      *)
+(* +-90 degrees with W on axis 1, G5 = 0); s2n: its pose moved 1E-9, 1E-6    *)
+(* or 1E-3 MM along RKS x. Near old values are RTRAN's answer from far ones, *)
+(* perturbed as PERTURB does; far ones uniform in +-180 degrees. Every      *)
+(* fourth pose also goes to the every-solution file (without the G5 filter). *)
+(*--------------------------------------------------------------------------*)
+
+(* The TCP of the flange frame F (robot-foot frame), old O, A, T = 0         *)
+PROCEDURE RK_OF_FLANSCH (CONST F :THOMO_TRAMA; VAR RK :REALFELD);
+VAR T :THOMO_TRAMA;
+    O, A, TT :REAL;
+    SING :BOOLEAN;
+BEGIN
+  ZERO (RK);
+  WITH TRAFO_GLOBAL[1] DO
+  BEGIN
+    T := FRAME_MUL (FRAME_MUL (RKSYS, F), G_MATRIX);
+    IF NOT OAT_FROM_ROT (T.ORI, 0.0, 0.0, 0.0, EPS_CA, O, A, TT, SING) THEN
+      FAIL ('t35_points: OAT_FROM_ROT failed');
+  END;
+  RK[1] := T.POS.VEC[1];
+  RK[2] := T.POS.VEC[2];
+  RK[3] := T.POS.VEC[3];
+  RK[4] := O * RAD_TO_DEG;
+  RK[5] := A * RAD_TO_DEG;
+  RK[6] := TT * RAD_TO_DEG;
+END;
+
+(* Old MK for a set pose RK: far (uniform +-180 degrees) or near            *)
+PROCEDURE SET_OLD (CONST RK :REALFELD; NEAR :BOOLEAN; VAR ALT :REALFELD);
+VAR M, R :REALFELD;
+    I :INTEGER;
+BEGIN
+  ZERO (ALT);
+  FOR I := 1 TO 6 DO ALT[I] := UNI (-180.0, 180.0);
+  RAND_EXT (ALT);
+  IF NEAR THEN
+    BEGIN
+      M := ALT;
+      R := RK;
+      RTRANP35 (R, M, 1);
+      IF TRANS_ERR = 0 THEN PERTURB (M, RAND_AMP, ALT);
+    END;
+END;
+
+PROCEDURE GEN_SETS;
+CONST HS :ARRAY [0..5] OF REAL = (1400.0, 1500.0, 1600.0, 1700.0, 1800.0, 1900.0);
+      OS :ARRAY [0..4] OF REAL = (0.0, 30.0, 90.0, 135.0, -45.0);
+      DS :ARRAY [0..2] OF REAL = (1.0E-9, 1.0E-6, 1.0E-3);
+VAR I :INTEGER;
+    F :THOMO_TRAMA;
+    RK, ALT, MK :REALFELD;
+    G :ARRAY [0..5] OF REAL;
+    T, S23, S2 :REAL;
+    CAT :ANSISTRING;
+BEGIN
+  FOR I := 0 TO 119 DO
+  BEGIN
+    IF (I DIV 6) MOD 2 = 0 THEN T := PI_D ELSE T := 0.0;
+    F.ORI := ROT_OAT (OS[(I DIV 12) MOD 5] * DEG_TO_RAD, 0.0, T);
+    F.POS := VEC3 (0.0, 0.0, TRAFO_GLOBAL[1].ARM.L1 + HS[I MOD 6]);
+    CAT := 's1z';
+    IF I >= 60 THEN
+      BEGIN
+        F.POS.VEC[1] := DS[(I DIV 2) MOD 3];
+        CAT := 's1n';
+      END;
+    RK_OF_FLANSCH (F, RK);
+    RAND_EXT (RK);
+    SET_OLD (RK, I MOD 2 = 0, ALT);
+    WRITE_R (CAT, 1, RK, ALT);
+    IF I MOD 4 = 0 THEN WRITE_A (CAT, RK, ALT, FALSE);
+  END;
+  FOR I := 0 TO 149 DO
+  BEGIN
+    RAND_G (G, 0.0);
+    CAT := 's5z';
+    G[4] := 0.0;
+    IF I >= 60 THEN
+      BEGIN
+        G[4] := SIGNR * DS[(I DIV 2) MOD 3] * DEG_TO_RAD;
+        CAT := 's5n';
+      END;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    IF (I < 60) OR (I MOD 2 = 0) THEN SET_OLD (RK, FALSE, ALT)
+    ELSE PERTURB (MK, RAND_AMP, ALT);
+    WRITE_R (CAT, 1, RK, ALT);
+    IF I MOD 4 = 0 THEN WRITE_A (CAT, RK, ALT, FALSE);
+  END;
+  FOR I := 0 TO 119 DO
+  BEGIN
+    RAND_G (G, 0.0);
+    IF I MOD 2 = 0 THEN S23 := 1.0 ELSE S23 := -1.0;
+    WITH TRAFO_GLOBAL[1].ARM DO S2 := (L3 - L4*S23)/L2;
+    IF NOT (ABS (S2) < 1.0) THEN CONTINUE;
+    G[1] := ATAN2_R (S2, SQRT (1.0 - S2*S2));
+    IF (I DIV 2) MOD 2 = 1 THEN G[1] := PI_D - G[1];
+    G[2] := S23 * PI_HALBE_D - G[1];
+    G[4] := 0.0;
+    ZERO (MK);
+    MK_OF_G (G, MK);
+    RAND_EXT (MK);
+    IF NOT POSE (MK, RK) THEN CONTINUE;
+    RAND_EXT (RK);
+    CAT := 's2z';
+    IF I >= 60 THEN
+      BEGIN
+        RK[1] := RK[1] + DS[(I DIV 4) MOD 3];
+        CAT := 's2n';
+      END;
+    SET_OLD (RK, (I DIV 8) MOD 2 = 0, ALT);
+    WRITE_R (CAT, 1, RK, ALT);
+    IF I MOD 4 = 0 THEN WRITE_A (CAT, RK, ALT, FALSE);
   END;
 END;
 
@@ -1319,6 +1446,7 @@ BEGIN
     GEN_DOMAIN;
     GEN_FAR_OLD;
     GEN_ALL;
+    GEN_SETS;
 
     CLOSE (FV);
     CLOSE (FR);

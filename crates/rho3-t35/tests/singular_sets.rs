@@ -5,7 +5,8 @@
 //!
 //! Columns: RTRAN fails on the pose while the neighbour solves; RTRAN's result is farther
 //! (L∞, machine-axis degrees) from the old values than the neighbour's by more than
-//! [`FARTHER_DEG`]. Both must be 0.
+//! [`FARTHER_DEG`]; and (last column) the neighbours [`CLOSE_MM`] away fail where the pose
+//! on the set solves (they also count in the second column when farther). All must be 0.
 #![allow(clippy::needless_range_loop)]
 
 #[path = "common/lcg.rs"]
@@ -20,6 +21,8 @@ use sets::*;
 const FARTHER_DEG: f64 = 0.5;
 /// The neighbour's offset along RKS x (mm).
 const NEIGHBOUR_MM: f64 = 1e-3;
+/// The closer neighbours, which must solve wherever the pose on the set does (mm).
+const CLOSE_MM: [f64; 2] = [1e-9, 1e-6];
 /// A code-0 result reproduces the pose to this (mm) ...
 const TRUE_POS_MM: f64 = 2e-9;
 /// ... and this (rad).
@@ -30,7 +33,7 @@ fn the_singular_sets_table_is_zero() {
     let mut rows = Vec::new();
     let mut bad = Vec::new();
     for set in Set::ALL {
-        let mut row = (set, [(0usize, 0usize, 0usize); 2]);
+        let mut row = (set, [(0usize, 0usize, 0usize, 0usize); 2]);
         for (ai, arm) in [piap120(), eccentric()].iter().enumerate() {
             let mut t = arm.t35();
             let mut rng = Lcg(16 + ai as u64 * 1000 + set as u64);
@@ -48,6 +51,20 @@ fn the_singular_sets_table_is_zero() {
                 let c = &mut row.1[ai];
                 c.0 += 1;
                 let id = format!("{} {:?} {k}", arm.name, set);
+                if r.is_ok() {
+                    for dx in CLOSE_MM {
+                        let mut close = rk;
+                        close[0] += dx;
+                        let mut got_c = old;
+                        if let Err(e) = t.rtranp35(&close, &mut got_c, 1) {
+                            c.3 += 1;
+                            bad.push(format!("{id}: {dx} mm off fails with code {}", e.code()));
+                        } else if linf(&got, &old) > linf(&got_c, &old) + FARTHER_DEG {
+                            c.2 += 1;
+                            bad.push(format!("{id}: farther than its {dx} mm neighbour"));
+                        }
+                    }
+                }
                 match (&r, &r_nb) {
                     (Err(e), Ok(_)) => {
                         c.1 += 1;
@@ -77,18 +94,20 @@ fn the_singular_sets_table_is_zero() {
         }
         rows.push(row);
     }
-    println!("| set | poses | fails where the neighbour solves | result farther than the neighbour's (> {FARTHER_DEG}°) |");
-    println!("|---|---|---|---|");
+    println!("| set | poses | fails where the neighbour solves | result farther than the neighbour's (> {FARTHER_DEG}°) | 1e-9, 1e-6 mm neighbours failing |");
+    println!("|---|---|---|---|---|");
     for (set, c) in &rows {
         println!(
-            "| {} | {}, {} | {} (piap120), {} (eccentric) | {}, {} |",
+            "| {} | {}, {} | {} (piap120), {} (eccentric) | {}, {} | {}, {} |",
             set.label(),
             c[0].0,
             c[1].0,
             c[0].1,
             c[1].1,
             c[0].2,
-            c[1].2
+            c[1].2,
+            c[0].3,
+            c[1].3
         );
     }
     for b in bad.iter().take(20) {

@@ -216,7 +216,10 @@ pub fn solve_all(
         return Err(TransErr::OutOfReach);
     }
     if let Some(sigma) = super::continuum::axis1_sign(target) {
-        return super::continuum::solve_axis1(arm, par, target, old, pm, sigma);
+        return super::continuum::solve_axis1(arm, par, target, old, pm, sigma, false);
+    }
+    if let Some(sigma) = super::continuum::near_axis1_sign(target) {
+        return super::continuum::solve_axis1(arm, par, target, old, pm, sigma, true);
     }
     let tg = Target::new(arm, target);
     let mut cands = [Candidate { lam: 1.0, mu: 0.0 }; MAX_CANDIDATES];

@@ -44,6 +44,12 @@ pub const SET_AXIS1_TILT: f64 = 1e-13;
 /// Most Newton starts [`shared_theta5_starts`] gives: two θ1 for each of two ψ... for each
 /// closing of the arm (two ψ), so 2 × 2, and the capacity is 8.
 pub const MAX_SHARED_STARTS: usize = 8;
+/// Beside the axis-1 set ([`near_axis1_sign`]): the flange at most this far from axis 1
+/// (mm) ...
+pub const NEAR_AXIS1_MM: f64 = 1.0;
+/// ... with z6 at most this far from vertical (dimensionless). Larger tilts go through the
+/// univariate polynomial as before (their θ1 follows the tilt, not the flange).
+pub const NEAR_AXIS1_TILT: f64 = 1e-12;
 /// The tool axis counts as passing through axis 1 when the two lines are at most this far
 /// apart (mm); [`shared_theta5_starts`] then gives its starts.
 pub const SHARED_LINE_MM: f64 = 1.0;
@@ -104,10 +110,31 @@ pub(crate) fn close_arm(
     Ok((out, n))
 }
 
-/// Every solution of a flange pose on the axis-1 set (σ = `sigma`), with θ1 at its old
-/// value `old[0]` (DH, rad): each one member of its continuum, flagged [`CONT_AXIS1`] (and
-/// [`CONT_WRIST`] when its θ5 is 0). Errors as [`super::solve_all`]'s: 2 or 3 when no
-/// branch reaches, 4 when a solution has W on axis 2, 6 when no root could be polished.
+/// σ = z6·z0 (±1) when the flange frame `target` lies beside the axis-1 set: z6 within
+/// [`NEAR_AXIS1_TILT`] of vertical and the flange farther than [`SET_AXIS1_MM`] but at most
+/// [`NEAR_AXIS1_MM`] from axis 1. There the continuum breaks into isolated solutions whose
+/// θ1 turns the arm's plane through the flange (a vertical z6 keeps the flange in that
+/// plane), which [`solve_axis1`] gives in closed form; the univariate polynomial of
+/// [`super::solve_all`] is too flat there for its isolation (H vanishes identically on the
+/// set).
+pub fn near_axis1_sign(target: &Frame) -> Option<f64> {
+    let (p, r) = (&target.p, &target.r);
+    let rho = libm::sqrt(p[0] * p[0] + p[1] * p[1]);
+    let tilt = libm::sqrt(r[0][2] * r[0][2] + r[1][2] * r[1][2]);
+    if rho > SET_AXIS1_MM && rho <= NEAR_AXIS1_MM && tilt <= NEAR_AXIS1_TILT {
+        Some(if r[2][2] > 0.0 { 1.0 } else { -1.0 })
+    } else {
+        None
+    }
+}
+
+/// Every solution of a flange pose on the axis-1 set (σ = `sigma`, `near` false), with θ1 at
+/// its old value `old[0]` (DH, rad): each one member of its continuum, flagged
+/// [`CONT_AXIS1`] (and [`CONT_WRIST`] when its θ5 is 0); or beside it (`near`, see
+/// [`near_axis1_sign`]): θ1 turning the arm's plane through the flange, front (the flange at
+/// ρ = +|ρ|) and back (−|ρ|), each solution isolated. Errors as [`super::solve_all`]'s: 2 or
+/// 3 when no branch reaches, 4 when a solution has W on axis 2, 6 when no root could be
+/// polished.
 pub fn solve_axis1(
     arm: &ArmModel,
     par: &Limits,
@@ -115,57 +142,72 @@ pub fn solve_axis1(
     old: &[f64; 6],
     pm: f64,
     sigma: f64,
+    near: bool,
 ) -> Result<Solutions, TransErr> {
     let h = target.p[2];
     let mut out = Solutions::new();
     let (mut far, mut roots, mut shoulder) = (false, 0u32, false);
-    for fp in [1.0, -1.0] {
-        let k = arm.l6 * fp * sigma - arm.l4;
-        let a0 = arm.l3 - arm.l6 * fp;
-        let b0 = h - arm.l7 * sigma - arm.l1;
-        let (psis, n) = match close_arm(arm.l2, par, (a0, b0), (arm.l5, k)) {
-            Ok(r) => r,
-            Err(beyond) => {
-                far |= beyond;
-                continue;
-            }
-        };
-        for &(psi, t2) in &psis[..n] {
-            roots += 1;
-            let t3 = psi - t2;
-            let c = libm::cos(psi);
-            // sin θ5 = f·|cos ψ| with f' = f·sign(cos ψ): the flip is fp·sign(cos ψ).
-            let flip = if libm::fabs(c) <= par.eps_wrist {
-                None
-            } else if c > 0.0 {
-                Some(fp)
-            } else {
-                Some(-fp)
-            };
-            let pr = Problem::new(arm, par, target, old, flip);
-            let r = pr.newton_from([old[0], t2, t3], par.max_iter);
-            out.starts += 1;
-            out.evaluations = out.evaluations.saturating_add(match &r {
-                Ok(s) => s.iterations as u32,
-                Err(_) => par.max_iter as u32,
-            });
-            match r {
-                Ok(sol) => {
-                    let free = CONT_AXIS1
-                        | if libm::fabs(sol.sc5.0) <= par.eps_wrist {
-                            CONT_WRIST
-                        } else {
-                            0
-                        };
-                    out.insert(super::all::Solution {
-                        theta: core::array::from_fn(|i| normalise(sol.theta[i])),
-                        config: Solutions::EMPTY.config,
-                        residual: sol.error,
-                        free,
-                    });
+    // (θ1, the flange's ρ in that plane, the continuum flag).
+    let (x, y) = (target.p[0], target.p[1]);
+    let rho = libm::sqrt(x * x + y * y);
+    let sides = if near {
+        [
+            (libm::atan2(-x, y), rho, 0u8),
+            (libm::atan2(x, -y), -rho, 0u8),
+        ]
+    } else {
+        [(old[0], 0.0, CONT_AXIS1), (0.0, 0.0, 0u8)]
+    };
+    let nsides = if near { 2 } else { 1 };
+    for &(t1, rho_f, cont) in &sides[..nsides] {
+        for fp in [1.0, -1.0] {
+            let k = arm.l6 * fp * sigma - arm.l4;
+            let a0 = arm.l3 - arm.l6 * fp - rho_f;
+            let b0 = h - arm.l7 * sigma - arm.l1;
+            let (psis, n) = match close_arm(arm.l2, par, (a0, b0), (arm.l5, k)) {
+                Ok(r) => r,
+                Err(beyond) => {
+                    far |= beyond;
+                    continue;
                 }
-                Err(TransErr::ShoulderSingular) => shoulder = true,
-                Err(_) => {}
+            };
+            for &(psi, t2) in &psis[..n] {
+                roots += 1;
+                let t3 = psi - t2;
+                let c = libm::cos(psi);
+                // sin θ5 = f·|cos ψ| with f' = f·sign(cos ψ): the flip is fp·sign(cos ψ).
+                let flip = if libm::fabs(c) <= par.eps_wrist {
+                    None
+                } else if c > 0.0 {
+                    Some(fp)
+                } else {
+                    Some(-fp)
+                };
+                let pr = Problem::new(arm, par, target, old, flip);
+                let r = pr.newton_from([t1, t2, t3], par.max_iter);
+                out.starts += 1;
+                out.evaluations = out.evaluations.saturating_add(match &r {
+                    Ok(s) => s.iterations as u32,
+                    Err(_) => par.max_iter as u32,
+                });
+                match r {
+                    Ok(sol) => {
+                        let free = cont
+                            | if libm::fabs(sol.sc5.0) <= par.eps_wrist {
+                                CONT_WRIST
+                            } else {
+                                0
+                            };
+                        out.insert(super::all::Solution {
+                            theta: core::array::from_fn(|i| normalise(sol.theta[i])),
+                            config: Solutions::EMPTY.config,
+                            residual: sol.error,
+                            free,
+                        });
+                    }
+                    Err(TransErr::ShoulderSingular) => shoulder = true,
+                    Err(_) => {}
+                }
             }
         }
     }
