@@ -21,6 +21,9 @@ use sets::*;
 const FARTHER_DEG: f64 = 0.5;
 /// The neighbour's offset along RKS x (mm).
 const NEIGHBOUR_MM: f64 = 1e-3;
+/// The documented continuity bound (degrees): the answer on a set is at most this much
+/// farther (L∞ from the old axes) than the answer 1e-9, 1e-6 and 1e-3 mm away.
+const CONTINUITY_DEG: [f64; 3] = [1e-8, 1e-5, 1e-2];
 /// The closer neighbours, which must solve wherever the pose on the set does (mm).
 const CLOSE_MM: [f64; 2] = [1e-9, 1e-6];
 /// A code-0 result reproduces the pose to this (mm) ...
@@ -32,6 +35,9 @@ const TRUE_ROT_RAD: f64 = 1e-8;
 fn the_singular_sets_table_is_zero() {
     let mut rows = Vec::new();
     let mut bad = Vec::new();
+    // Largest (d_exact − d_neighbour) in degrees per neighbour offset: how much farther the
+    // answer on the set is than its neighbour's (the continuity bound of docs/kinematics.md).
+    let mut excess = [f64::NEG_INFINITY; 3];
     for set in Set::ALL {
         let mut row = (set, [(0usize, 0usize, 0usize, 0usize); 2]);
         for (ai, arm) in [piap120(), eccentric()].iter().enumerate() {
@@ -59,7 +65,12 @@ fn the_singular_sets_table_is_zero() {
                         if let Err(e) = t.rtranp35(&close, &mut got_c, 1) {
                             c.3 += 1;
                             bad.push(format!("{id}: {dx} mm off fails with code {}", e.code()));
-                        } else if linf(&got, &old) > linf(&got_c, &old) + FARTHER_DEG {
+                        } else if {
+                            let e = linf(&got, &old) - linf(&got_c, &old);
+                            let j = if dx == CLOSE_MM[0] { 0 } else { 1 };
+                            excess[j] = excess[j].max(e);
+                            e > FARTHER_DEG
+                        } {
                             c.2 += 1;
                             bad.push(format!("{id}: farther than its {dx} mm neighbour"));
                         }
@@ -78,6 +89,7 @@ fn the_singular_sets_table_is_zero() {
                             &got[..6]
                         );
                         let (d, dn) = (linf(&got, &old), linf(&got_nb, &old));
+                        excess[2] = excess[2].max(d - dn);
                         if d > dn + FARTHER_DEG {
                             c.2 += 1;
                             bad.push(format!(
@@ -108,6 +120,18 @@ fn the_singular_sets_table_is_zero() {
             c[1].2,
             c[0].3,
             c[1].3
+        );
+    }
+    println!(
+        "largest (d on the set − d of the neighbour), L∞ from the old axes: {:.3e}° at 1e-9 mm, \
+         {:.3e}° at 1e-6 mm, {:.3e}° at 1e-3 mm",
+        excess[0], excess[1], excess[2]
+    );
+    for (j, bound) in CONTINUITY_DEG.iter().enumerate() {
+        assert!(
+            excess[j] <= *bound,
+            "the answer on a set is {}° farther than its neighbour's (bound {bound}°)",
+            excess[j]
         );
     }
     for b in bad.iter().take(20) {
