@@ -172,7 +172,7 @@ enum MdCmd {
         /// The file.
         #[arg(value_name = "FILE")]
         file: PathBuf,
-        /// The C name: RHO3_MD_<NAME> and rho3_md_init_<name> [default: the file stem].
+        /// The C name: RHO3_MD_{NAME} and rho3_md_init_{name} [default: the file stem].
         #[arg(long)]
         name: Option<String>,
     },

@@ -15,7 +15,6 @@ mod sets;
 
 use proptest::prelude::*;
 use rho3_t35::frame::{rot_oat, Frame};
-use rho3_t35::*;
 use sets::*;
 
 /// Deterministic runs: a fixed seed and no regression files.
@@ -35,7 +34,7 @@ const TRUE_ROT_RAD: f64 = 1e-8;
 /// The answer on a set may be at most this much farther than a neighbour's (degrees), the
 /// criterion of issue 16's table. (How much farther scales with the offset, by the
 /// conditioning of the axes the pose fixes: tests/singular_sets.rs bounds it on its poses;
-/// here round joints near other singularities reach about 10°/mm.)
+/// here round joints near other singularities reach 9.5°/mm.)
 const FARTHER_DEG: f64 = 0.5;
 /// The neighbours' offsets along RKS x (mm).
 const OFFSETS_MM: [f64; 2] = [1e-6, 1e-3];

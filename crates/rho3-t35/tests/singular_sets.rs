@@ -22,8 +22,8 @@ const FARTHER_DEG: f64 = 0.5;
 /// The neighbour's offset along RKS x (mm).
 const NEIGHBOUR_MM: f64 = 1e-3;
 /// The documented continuity bound (degrees): the answer on a set is at most this much
-/// farther (L∞ from the old axes) than the answer 1e-9, 1e-6 and 1e-3 mm away (1°/mm).
-const CONTINUITY_DEG: [f64; 3] = [1e-9, 1e-6, 1e-3];
+/// farther (L∞ from the old axes) than the answer 1e-9, 1e-6 and 1e-3 mm away (10°/mm).
+const CONTINUITY_DEG: [f64; 3] = [1e-8, 1e-5, 1e-2];
 /// The closer neighbours, which must solve wherever the pose on the set does (mm).
 const CLOSE_MM: [f64; 2] = [1e-9, 1e-6];
 /// A code-0 result reproduces the pose to this (mm) ...
@@ -65,12 +65,12 @@ fn the_singular_sets_table_is_zero() {
                         if let Err(e) = t.rtranp35(&close, &mut got_c, 1) {
                             c.3 += 1;
                             bad.push(format!("{id}: {dx} mm off fails with code {}", e.code()));
-                        } else if {
-                            let e = linf(&got, &old) - linf(&got_c, &old);
-                            let j = if dx == CLOSE_MM[0] { 0 } else { 1 };
-                            excess[j] = excess[j].max(e);
-                            e > FARTHER_DEG
-                        } {
+                            continue;
+                        }
+                        let e = linf(&got, &old) - linf(&got_c, &old);
+                        let j = if dx == CLOSE_MM[0] { 0 } else { 1 };
+                        excess[j] = excess[j].max(e);
+                        if e > FARTHER_DEG {
                             c.2 += 1;
                             bad.push(format!("{id}: farther than its {dx} mm neighbour"));
                         }

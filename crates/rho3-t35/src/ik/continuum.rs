@@ -41,8 +41,8 @@ pub const SET_AXIS1_MM: f64 = 1e-10;
 /// z6 counts as vertical when its horizontal part is at most this (dimensionless): 1e-13
 /// rad of tilt moves a member 3 m from the flange by 3e-10 mm at most.
 pub const SET_AXIS1_TILT: f64 = 1e-13;
-/// Most Newton starts [`shared_theta5_starts`] gives: two θ1 for each of two ψ... for each
-/// closing of the arm (two ψ), so 2 × 2, and the capacity is 8.
+/// Capacity of the Newton starts of [`shared_theta5_starts`] (it gives at most two θ1 for each
+/// of the two ψ that close the arm, so 4).
 pub const MAX_SHARED_STARTS: usize = 8;
 /// Beside the axis-1 set ([`near_axis1_sign`]): the flange at most this far from axis 1
 /// (mm) ...
@@ -72,7 +72,7 @@ pub fn axis1_sign(target: &Frame) -> Option<f64> {
 /// root, the stretched or folded arm, counts once). `Err(true)` when the circles are too
 /// far apart (beyond reach), `Err(false)` when one lies inside the other, with the reach
 /// tolerances of `par`.
-pub(crate) fn close_arm(
+pub fn close_arm(
     l2: f64,
     par: &Limits,
     (a0, b0): (f64, f64),
@@ -238,7 +238,7 @@ pub fn solve_axis1(
 /// cosines ([`close_arm`]); then `z3·z6 = cos θ5` gives θ1 (two values). Writes up to 8 Newton
 /// starts `(θ1, θ2, θ3, flip)` to `out` when the lines are within [`SHARED_LINE_MM`] and
 /// returns how many; none for a vertical tool axis (the axis-1 set) or `L6 = 0`.
-pub(crate) fn shared_theta5_starts(
+pub fn shared_theta5_starts(
     arm: &ArmModel,
     par: &Limits,
     z6: &Vec3,

@@ -3,6 +3,8 @@
 //! base, tool and PM_1 = −1. Shared by the singular-set harness, its property tests and the
 //! firmware-like paths through each set.
 #![allow(dead_code)]
+// Test code: std's float methods (clippy.toml refuses them in the numerics, issue 14).
+#![allow(clippy::disallowed_methods)]
 #![allow(clippy::needless_range_loop)]
 
 use rho3_t35::frame::{oat_from_rot, rot_oat, Frame};
