@@ -15,6 +15,7 @@ mod lcg;
 mod sets;
 
 use lcg::Lcg;
+use rho3_t35::ik;
 use sets::*;
 
 /// A result counts as farther than the neighbour's beyond this (degrees).
@@ -38,6 +39,8 @@ fn the_singular_sets_table_is_zero() {
     // Largest (d_exact − d_neighbour) in degrees per neighbour offset: how much farther the
     // answer on the set is than its neighbour's (the continuity bound of docs/kinematics.md).
     let mut excess = [f64::NEG_INFINITY; 3];
+    // Odd solution counts 1e-3 mm beside a set with no solution flagged free.
+    let mut odd = 0usize;
     for set in Set::ALL {
         let mut row = (set, [(0usize, 0usize, 0usize, 0usize); 2]);
         for (ai, arm) in [piap120(), eccentric()].iter().enumerate() {
@@ -54,6 +57,19 @@ fn the_singular_sets_table_is_zero() {
                 let r = t.rtranp35(&rk, &mut got, 1);
                 let mut got_nb = old;
                 let r_nb = t.rtranp35(&nb, &mut got_nb, 1);
+                // Every solution beside the set: an even count (nothing is free there).
+                let mut sols = [[0.0; 20]; ik::MAX_SOLUTIONS];
+                let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
+                let mut free = [0u8; ik::MAX_SOLUTIONS];
+                if let Ok(n) = t.rtranp35_all_free(&nb, &old, &mut sols, &mut cfg, &mut free, 1) {
+                    if n % 2 == 1 && free[..n].iter().all(|f| *f == 0) {
+                        odd += 1;
+                        bad.push(format!(
+                            "{} {:?} {k}: {n} solutions 1e-3 mm beside the set, none free",
+                            arm.name, set
+                        ));
+                    }
+                }
                 let c = &mut row.1[ai];
                 c.0 += 1;
                 let id = format!("{} {:?} {k}", arm.name, set);
@@ -127,6 +143,7 @@ fn the_singular_sets_table_is_zero() {
          {:.3e}° at 1e-6 mm, {:.3e}° at 1e-3 mm",
         excess[0], excess[1], excess[2]
     );
+    println!("odd every-solution counts 1e-3 mm beside the sets, none flagged: {odd}");
     for (j, bound) in CONTINUITY_DEG.iter().enumerate() {
         assert!(
             excess[j] <= *bound,
