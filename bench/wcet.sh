@@ -38,7 +38,7 @@ awk '{k = $2 " " $3; n[k]++; s[k] += $1; if ($1 > m[k]) {m[k] = $1; w[k] = $4 " 
      END {for (k in n) {split(k, p, " "); printf "%-16s %-12s %6d %9.0f %9d  %s\n", p[1], p[2], n[k], s[k] / n[k], m[k], w[k]}}' \
     "$out/per_call.txt" | sort
 max_iter=30     # DEFAULT_MAX_ITER
-candidates=48   # ik::all::MAX_CANDIDATES
+candidates=56   # ik::all::MAX_CANDIDATES (48) + ik::continuum::MAX_SHARED_STARTS (8)
 charts=16       # ik::all::MAX_CHARTS: isolations of one solve_all (one per RTRANP35 or rho3_rtran_all)
 splits=2048     # ik::bernstein::MAX_SPLITS: halvings of one isolation
 halving=1260    # instructions per halving: split, both classifications and their refinements,

@@ -50,6 +50,21 @@ impl TTRAFO_GLOBAL {
         out: &mut [REALFELD],
         cfg: &mut [ik::Config],
     ) -> Result<usize, TransErr> {
+        self.rtran_all_free(rk, mk_old, out, cfg, &mut [])
+    }
+
+    /// [`Self::rtran_all`], and `free[k]` the machine axes that are free at solution k: a
+    /// solution on a singular set is the nearest member of a continuum (docs/kinematics.md,
+    /// "The singular sets"), and bit i of `free[k]` is set when axis i + 1 moves along it
+    /// (0 for an isolated solution). Entries beyond `free.len()` are not written.
+    pub fn rtran_all_free(
+        &mut self,
+        rk: &REALFELD,
+        mk_old: &REALFELD,
+        out: &mut [REALFELD],
+        cfg: &mut [ik::Config],
+        free: &mut [u8],
+    ) -> Result<usize, TransErr> {
         let g = &*self;
         let r = (|| {
             let rv = Reverse::new(g, rk, mk_old)?;
@@ -62,6 +77,9 @@ impl TTRAFO_GLOBAL {
                 *o = *mk_old;
                 rv.write(g, &v[k].0, rk, o)?;
                 *c = v[k].1;
+            }
+            for (f, s) in free.iter_mut().zip(&v[..n]) {
+                *f = s.3;
             }
             Ok(n)
         })();
@@ -85,7 +103,7 @@ impl TTRAFO_GLOBAL {
             let (v, n) = rv.all()?;
             let hit = v[..n]
                 .iter()
-                .find(|(_, c, _)| c.same_flags(&want) && (!with_index || c.index == want.index))
+                .find(|(_, c, _, _)| c.same_flags(&want) && (!with_index || c.index == want.index))
                 .ok_or(TransErr::ConfigNotFound)?;
             rv.write(g, &hit.0, rk, mk)
         })();
@@ -158,19 +176,23 @@ impl Reverse {
         Ok(())
     }
 
-    /// Every solution in machine axes (rad, unwrapped to the old ones), with its label and
-    /// distance, nearest first; `len` of them are valid.
+    /// Every solution in machine axes (rad, unwrapped to the old ones; a continuum's nearest
+    /// member), with its label, distance and free machine axes, nearest first; `len` of them
+    /// are valid.
     fn all(&self) -> Result<(Sorted, usize), TransErr> {
         let all = ik::solve_all(&self.arm, &self.par, &self.flange, &self.g_old, self.cp.pm)?;
         let mut v = [(
             [0.0; 6],
             ik::Config::from_byte(0),
             (f64::INFINITY, f64::INFINITY),
+            0u8,
         ); ik::MAX_SOLUTIONS];
         let n = all.len();
+        let sigma = ik::continuum::axis1_sign(&self.flange).unwrap_or(0.0);
         for (slot, s) in v.iter_mut().zip(all.as_slice()) {
-            let out = to_machine(&self.cp, &s.theta, &self.g_old, &self.mk_old);
-            *slot = (out, s.config, axis_distance(&out, &self.mk_old));
+            let out = member(&self.cp, s, &self.g_old, &self.mk_old, sigma);
+            let mask = super::continuum::free_axes(&self.cp, s.free, sigma);
+            *slot = (out, s.config, axis_distance(&out, &self.mk_old), mask);
         }
         // Insertion sort by the RTRAN metric (at most 16).
         for i in 1..n {
@@ -184,8 +206,9 @@ impl Reverse {
     }
 }
 
-/// Solutions in machine axes (rad) with label and distance, see [`Reverse::all`].
-type Sorted = [([f64; 6], ik::Config, (f64, f64)); ik::MAX_SOLUTIONS];
+/// Solutions in machine axes (rad) with label, distance and free machine axes, see
+/// [`Reverse::all`].
+type Sorted = [([f64; 6], ik::Config, (f64, f64), u8); ik::MAX_SOLUTIONS];
 
 fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Result<i16, TransErr> {
     let rv = Reverse::new(g, rk, mk)?;
@@ -208,9 +231,11 @@ fn rtran_inner(g: &mut TTRAFO_GLOBAL, rk: &REALFELD, mk: &mut REALFELD) -> Resul
 
 /// The bound on the iterations RTRANP35 reports (and stores in `IK_ITER`) for an iteration
 /// bound `max_iter` per Newton start: the fast path makes at most two starts; a fallback to
-/// every solution polishes at most [`ik::MAX_CANDIDATES`] more.
+/// every solution polishes at most [`ik::MAX_CANDIDATES`] more, and at most
+/// [`ik::continuum::MAX_SHARED_STARTS`] where the tool axis meets axis 1 (on the axis-1 set
+/// at most 4 starts, fewer).
 pub const fn rtran_iteration_bound(max_iter: i16) -> i32 {
-    (2 + ik::MAX_CANDIDATES as i32) * max_iter as i32
+    (2 + ik::MAX_CANDIDATES as i32 + ik::continuum::MAX_SHARED_STARTS as i32) * max_iter as i32
 }
 
 /// Two machine-axis distances (L∞, rad) within this are a tie, broken by the Euclidean
@@ -237,6 +262,23 @@ pub fn nearer(a: (f64, f64), b: (f64, f64)) -> bool {
     } else {
         a.0 < b.0
     }
+}
+
+/// The machine axes (rad) of solution `s`, unwrapped to the old values; for a member of a
+/// continuum, the member nearest the old values (`continuum::nearest_member`, σ =
+/// `sigma` on the axis-1 set).
+fn member(
+    cp: &Coupling,
+    s: &ik::Solution,
+    g_old: &[f64; 6],
+    mk_old: &[f64; 6],
+    sigma: f64,
+) -> [f64; 6] {
+    let out = to_machine(cp, &s.theta, g_old, mk_old);
+    if s.free == 0 {
+        return out;
+    }
+    super::continuum::nearest_member(cp, &out, mk_old, s.free, sigma)
 }
 
 /// The machine axes (rad) of DH joint variables `theta` unwrapped to the old values.
@@ -282,10 +324,19 @@ fn nearest_solution_path(
     g_old: &[f64; 6],
     mk_old: &[f64; 6],
 ) -> Result<([f64; 6], i16, RtranPath), TransErr> {
-    let fast = ik::solve_turn_limited(arm, par, flange, g_old, true);
+    // On the axis-1 set, and for a fast-path answer with θ5 = 0, the solution is one member
+    // of a continuum: every solution is computed and each continuum's nearest member taken.
+    let sigma = ik::continuum::axis1_sign(flange);
+    let fast = match sigma {
+        Some(_) => Err(TransErr::NotConverged),
+        None => ik::solve_turn_limited(arm, par, flange, g_old, true),
+    };
     let mut iterations = 0i16;
     if let Ok(sol) = &fast {
         iterations = sol.iterations;
+    }
+    let on_wrist_set = matches!(&fast, Ok(s) if libm::fabs(s.sc5.0) <= par.eps_wrist);
+    if let (Ok(sol), false) = (&fast, on_wrist_set) {
         let out = to_machine(cp, &sol.theta, g_old, mk_old);
         let (d, _) = axis_distance(&out, mk_old);
         // Any solution at most as near lies within d of the old axes on every machine axis,
@@ -318,7 +369,7 @@ fn nearest_solution_path(
     };
     let mut best: Option<([f64; 6], (f64, f64))> = None;
     for s in all.as_slice() {
-        let out = to_machine(cp, &s.theta, g_old, mk_old);
+        let out = member(cp, s, g_old, mk_old, sigma.unwrap_or(0.0));
         let d = axis_distance(&out, mk_old);
         if best.map_or(true, |(_, bd)| nearer(d, bd)) {
             best = Some((out, d));
@@ -362,7 +413,7 @@ mod tests {
         assert!(nearer((0.2 + 0.5 * NEAREST_TIE_RAD, 0.3), (0.2, 0.4)));
         assert!(!nearer((0.2, 0.4), (0.2 + 0.5 * NEAREST_TIE_RAD, 0.3)));
         assert!(!nearer((0.2 + 2.0 * NEAREST_TIE_RAD, 0.1), (0.2, 0.4)));
-        assert_eq!(rtran_iteration_bound(30), (2 + 48) * 30);
+        assert_eq!(rtran_iteration_bound(30), (2 + 48 + 8) * 30);
     }
 
     #[test]
