@@ -30,6 +30,9 @@
 //! assert!(worst <= 1e-6, "path deviation {worst} mm");
 //! ```
 
+pub mod approx;
+pub mod limits;
+pub mod lookahead;
 pub mod program;
 pub mod report;
 pub mod run;
@@ -39,4 +42,4 @@ pub use program::{
     SingleMoveError, Start,
 };
 pub use report::{csv_text, summary};
-pub use run::{run, MoveReport, PlanFailure, Progress, Record, Run, RunStop};
+pub use run::{run, run_with, MoveReport, PlanFailure, Progress, Record, Run, RunOptions, RunStop};

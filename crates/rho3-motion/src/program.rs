@@ -8,7 +8,11 @@ use rho3_md::tree::{parse, Entries, Node, Source};
 use rho3_md::{Loc, MdError};
 use rho3_t35::cp::{CpLimits, Dyn};
 use rho3_t35::df_lin::Ori;
+use rho3_t35::ik::Config;
 use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S, IPO_MAX_S, IPO_MIN_S};
+
+use crate::approx::{abb_zone, Approx, ABB_ZONES};
+use crate::limits::Pin;
 
 /// Default path speed (mm/s): KUKA `$VEL.CP` 2 m/s.
 pub const DEFAULT_SPEED_MM_S: f64 = 2000.0;
@@ -56,6 +60,9 @@ pub struct Move {
     pub kind: MoveKind,
     /// `override_pct` (0 < ov ≤ 100): scales the speeds.
     pub override_pct: f64,
+    /// `approx` or `zone` of the move, else of `[defaults]`: the approximation of its end
+    /// point into the next move; `None`: an exact stop.
+    pub approx: Option<Approx>,
 }
 
 /// A PTP target.
@@ -78,6 +85,8 @@ pub enum MoveKind {
         speed_pct: f64,
         /// `accel_pct`: percent of each axis's acceleration limit.
         accel_pct: f64,
+        /// `cfg`, `status`, `turn`: the pinned configuration of a `pose` target.
+        pin: Pin,
     },
     /// A straight line.
     Lin {
@@ -156,16 +165,25 @@ const DEFAULTS_KEYS: &[&str] = &[
     "speed_pct",
     "accel_pct",
     "override_pct",
+    "approx",
+    "zone",
 ];
 const PTP_KEYS: &[&str] = &[
     "type",
     "name",
     "axes_deg",
     "pose",
+    "cfg",
+    "status",
+    "turn",
     "speed_pct",
     "accel_pct",
     "override_pct",
+    "approx",
+    "zone",
 ];
+/// Keys of an `approx` table.
+const APPROX_KEYS: &[&str] = &["dis_mm", "ptp_pct", "ori_deg", "vel_pct"];
 const LIN_KEYS: &[&str] = &[
     "type",
     "name",
@@ -181,6 +199,8 @@ const LIN_KEYS: &[&str] = &[
     "ori2_deg_s2",
     "ori_jerk_deg_s3",
     "override_pct",
+    "approx",
+    "zone",
 ];
 const CIRC_KEYS: &[&str] = &[
     "type",
@@ -198,6 +218,8 @@ const CIRC_KEYS: &[&str] = &[
     "ori2_deg_s2",
     "ori_jerk_deg_s3",
     "override_pct",
+    "approx",
+    "zone",
 ];
 const MOVE_TYPES: &[&str] = &["ptp", "lin", "circ"];
 
@@ -518,12 +540,157 @@ impl Reader<'_> {
         }
     }
 
+    /// `approx = { ... }` or `zone = "zN"` of `t`: `None` when neither is given, `Some(None)`
+    /// for `zone = "fine"` (an exact stop). `kind`: `Some(true)` for a PTP move, `Some(false)`
+    /// for LIN and CIRC (the keys must fit the kind), `None` in `[defaults]`.
+    fn approx(&mut self, t: &Table, path: &str, kind: Option<bool>) -> Option<Option<Approx>> {
+        let zone = self.string(t, path, "zone");
+        let table = entry(t, "approx");
+        if let (Some(_), Some((_, v))) = (&zone, table) {
+            self.invalid(
+                &v.span(),
+                &format!("{path}.approx"),
+                "give either approx or zone, not both",
+                None,
+            );
+            return None;
+        }
+        if let Some((name, span)) = zone {
+            if kind == Some(true) {
+                self.invalid(
+                    &span,
+                    &format!("{path}.zone"),
+                    "is for LIN and CIRC moves (a PTP move blends with approx = { ptp_pct = ... })",
+                    Some(format!("{name:?}")),
+                );
+                return None;
+            }
+            return match abb_zone(&name) {
+                Ok(a) => Some(a),
+                Err(()) => {
+                    let names: Vec<&str> = ABB_ZONES.iter().map(|z| z.0).collect();
+                    self.invalid(
+                        &span,
+                        &format!("{path}.zone"),
+                        &format!("must be fine or one of ABB's zones {}", names.join(", ")),
+                        Some(format!("{name:?}")),
+                    );
+                    None
+                }
+            };
+        }
+        let (k, v) = table?;
+        let p = format!("{path}.approx");
+        let Node::Table(at) = v.get_ref() else {
+            self.errors.push(MdError::WrongType {
+                loc: self.loc(&v.span()),
+                key: p,
+                expected: "a table ({ dis_mm = 50.0 }, { ptp_pct = 50 }, { ori_deg = 10 }, { vel_pct = 60 })",
+                got: v.get_ref().describe(),
+            });
+            return None;
+        };
+        self.unknown_keys(at, &p, APPROX_KEYS);
+        let rule_pos = format!("must be {POS}");
+        let rule_pct = format!("must be {PCT}");
+        let a = Approx {
+            dis_mm: self.num(at, &p, "dis_mm", "a number (mm)", positive, &rule_pos),
+            ptp_pct: self.num(at, &p, "ptp_pct", PERCENT, percent, &rule_pct),
+            ori_deg: self.num(at, &p, "ori_deg", "a number (deg)", positive, &rule_pos),
+            vel_pct: self.num(at, &p, "vel_pct", PERCENT, percent, &rule_pct),
+            zone: None,
+        };
+        let fits = match kind {
+            Some(true) => a.ptp_pct.is_some(),
+            Some(false) => a.has_cp(),
+            None => a.ptp_pct.is_some() || a.has_cp(),
+        };
+        if !fits
+            && at
+                .iter()
+                .all(|(k, _)| APPROX_KEYS.contains(&k.get_ref().as_str()))
+        {
+            let rule = match kind {
+                Some(true) => "must give ptp_pct: a PTP move blends with C_PTP (dis_mm, ori_deg and vel_pct are for LIN and CIRC)",
+                Some(false) => "must give dis_mm, ori_deg or vel_pct: a LIN or CIRC move blends with those (ptp_pct is for PTP)",
+                None => "must give at least one of dis_mm, ptp_pct, ori_deg, vel_pct",
+            };
+            self.invalid(&k.span(), &p, rule, None);
+            return None;
+        }
+        Some(Some(a))
+    }
+
+    /// An integer in `0..=max`.
+    fn small_int(&mut self, t: &Table, path: &str, key: &str, max: i64) -> Option<u8> {
+        let (_, v) = entry(t, key)?;
+        let p = format!("{path}.{key}");
+        match v.get_ref() {
+            Node::Int(i) if (0..=max).contains(i) => Some(*i as u8),
+            Node::Int(i) => {
+                self.invalid(
+                    &v.span(),
+                    &p,
+                    &format!("must be 0 to {max}"),
+                    Some(i.to_string()),
+                );
+                None
+            }
+            other => {
+                self.errors.push(MdError::WrongType {
+                    loc: self.loc(&v.span()),
+                    key: p,
+                    expected: "an integer",
+                    got: other.describe(),
+                });
+                None
+            }
+        }
+    }
+
+    /// `cfg = "LABEL"` or `status = S`, and `turn = T` of a PTP move.
+    fn pin(&mut self, t: &Table, path: &str) -> Pin {
+        let mut pin = Pin::default();
+        let cfg = self.string(t, path, "cfg");
+        let status = self.small_int(t, path, "status", 7);
+        if let Some((label, span)) = &cfg {
+            if status.is_some() {
+                self.invalid(
+                    span,
+                    &format!("{path}.cfg"),
+                    "give either cfg or status, not both",
+                    None,
+                );
+            } else {
+                match label.parse::<Config>() {
+                    Ok(c) => {
+                        let fields = label.split(',').count();
+                        let named = !(label.starts_with("S=") || label.starts_with("cfx="));
+                        pin.cfg = Some((c, fields == if named { 4 } else { 2 }));
+                    }
+                    Err(_) => self.invalid(
+                        span,
+                        &format!("{path}.cfg"),
+                        "must be a configuration label: front|back,up|down,pos|neg[,INDEX], S=0..7[,INDEX] (KUKA Status) or cfx=0..7[,INDEX] (ABB)",
+                        Some(format!("{label:?}")),
+                    ),
+                }
+            }
+        }
+        if let Some(s) = status {
+            pin.cfg = Some((Config::from_kuka_status(s), false));
+        }
+        pin.turn = self.small_int(t, path, "turn", 63);
+        pin
+    }
+
     fn one_move(
         &mut self,
         t: &Table,
         span: &std::ops::Range<usize>,
         n: usize,
         base: &Speeds,
+        base_approx: Option<Approx>,
     ) -> Option<Move> {
         let path = format!("move[{n}]");
         let Some((ty, ty_span)) = self.string(t, &path, "type") else {
@@ -552,6 +719,15 @@ impl Reader<'_> {
             .map(|(s, _)| s)
             .unwrap_or_else(|| format!("{ty} {n}"));
         let s = self.speeds(t, &path, base);
+        // A default applies with the criteria that fit the move's kind.
+        let fitting = base_approx.filter(|a| {
+            if ty == "ptp" {
+                a.ptp_pct.is_some()
+            } else {
+                a.has_cp()
+            }
+        });
+        let approx = self.approx(t, &path, Some(ty == "ptp")).unwrap_or(fitting);
         let kind = match ty.as_str() {
             "ptp" => {
                 let axes = self.array(
@@ -582,10 +758,26 @@ impl Reader<'_> {
                     }
                     (None, Some(_)) => PtpTarget::Pose(pose?),
                 };
+                let pin = self.pin(t, &path);
+                if let (PtpTarget::Axes(_), false) = (&target, pin.is_empty()) {
+                    let key = ["cfg", "status", "turn"]
+                        .into_iter()
+                        .find_map(|k| entry(t, k))
+                        .map(|e| e.0.span())
+                        .unwrap_or_else(|| span.clone());
+                    self.invalid(
+                        &key,
+                        &format!("{path}.cfg"),
+                        "cfg, status and turn pin a pose target (axes_deg are axes already)",
+                        None,
+                    );
+                    return None;
+                }
                 MoveKind::Ptp {
                     target,
                     speed_pct: s.speed_pct,
                     accel_pct: s.accel_pct,
+                    pin,
                 }
             }
             "lin" => {
@@ -633,6 +825,7 @@ impl Reader<'_> {
             loc: self.loc(span),
             kind,
             override_pct: s.override_pct,
+            approx,
         })
     }
 }
@@ -711,9 +904,11 @@ pub fn parse_program(text: &str, name: &str) -> Result<Program, Vec<MdError>> {
         None => {}
     }
     let mut base = Speeds::default();
+    let mut base_approx = None;
     if let Some((t, _)) = r.table(&root, "defaults") {
         r.unknown_keys(t, "defaults", DEFAULTS_KEYS);
         base = r.speeds(t, "defaults", &Speeds::default());
+        base_approx = r.approx(t, "defaults", None).flatten();
     }
     let mut moves = Vec::new();
     match entry(&root, "move") {
@@ -730,7 +925,7 @@ pub fn parse_program(text: &str, name: &str) -> Result<Program, Vec<MdError>> {
                         Node::Table(t) => {
                             // Messages about a move as a whole point at its `[[move]]` header.
                             let span = headers.get(i).cloned().unwrap_or_else(|| item.span());
-                            if let Some(m) = r.one_move(t, &span, i + 1, &base) {
+                            if let Some(m) = r.one_move(t, &span, i + 1, &base, base_approx) {
                                 moves.push(m);
                             }
                         }
@@ -989,6 +1184,7 @@ impl Program {
                 loc: Loc::file_only(COMMAND_LINE),
                 kind,
                 override_pct: m.override_pct,
+                approx: None,
             }],
         })
     }
@@ -1052,7 +1248,7 @@ mod tests {
             [
                 "p.toml:9:12: move[1].axes_deg: must be an array of 6 numbers (MK1..MK6, deg), got an array of 3 elements",
                 "p.toml:14:14: move[2].speed_mm_s: must be a finite number > 0, got -5",
-                "p.toml:15:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct)",
+                "p.toml:15:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct, approx, zone)",
                 "p.toml:19:7: move[3].ori: must be one of path, var, constant, joint, got \"sideways\"",
             ]
         );

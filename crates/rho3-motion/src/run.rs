@@ -1,23 +1,34 @@
-//! Runs a program IPO cycle by IPO cycle on one kinematics slot, recording every cycle.
+//! Runs a program IPO cycle by IPO cycle on one kinematics slot, recording every cycle, as
+//! the controller would: software limit switches, reach checks and approximate positioning.
 //!
 //! Each move is planned from where the previous one ended (its last cycle's axes and their
-//! TCP), then its cycles run through [`cp_step`] or [`ptp_step`]. The run stops at the first
-//! cycle that breaks an axis limit or whose transformation fails, or at a move that cannot
-//! be planned; everything up to there is kept, the stopping cycle included (marked by its
-//! `TRANS_ERR` or by the stop message).
+//! TCP), or, when the previous move blends into it, from the programmed corner by the
+//! look-ahead ([`crate::lookahead`]). Before a CP move starts its end pose is checked
+//! (reachable, inside `[joints]`, not exactly singular); a PTP to a pose picks its target
+//! among every solution and extra turn inside `[joints]` ([`crate::limits`]). Then its
+//! cycles run through [`cp_step`] or [`ptp_step`], and through [`cp_blend_step`] or
+//! [`ptp_blend_step`] in a blend window. The run stops at the first cycle that breaks an axis
+//! limit or a software limit switch or whose transformation fails, or at a move that cannot
+//! be planned; everything up to there is kept, the stopping cycle included.
 
 use std::time::Instant;
 
-use rho3_md::{Loc, MachineData, MdError};
+use rho3_md::{Joints, Loc, MachineData, MdError};
+use rho3_t35::blend::{cp_blend_step, cp_blend_target, frame_deviation, ptp_blend_step};
 use rho3_t35::consts::{DEG_TO_RAD, RK_O, RK_T};
 use rho3_t35::cp::{
     cp_deviation, cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Cycle, PlanError,
-    PtpMove, Step,
+    PtpMove, Step, Stop,
 };
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::{Frame, Vec3};
 use rho3_t35::{TransErr, REALFELD, TTRAFO_GLOBAL};
 
+use crate::approx::Applied;
+use crate::limits::{
+    check_end, near_cause, ptp_target, soft_limit, LimitHit, ReachError, TargetError,
+};
+use crate::lookahead::{cp_window, length, ptp_window, Window, WindowBounds};
 use crate::program::{Move, MoveKind, Program, PtpTarget};
 
 /// One IPO cycle of a run.
@@ -27,7 +38,8 @@ pub struct Record {
     pub cycle: u32,
     /// Time (s): `cycle · Δt`.
     pub time_s: f64,
-    /// The move, 1-based (0: the start record).
+    /// The move, 1-based (0: the start record). A cycle of a blend window belongs to the
+    /// outgoing move.
     pub move_no: usize,
     /// The sample of the move (1..=N; 0 for the start record).
     pub k: u32,
@@ -51,6 +63,8 @@ pub struct Record {
     pub dev_deg: f64,
     /// TCP speed along the target path (mm/s), by backward difference.
     pub tcp_speed: f64,
+    /// In a blend window: the incoming move (1-based); 0 outside one.
+    pub blend_into: usize,
     /// Wall time of the step (DF + RTRANP35 + axis checks; PTP: interpolation + VTRANP35),
     /// ns. Not deterministic, so not part of the CSV.
     pub compute_ns: u64,
@@ -71,12 +85,19 @@ pub struct MoveReport {
     pub loc: Loc,
     /// Index in [`Run::records`] of its first cycle.
     pub first: usize,
-    /// Cycles run (N when complete).
+    /// Cycles run and recorded as this move's (its own and its outgoing blend window).
     pub cycles: u32,
-    /// Cycles planned, N.
+    /// Cycles planned for this move's records: N, less the first `blend_in` cycles, which
+    /// the previous move's blend window records.
     pub planned: u32,
+    /// Its first cycles that ran blended with the previous move.
+    pub blend_in: u32,
     /// Path length of a CP move (mm); 0 for PTP.
     pub length_mm: f64,
+    /// The approximation the program asks for at its end point, as the summary shows it.
+    pub approx: Option<String>,
+    /// What the run did with it.
+    pub applied: Applied,
 }
 
 /// Why a run stopped early: `FILE:LINE:COL: move N: MESSAGE`.
@@ -103,6 +124,8 @@ pub struct Run {
     pub ipo_s: f64,
     /// The axis limits the run checked.
     pub limits: AxisLimits,
+    /// The software limit switches the run checked (`[joints]`), if any.
+    pub joints: Option<Joints>,
     /// Every cycle, the start (cycle 0) first.
     pub records: Vec<Record>,
     /// Every move that was planned.
@@ -122,6 +145,14 @@ pub struct Progress {
     pub k: u32,
     /// Cycles of the move.
     pub n: u32,
+}
+
+/// How to run a program.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RunOptions {
+    /// Exact stops everywhere: every requested approximation is reported and ignored
+    /// (`rho3 run --no-approx`).
+    pub no_approx: bool,
 }
 
 fn frame_of(rk: &[f64]) -> Frame {
@@ -149,16 +180,22 @@ fn tcp_rk(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, oat: &[f64; 3]) -> Result<[f64; 
     Ok(six(&rk))
 }
 
-/// Why a move cannot be planned.
-#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+/// Why a move cannot be planned, or must not start.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum PlanFailure {
     /// The core's planner refused the move.
     #[error("{}", plan_text(.0))]
     Plan(PlanError),
-    /// The PTP target pose has no solution from the axes reached.
-    #[error("the PTP target pose has no solution: {0}")]
-    PtpPose(TransErr),
+    /// No PTP target: no solution, none in the pinned configuration, none inside `[joints]`.
+    #[error(transparent)]
+    Target(TargetError),
+    /// The PTP target axes are outside `[joints]`.
+    #[error("the PTP target axes are outside [joints]: {0}")]
+    AxesOutside(LimitHit),
+    /// The CP move's end pose fails the reach check.
+    #[error(transparent)]
+    Reach(ReachError),
 }
 
 /// The core's planning message, with a goal pose's code said once.
@@ -170,203 +207,633 @@ fn plan_text(e: &PlanError) -> String {
 }
 
 /// A planned move of either kind.
+#[derive(Clone, Copy, Debug)]
 enum Planned {
-    Cp(Box<CpMove>),
-    Ptp(Box<PtpMove>),
+    Cp(CpMove),
+    Ptp(PtpMove),
 }
 
-/// Runs `program` on `md` (installed into a fresh slot). `progress` is called after every
-/// cycle. Fails only when the core rejects the machine data.
+impl Planned {
+    fn cycles(&self) -> u32 {
+        match self {
+            Planned::Cp(c) => c.law.cycles,
+            Planned::Ptp(p) => p.law.cycles,
+        }
+    }
+}
+
+/// A blend of the current move into the next, decided by the look-ahead.
+#[derive(Clone, Copy, Debug)]
+struct Blend {
+    next: Planned,
+    /// The programmed corner (CP pairs).
+    corner: Frame,
+    /// Window cycles.
+    b: u32,
+}
+
+/// Where a move is planned from: the axes (and O, A, T) reached or the corner's, and the
+/// TCP pose.
+struct Origin<'a> {
+    st: &'a AxisState,
+    pose: &'a Frame,
+}
+
+/// The run in progress.
+struct Runner<'p> {
+    program: &'p Program,
+    g: TTRAFO_GLOBAL,
+    limits: AxisLimits,
+    joints: Option<Joints>,
+    out: Run,
+    st: AxisState,
+    cycle: u32,
+}
+
+/// Runs `program` on `md` (installed into a fresh slot) with the default options (blending
+/// as programmed). `progress` is called after every cycle. Fails only when the core
+/// rejects the machine data.
 pub fn run(
     program: &Program,
     md: &MachineData,
     progress: &mut dyn FnMut(Progress),
 ) -> Result<Run, MdError> {
-    let mut slot = TTRAFO_GLOBAL::zeroed();
-    md.init_slot(&mut slot)?;
+    run_with(program, md, &RunOptions::default(), progress)
+}
+
+/// [`run`] with options.
+pub fn run_with(
+    program: &Program,
+    md: &MachineData,
+    opts: &RunOptions,
+    progress: &mut dyn FnMut(Progress),
+) -> Result<Run, MdError> {
+    let mut g = TTRAFO_GLOBAL::zeroed();
+    md.init_slot(&mut g)?;
     let limits = md.dynamics.axis_limits();
-    let g = &mut slot;
-    let ipo = program.ipo_s;
-    let mut out = Run {
-        program: program.name.clone(),
-        ipo_s: ipo,
+    let mut r = Runner {
+        program,
+        g,
         limits,
-        records: Vec::new(),
-        moves: Vec::new(),
-        stop: None,
-    };
-    let start_loc = Loc::file_only(&program.file);
-    let mk0 = realfeld(&program.start);
-    let rk0 = match tcp_rk(g, &mk0, &[0.0; 3]) {
-        Ok(rk) => rk,
-        Err(e) => {
-            out.stop = Some(RunStop {
-                move_no: 0,
-                cycle: 0,
-                message: format!("start axes: {e}"),
-                loc: start_loc,
-            });
-            return Ok(out);
-        }
-    };
-    out.records.push(Record {
+        joints: md.joints,
+        out: Run {
+            program: program.name.clone(),
+            ipo_s: program.ipo_s,
+            limits,
+            joints: md.joints,
+            records: Vec::new(),
+            moves: Vec::new(),
+            stop: None,
+        },
+        st: AxisState::at_rest(realfeld(&program.start), [0.0; 3]),
         cycle: 0,
-        time_s: 0.0,
-        move_no: 0,
-        k: 0,
-        r: 0.0,
-        mk: program.start,
-        vel: [0.0; 6],
-        acc: [0.0; 6],
-        target: rk0,
-        trans_err: 0,
-        iter: 0,
-        dev_mm: 0.0,
-        dev_deg: 0.0,
-        tcp_speed: 0.0,
-        compute_ns: 0,
-        vtran_ns: 0,
-    });
-    let mut st = AxisState::at_rest(mk0, [rk0[3], rk0[4], rk0[5]]);
-    let mut pose = frame_of(&rk0);
-    let mut cycle: u32 = 0;
-    for (i, mv) in program.moves.iter().enumerate() {
-        let no = i + 1;
-        let planned = match plan(g, program, mv, &st, &pose, &limits) {
-            Ok(p) => p,
-            Err(msg) => {
-                out.stop = Some(RunStop {
-                    move_no: no,
-                    cycle: cycle + 1,
-                    message: format!("{msg} (planning, before cycle {})", cycle + 1),
-                    loc: mv.loc.clone(),
-                });
-                return Ok(out);
-            }
-        };
-        let (n, kind, length) = match &planned {
-            Planned::Cp(c) => {
-                let len = match &c.geom {
-                    rho3_t35::cp::Geometry::Lin(p) => p.length(),
-                    rho3_t35::cp::Geometry::Circ(p) => p.length(),
-                };
-                let kind = format!(
-                    "{}/{}",
-                    mv.kind.type_name(),
-                    crate::program::ori_name(c.ori)
-                );
-                (c.law.cycles, kind, len)
-            }
-            Planned::Ptp(p) => (p.law.cycles, "ptp".to_string(), 0.0),
-        };
-        out.moves.push(MoveReport {
-            no,
-            name: mv.name.clone(),
-            kind,
-            loc: mv.loc.clone(),
-            first: out.records.len(),
-            cycles: 0,
-            planned: n,
-            length_mm: length,
+    };
+    r.go(opts, progress);
+    Ok(r.out)
+}
+
+impl Runner<'_> {
+    fn stop(&mut self, move_no: usize, cycle: u32, message: String, loc: Loc) {
+        self.out.stop = Some(RunStop {
+            move_no,
+            cycle,
+            message,
+            loc,
         });
-        for k in 1..=n {
-            cycle += 1;
-            let t0 = Instant::now();
-            let step: Step = match &planned {
-                Planned::Cp(c) => cp_step(g, c, k, &mut st, &limits),
-                Planned::Ptp(p) => ptp_step(g, p, k, &mut st, &limits),
-            };
-            let compute_ns = t0.elapsed().as_nanos() as u64;
-            let c: Cycle = step.cycle;
-            let mut scratch = [0.0; 20];
-            scratch[RK_O..=RK_T].copy_from_slice(&c.target[3..6]);
-            let t1 = Instant::now();
-            let _ = g.vtran(&c.mk, &mut scratch);
-            let vtran_ns = t1.elapsed().as_nanos() as u64;
-            let (dev_mm, dev_deg) = match (&planned, c.trans_err) {
-                (Planned::Cp(m), 0) => cp_deviation(g, m, &c).unwrap_or((f64::NAN, f64::NAN)),
-                _ => (0.0, 0.0),
-            };
-            let prev = out.records.last().map_or(c.target, |r| r.target);
-            let d = [
-                c.target[0] - prev[0],
-                c.target[1] - prev[1],
-                c.target[2] - prev[2],
-            ];
-            let tcp_speed = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() / ipo;
-            out.records.push(Record {
-                cycle,
-                time_s: cycle as f64 * ipo,
-                move_no: no,
-                k,
-                r: c.r,
-                mk: six(&c.mk),
-                vel: c.vel,
-                acc: c.acc,
-                target: c.target,
-                trans_err: c.trans_err,
-                iter: c.iter,
-                dev_mm,
-                dev_deg,
-                tcp_speed,
-                compute_ns,
-                vtran_ns,
-            });
-            if let Some(m) = out.moves.last_mut() {
-                m.cycles = k;
-            }
-            progress(Progress {
-                no,
-                of: program.moves.len(),
-                k,
-                n,
-            });
-            if let Some(s) = step.stop {
-                out.stop = Some(RunStop {
-                    move_no: no,
-                    cycle,
-                    message: format!("{s} at cycle {cycle}"),
-                    loc: mv.loc.clone(),
-                });
-                return Ok(out);
-            }
+    }
+
+    fn go(&mut self, opts: &RunOptions, progress: &mut dyn FnMut(Progress)) {
+        let program = self.program;
+        let start_loc = Loc::file_only(&program.file);
+        let mk0 = realfeld(&program.start);
+        let rk0 = match tcp_rk(&mut self.g, &mk0, &[0.0; 3]) {
+            Ok(rk) => rk,
+            Err(e) => return self.stop(0, 0, format!("start axes: {e}"), start_loc),
+        };
+        self.out.records.push(Record {
+            cycle: 0,
+            time_s: 0.0,
+            move_no: 0,
+            k: 0,
+            r: 0.0,
+            mk: program.start,
+            vel: [0.0; 6],
+            acc: [0.0; 6],
+            target: rk0,
+            trans_err: 0,
+            iter: 0,
+            dev_mm: 0.0,
+            dev_deg: 0.0,
+            tcp_speed: 0.0,
+            blend_into: 0,
+            compute_ns: 0,
+            vtran_ns: 0,
+        });
+        if let Some(hit) = self.joints.as_ref().and_then(|j| soft_limit(j, &mk0)) {
+            return self.stop(0, 0, format!("start axes: {hit}"), start_loc);
         }
-        // The next move starts at the TCP of the axes reached.
-        match tcp_rk(g, &st.mk, &st.oat) {
-            Ok(rk) => pose = frame_of(&rk),
-            Err(e) => {
-                out.stop = Some(RunStop {
-                    move_no: no,
-                    cycle,
-                    message: format!("end of move: VTRAN failed, {e}"),
-                    loc: mv.loc.clone(),
-                });
-                return Ok(out);
+        self.st = AxisState::at_rest(mk0, [rk0[3], rk0[4], rk0[5]]);
+        let mut pose = frame_of(&rk0);
+        // The move planned by the look-ahead, and its first cycles run in the window.
+        let mut pending: Option<(Planned, u32)> = None;
+        for (i, mv) in program.moves.iter().enumerate() {
+            let no = i + 1;
+            let (planned, b_in) = match pending.take() {
+                Some(p) => p,
+                None => {
+                    let from = Origin {
+                        st: &self.st,
+                        pose: &pose,
+                    };
+                    match plan(
+                        &mut self.g,
+                        program,
+                        mv,
+                        &from,
+                        &self.limits,
+                        self.joints.as_ref(),
+                    ) {
+                        Ok(p) => (p, 0),
+                        Err(msg) => {
+                            let c = self.cycle + 1;
+                            return self.stop(
+                                no,
+                                c,
+                                format!("{msg} (planning, before cycle {c})"),
+                                mv.loc.clone(),
+                            );
+                        }
+                    }
+                }
+            };
+            let n = planned.cycles();
+            let (kind, len) = match &planned {
+                Planned::Cp(c) => (
+                    format!(
+                        "{}/{}",
+                        mv.kind.type_name(),
+                        crate::program::ori_name(c.ori)
+                    ),
+                    length(c),
+                ),
+                Planned::Ptp(_) => ("ptp".to_string(), 0.0),
+            };
+            let is_ptp = matches!(planned, Planned::Ptp(_));
+            self.out.moves.push(MoveReport {
+                no,
+                name: mv.name.clone(),
+                kind,
+                loc: mv.loc.clone(),
+                first: self.out.records.len(),
+                cycles: 0,
+                planned: n - b_in,
+                blend_in: b_in,
+                length_mm: len,
+                approx: mv.approx.map(|a| a.describe(is_ptp)),
+                applied: Applied::ExactStop,
+            });
+            // The look-ahead: plan the next move and the window into it.
+            let (mut blend, mut applied) = self.look_ahead(opts, i, &planned, b_in);
+            let mut k = b_in + 1;
+            loop {
+                let b = blend.as_ref().map_or(0, |x| x.b);
+                while k <= n - b {
+                    if !self.plain_cycle(no, mv, &planned, k, n, progress) {
+                        return;
+                    }
+                    k += 1;
+                }
+                let Some(bl) = blend else { break };
+                // The window's cycles on a copy first; a window that breaks a bound halves.
+                match self.dry_run(&planned, &bl) {
+                    Ok(()) => {
+                        for j in 1..=bl.b {
+                            if !self.blend_cycle(no, mv, &planned, &bl, j, n, progress) {
+                                return;
+                            }
+                        }
+                        if let Applied::Blended { window_s, .. } = &mut applied {
+                            *window_s = bl.b as f64 * program.ipo_s;
+                        }
+                        if let Applied::Blended { dis_mm, pct, .. } = &mut applied {
+                            let w = self.window_start(&planned, &bl);
+                            if dis_mm.is_some() {
+                                *dis_mm = Some(w);
+                            } else {
+                                *pct = Some(w);
+                            }
+                        }
+                        pending = Some((bl.next, bl.b));
+                        break;
+                    }
+                    Err(why) => {
+                        let b2 = bl.b / 2;
+                        if b2 == 0 {
+                            applied = Applied::Ignored(format!("look-ahead: {why}"));
+                            blend = None;
+                        } else {
+                            if let Applied::Blended { reduced, .. } = &mut applied {
+                                *reduced = Some(format!("window halved by the look-ahead: {why}"));
+                            }
+                            blend = Some(Blend { b: b2, ..bl });
+                        }
+                    }
+                }
+            }
+            if let Some(m) = self.out.moves.last_mut() {
+                m.applied = applied;
+            }
+            if pending.is_none() {
+                // The next move starts at the TCP of the axes reached.
+                match tcp_rk(&mut self.g, &self.st.mk, &self.st.oat) {
+                    Ok(rk) => pose = frame_of(&rk),
+                    Err(e) => {
+                        let c = self.cycle;
+                        return self.stop(
+                            no,
+                            c,
+                            format!("end of move: VTRAN failed, {e}"),
+                            mv.loc.clone(),
+                        );
+                    }
+                }
+            } else if let Planned::Cp(c) = &planned {
+                pose = c.end();
             }
         }
     }
-    Ok(out)
+
+    /// The outgoing move's path left (mm) or travel left (percent of half) at the start of
+    /// the window.
+    fn window_start(&self, planned: &Planned, bl: &Blend) -> f64 {
+        match planned {
+            Planned::Cp(c) => length(c) * (1.0 - c.law.r_sample(c.law.cycles - bl.b)),
+            Planned::Ptp(p) => 200.0 * (1.0 - p.law.r_sample(p.law.cycles - bl.b)),
+        }
+    }
+
+    /// Plans the blend of move `i` (planned, `b_in` cycles blended in) into move `i + 1`, or
+    /// says why there is none.
+    fn look_ahead(
+        &mut self,
+        opts: &RunOptions,
+        i: usize,
+        cur: &Planned,
+        b_in: u32,
+    ) -> (Option<Blend>, Applied) {
+        let program = self.program;
+        let mv = &program.moves[i];
+        let Some(a) = mv.approx else {
+            return (None, Applied::ExactStop);
+        };
+        if opts.no_approx {
+            return (None, Applied::Ignored("--no-approx: exact stop".into()));
+        }
+        let Some(next_mv) = program.moves.get(i + 1) else {
+            return (None, Applied::Ignored("last move: it ends at rest".into()));
+        };
+        // The next move as planned from the programmed corner.
+        let (corner, corner_st) = match cur {
+            Planned::Cp(c) => {
+                let end = c.end();
+                let mut w = self.g;
+                let mut st = self.st;
+                // The corner's axes: RTRANP35 of the end pose from the axes reached.
+                let mut rk: REALFELD = [0.0; 20];
+                match crate::limits::pose_rk(&w, &end, &st.oat) {
+                    Some(x) => {
+                        rk[..6].copy_from_slice(&x);
+                        st.oat = [x[3], x[4], x[5]];
+                    }
+                    None => return (None, Applied::Ignored("the corner has no O, A, T".into())),
+                }
+                rk[6..].copy_from_slice(&st.mk[6..]);
+                if w.rtran(&rk, &mut st.mk).is_err() {
+                    return (None, Applied::Ignored("the corner has no solution".into()));
+                }
+                (end, st)
+            }
+            Planned::Ptp(p) => {
+                let mut w = self.g;
+                let mut st = self.st;
+                st.mk = p.to;
+                match tcp_rk(&mut w, &p.to, &st.oat) {
+                    Ok(rk) => {
+                        st.oat = [rk[3], rk[4], rk[5]];
+                        (frame_of(&rk), st)
+                    }
+                    Err(_) => return (None, Applied::Ignored("the corner has no TCP".into())),
+                }
+            }
+        };
+        let from = Origin {
+            st: &corner_st,
+            pose: &corner,
+        };
+        let next = match plan(
+            &mut self.g,
+            program,
+            next_mv,
+            &from,
+            &self.limits,
+            self.joints.as_ref(),
+        ) {
+            Ok(p) => p,
+            Err(e) => {
+                return (
+                    None,
+                    Applied::Ignored(format!("the next move cannot be planned ({e})")),
+                )
+            }
+        };
+        let w: Window = match (cur, &next) {
+            (Planned::Cp(c1), Planned::Cp(c2)) => {
+                if c1.ori == Ori::Joint || c2.ori == Ori::Joint {
+                    return (
+                        None,
+                        Applied::Ignored("`joint` orientation is not blended: exact stop".into()),
+                    );
+                }
+                if !a.has_cp() {
+                    return (
+                        None,
+                        Applied::Ignored("no CP criterion (dis_mm, ori_deg, vel_pct)".into()),
+                    );
+                }
+                cp_window(c1, c2, &corner, &a, b_in)
+            }
+            (Planned::Ptp(p1), Planned::Ptp(p2)) => match a.ptp_pct {
+                Some(pct) => ptp_window(p1, p2, pct, b_in),
+                None => return (None, Applied::Ignored("a PTP blends with ptp_pct".into())),
+            },
+            (Planned::Ptp(_), Planned::Cp(_)) => {
+                return (
+                    None,
+                    Applied::Ignored("PTP–CP blends are not implemented yet: exact stop".into()),
+                )
+            }
+            (Planned::Cp(_), Planned::Ptp(_)) => {
+                return (
+                    None,
+                    Applied::Ignored("CP–PTP blends are not implemented yet: exact stop".into()),
+                )
+            }
+        };
+        if w.cycles == 0 {
+            return (
+                None,
+                Applied::Ignored(
+                    w.reduced
+                        .unwrap_or_else(|| "no whole cycle fits the criteria".into()),
+                ),
+            );
+        }
+        let ptp = matches!(cur, Planned::Ptp(_));
+        (
+            Some(Blend {
+                next,
+                corner,
+                b: w.cycles,
+            }),
+            Applied::Blended {
+                window_s: w.cycles as f64 * program.ipo_s,
+                dis_mm: (!ptp).then_some(w.at_start),
+                pct: ptp.then_some(w.at_start),
+                reduced: w.reduced,
+            },
+        )
+    }
+
+    /// One cycle of a move alone; `false` when the run stops there.
+    fn plain_cycle(
+        &mut self,
+        no: usize,
+        mv: &Move,
+        planned: &Planned,
+        k: u32,
+        n: u32,
+        progress: &mut dyn FnMut(Progress),
+    ) -> bool {
+        self.cycle += 1;
+        let g = &mut self.g;
+        let t0 = Instant::now();
+        let step: Step = match planned {
+            Planned::Cp(c) => cp_step(g, c, k, &mut self.st, &self.limits),
+            Planned::Ptp(p) => ptp_step(g, p, k, &mut self.st, &self.limits),
+        };
+        let compute_ns = t0.elapsed().as_nanos() as u64;
+        let dev = match (planned, step.cycle.trans_err) {
+            (Planned::Cp(m), 0) => cp_deviation(g, m, &step.cycle).unwrap_or((f64::NAN, f64::NAN)),
+            _ => (0.0, 0.0),
+        };
+        self.record(no, mv, planned, k, n, step, dev, 0, compute_ns, progress)
+    }
+
+    /// Cycle `j` (1..=b) of the window of `bl`; `false` when the run stops there.
+    #[allow(clippy::too_many_arguments)]
+    fn blend_cycle(
+        &mut self,
+        no: usize,
+        mv: &Move,
+        planned: &Planned,
+        bl: &Blend,
+        j: u32,
+        n: u32,
+        progress: &mut dyn FnMut(Progress),
+    ) -> bool {
+        self.cycle += 1;
+        let k = n - bl.b + j;
+        let t0 = Instant::now();
+        let step = blend_step(&mut self.g, planned, bl, k, j, &mut self.st, &self.limits);
+        let compute_ns = t0.elapsed().as_nanos() as u64;
+        let dev = match (planned, &bl.next, step.cycle.trans_err) {
+            (Planned::Cp(a), Planned::Cp(b), 0) => {
+                let t = cp_blend_target(a, step.cycle.r, b, b.law.r_sample(j), &bl.corner);
+                frame_deviation(&mut self.g, &t, &step.cycle).unwrap_or((f64::NAN, f64::NAN))
+            }
+            _ => (0.0, 0.0),
+        };
+        self.record(
+            no,
+            mv,
+            planned,
+            k,
+            n,
+            step,
+            dev,
+            no + 1,
+            compute_ns,
+            progress,
+        )
+    }
+
+    /// Records a cycle, checks the software limit switches; `false` when the run stops.
+    #[allow(clippy::too_many_arguments)]
+    fn record(
+        &mut self,
+        no: usize,
+        mv: &Move,
+        planned: &Planned,
+        k: u32,
+        n: u32,
+        step: Step,
+        (dev_mm, dev_deg): (f64, f64),
+        blend_into: usize,
+        compute_ns: u64,
+        progress: &mut dyn FnMut(Progress),
+    ) -> bool {
+        let ipo = self.program.ipo_s;
+        let cycle = self.cycle;
+        let c: Cycle = step.cycle;
+        let mut scratch = [0.0; 20];
+        scratch[RK_O..=RK_T].copy_from_slice(&c.target[3..6]);
+        let t1 = Instant::now();
+        let _ = self.g.vtran(&c.mk, &mut scratch);
+        let vtran_ns = t1.elapsed().as_nanos() as u64;
+        let prev = self.out.records.last().map_or(c.target, |r| r.target);
+        let d = [
+            c.target[0] - prev[0],
+            c.target[1] - prev[1],
+            c.target[2] - prev[2],
+        ];
+        let tcp_speed = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() / ipo;
+        self.out.records.push(Record {
+            cycle,
+            time_s: cycle as f64 * ipo,
+            move_no: no,
+            k,
+            r: c.r,
+            mk: six(&c.mk),
+            vel: c.vel,
+            acc: c.acc,
+            target: c.target,
+            trans_err: c.trans_err,
+            iter: c.iter,
+            dev_mm,
+            dev_deg,
+            tcp_speed,
+            blend_into,
+            compute_ns,
+            vtran_ns,
+        });
+        if let Some(m) = self.out.moves.last_mut() {
+            m.cycles += 1;
+        }
+        progress(Progress {
+            no,
+            of: self.program.moves.len(),
+            k,
+            n,
+        });
+        if let Some(s) = step.stop {
+            let cause = match (planned, s) {
+                (Planned::Cp(_), Stop::AxisSpeed { .. } | Stop::AxisAccel { .. }) => {
+                    near_cause(&self.g, &c.mk)
+                }
+                _ => None,
+            };
+            let msg = match cause {
+                Some(cause) => format!("{s} at cycle {cycle} ({cause})"),
+                None => format!("{s} at cycle {cycle}"),
+            };
+            self.stop(no, cycle, msg, mv.loc.clone());
+            return false;
+        }
+        if let Some(hit) = self.joints.as_ref().and_then(|j| soft_limit(j, &c.mk)) {
+            self.stop(no, cycle, format!("{hit} at cycle {cycle}"), mv.loc.clone());
+            return false;
+        }
+        true
+    }
+
+    /// The window of `bl` from the state reached, on copies: every cycle within the axis
+    /// limits, `[joints]` and the window's bounds, and the incoming move's first cycle after
+    /// it within the axis limits. The first bound broken, as a message.
+    fn dry_run(&self, planned: &Planned, bl: &Blend) -> Result<(), String> {
+        let mut g = self.g;
+        let mut st = self.st;
+        let n = planned.cycles();
+        let bounds = match (planned, &bl.next) {
+            (Planned::Cp(a), Planned::Cp(b)) => WindowBounds::cp(a, b, &bl.corner, bl.b),
+            (Planned::Ptp(a), Planned::Ptp(b)) => WindowBounds::ptp(a, b, bl.b),
+            _ => return Err("no blend of these kinds".into()),
+        };
+        let mut prev = self
+            .out
+            .records
+            .last()
+            .map_or(Frame::IDENTITY, |r| frame_of(&r.target));
+        for j in 1..=bl.b {
+            let step = blend_step(&mut g, planned, bl, n - bl.b + j, j, &mut st, &self.limits);
+            if let Some(s) = step.stop {
+                return Err(s.to_string());
+            }
+            if let Some(hit) = self
+                .joints
+                .as_ref()
+                .and_then(|jt| soft_limit(jt, &step.cycle.mk))
+            {
+                return Err(hit.to_string());
+            }
+            let cur = frame_of(&step.cycle.target);
+            if let Some(why) = bounds.check(&prev, &cur, &step.cycle.mk, self.program.ipo_s) {
+                return Err(why);
+            }
+            prev = cur;
+        }
+        if bl.b < bl.next.cycles() {
+            let step = match &bl.next {
+                Planned::Cp(c) => cp_step(&mut g, c, bl.b + 1, &mut st, &self.limits),
+                Planned::Ptp(p) => ptp_step(&mut g, p, bl.b + 1, &mut st, &self.limits),
+            };
+            if let Some(s) = step.stop {
+                return Err(format!("after the window: {s}"));
+            }
+        }
+        Ok(())
+    }
 }
 
-/// Plans move `mv` from the state reached; the message on failure.
+/// One blended cycle: sample `k` of the outgoing move, `j` of the incoming.
+fn blend_step(
+    g: &mut TTRAFO_GLOBAL,
+    planned: &Planned,
+    bl: &Blend,
+    k: u32,
+    j: u32,
+    st: &mut AxisState,
+    lim: &AxisLimits,
+) -> Step {
+    match (planned, &bl.next) {
+        (Planned::Cp(a), Planned::Cp(b)) => cp_blend_step(g, a, k, b, j, &bl.corner, st, lim),
+        (Planned::Ptp(a), Planned::Ptp(b)) => ptp_blend_step(g, a, k, b, j, st, lim),
+        // The look-ahead makes no other blend; a plain cycle of the outgoing move.
+        (Planned::Cp(a), _) => cp_step(g, a, k, st, lim),
+        (Planned::Ptp(a), _) => ptp_step(g, a, k, st, lim),
+    }
+}
+
+/// Plans move `mv` from `from`; the reason on failure (a CP move's end pose checked, a PTP
+/// target chosen inside `[joints]`).
 fn plan(
     g: &mut TTRAFO_GLOBAL,
     program: &Program,
     mv: &Move,
-    st: &AxisState,
-    pose: &Frame,
+    from: &Origin<'_>,
     axis: &AxisLimits,
+    joints: Option<&Joints>,
 ) -> Result<Planned, PlanFailure> {
     let ipo = program.ipo_s;
+    let st = from.st;
     let plan_err = PlanFailure::Plan;
-    // LIN (no via point) and CIRC.
+    // LIN (no via point) and CIRC, then the end pose's reach check.
     let plan_cp =
         |g: &mut TTRAFO_GLOBAL, via: Option<&Vec3>, to: &[f64; 6], ori: Ori, lim: &CpLimits| {
             let t2 = frame_of(to);
-            CpMove::plan(
+            let c = CpMove::plan(
                 g,
                 &st.mk,
-                pose,
+                from.pose,
                 via,
                 &t2,
                 ori,
@@ -376,31 +843,33 @@ fn plan(
                 mv.override_pct,
                 ipo,
             )
-            .map(|c| Planned::Cp(Box::new(c)))
-            .map_err(plan_err)
+            .map_err(plan_err)?;
+            check_end(g, &st.mk, &st.oat, &c.end(), joints).map_err(PlanFailure::Reach)?;
+            Ok(Planned::Cp(c))
         };
     match &mv.kind {
         MoveKind::Ptp {
             target,
             speed_pct,
             accel_pct,
+            pin,
         } => {
             let to = match target {
                 PtpTarget::Axes(a) => {
                     let mut to = st.mk;
                     to[..6].copy_from_slice(a);
+                    if let Some(hit) = joints.and_then(|j| soft_limit(j, &to)) {
+                        return Err(PlanFailure::AxesOutside(hit));
+                    }
                     to
                 }
                 PtpTarget::Pose(p) => {
-                    let mut to = st.mk;
-                    let rk = realfeld(p);
-                    g.rtran(&rk, &mut to).map_err(PlanFailure::PtpPose)?;
-                    to
+                    ptp_target(g, &st.mk, p, joints, pin).map_err(PlanFailure::Target)?
                 }
             };
             let vel_pct = speed_pct * mv.override_pct / 100.0;
             PtpMove::plan(&st.mk, &to, axis, vel_pct, *accel_pct, program.profile, ipo)
-                .map(|p| Planned::Ptp(Box::new(p)))
+                .map(Planned::Ptp)
                 .map_err(plan_err)
         }
         MoveKind::Lin { to, ori, lim } => plan_cp(g, None, to, *ori, lim),
@@ -547,6 +1016,124 @@ mod tests {
         );
         assert_eq!(r.records.len(), 1);
         assert_eq!(s.to_string(), format!("t.toml:5:1: move 1: {}", s.message));
+    }
+
+    fn with_joints(min: [f64; 6], max: [f64; 6]) -> MachineData {
+        let mut md = rho3_md::piap120();
+        md.joints = Some(Joints {
+            min_deg: min,
+            max_deg: max,
+        });
+        md
+    }
+
+    #[test]
+    fn a_ptp_outside_the_software_limits_stops_before_moving() {
+        let md = with_joints([-170.0; 6], [170.0; 6]);
+        let text = format!(
+            "{START}[[move]]\ntype = \"ptp\"\naxes_deg = [175.0, 0.0, 0.0, -90.0, 90.0, 0.0]\n"
+        );
+        let r = run_text(&text, &md);
+        let s = r.stop.as_ref().expect("must stop");
+        assert_eq!(
+            s.message,
+            "the PTP target axes are outside [joints]: software limit switch A1: 175.0° > 170.0° (planning, before cycle 1)"
+        );
+        assert!(r.is_empty());
+        // Without [joints] it runs (the transformation knows no ranges).
+        assert!(run_text(&text, &rho3_md::piap120()).stop.is_none());
+    }
+
+    #[test]
+    fn a_cp_move_stops_at_the_cycle_an_axis_passes_its_switch() {
+        // The line passes the robot's foot closer than its ends: A3 peaks mid-path.
+        let text = format!(
+            "{START}[[move]]\ntype = \"ptp\"\npose = [1500.0, -900.0, 1000.0, 90.0, 0.0, 180.0]\n\
+             [[move]]\ntype = \"lin\"\nto = [1500.0, 900.0, 1000.0, 90.0, 0.0, 180.0]\nspeed_mm_s = 500\n"
+        );
+        let free = run_text(&text, &rho3_md::piap120());
+        assert!(free.stop.is_none(), "{:?}", free.stop);
+        let lin = free.move_records(2);
+        let a3: Vec<f64> = lin.iter().map(|x| x.mk[2]).collect();
+        let (lo, hi) = a3
+            .iter()
+            .fold((f64::MAX, f64::MIN), |m, &v| (m.0.min(v), m.1.max(v)));
+        let ends = a3[0].abs().max(a3[a3.len() - 1].abs());
+        // A range that holds both ends and the start but not the middle of the line.
+        let (mut min, mut max) = ([-350.0; 6], [350.0; 6]);
+        if hi - a3[a3.len() - 1] > a3[a3.len() - 1] - lo {
+            max[2] = 0.5 * (hi + a3[0].max(a3[a3.len() - 1]));
+        } else {
+            min[2] = 0.5 * (lo + a3[0].min(a3[a3.len() - 1]));
+        }
+        assert!(ends < 350.0);
+        let r = run_text(&text, &with_joints(min, max));
+        let s = r.stop.as_ref().expect("must stop");
+        let last = r.records.last().unwrap();
+        assert_eq!((s.move_no, s.cycle, last.cycle), (2, last.cycle, s.cycle));
+        let (sign, lim) = if max[2] < 350.0 {
+            (">", max[2])
+        } else {
+            ("<", min[2])
+        };
+        assert_eq!(
+            s.message,
+            format!(
+                "software limit switch A3: {:.1}° {sign} {lim:.1}° at cycle {}",
+                last.mk[2], s.cycle
+            )
+        );
+        // Every cycle before it is inside, and is the free run's.
+        for (a, b) in r.records[..r.records.len() - 1].iter().zip(&free.records) {
+            assert!(a.mk[2] >= min[2] && a.mk[2] <= max[2], "cycle {}", a.cycle);
+            assert_eq!(a.mk, b.mk, "cycle {}", a.cycle);
+        }
+    }
+
+    #[test]
+    fn an_unreachable_lin_target_stops_before_moving_with_the_cause() {
+        let text = format!(
+            "{START}[[move]]\ntype = \"lin\"\nto = [3500.0, 0.0, 1000.0, 90.0, 0.0, 180.0]\n"
+        );
+        let r = run_text(&text, &rho3_md::piap120());
+        let s = r.stop.as_ref().unwrap();
+        assert!(
+            s.message.starts_with("target out of reach (TRANS_ERR 2: "),
+            "{}",
+            s.message
+        );
+        assert!(
+            s.message.ends_with("(planning, before cycle 1)"),
+            "{}",
+            s.message
+        );
+        assert!(r.is_empty());
+        assert_eq!(s.to_string(), format!("t.toml:5:1: move 1: {}", s.message));
+    }
+
+    #[test]
+    fn a_ptp_pose_with_no_solution_inside_names_the_axis() {
+        let md = with_joints(
+            [-5.0, -170.0, -170.0, -350.0, -130.0, -350.0],
+            [5.0, 170.0, 170.0, 350.0, 130.0, 350.0],
+        );
+        let text = format!(
+            "{START}[[move]]\ntype = \"ptp\"\npose = [1500.0, 900.0, 1000.0, 90.0, 0.0, 180.0]\n"
+        );
+        let r = run_text(&text, &md);
+        let s = r.stop.as_ref().unwrap();
+        assert!(
+            s.message.starts_with(
+                "no solution of the PTP target pose lies inside [joints]: the nearest has software limit switch A1: "
+            ),
+            "{}",
+            s.message
+        );
+        assert!(r.is_empty());
+        // Pinned: the configuration is kept, or the move refused.
+        let text = text.replace("180.0]\n", "180.0]\ncfg = \"front,up,pos\"\n");
+        let r = run_text(&text, &with_joints([-350.0; 6], [350.0; 6]));
+        assert!(r.stop.is_none(), "{:?}", r.stop);
     }
 
     #[test]

@@ -229,7 +229,7 @@ impl CpMove {
 }
 
 /// The pose as RK, its O, A, T unwrapped near `old` (deg).
-fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr> {
+pub(crate) fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr> {
     let o = [
         old[0] * DEG_TO_RAD,
         old[1] * DEG_TO_RAD,

@@ -331,6 +331,26 @@ impl TimeLaw {
     pub fn cycle_time(&self) -> f64 {
         self.cycles as f64 * self.ipo
     }
+
+    /// Time of the acceleration phase on the controller's clock (s): the profile's ramp up,
+    /// stretched as the samples are (÷ [`TimeLaw::scale`]). 0 for a zero-length move.
+    pub fn accel_time(&self) -> f64 {
+        if self.cycles == 0 {
+            0.0
+        } else {
+            self.up.duration() / self.scale
+        }
+    }
+
+    /// Time of the deceleration phase on the controller's clock (s), as
+    /// [`TimeLaw::accel_time`].
+    pub fn decel_time(&self) -> f64 {
+        if self.cycles == 0 {
+            0.0
+        } else {
+            self.down.duration() / self.scale
+        }
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,291 @@
+//! The look-ahead of approximate positioning: which cycles of two neighbouring moves
+//! overlap (the blend window), and the checks every cycle of a window must pass before the
+//! run commits to it.
+//!
+//! A window of `b` cycles overlaps the outgoing move's last `b` samples with the incoming
+//! move's first `b`: the incoming move starts `b` cycles before the outgoing one ends, so
+//! both move starts stay on the IPO grid and the program is `b` cycles shorter. `b` is the
+//! largest whole number of cycles that
+//! - lies inside the outgoing move's deceleration and the incoming move's acceleration
+//!   (so the path speed of the sum never exceeds the larger of the two moves' peaks, and
+//!   the TCP's distance from the corner is convex over the window: it never leaves the
+//!   zone);
+//! - meets every criterion of the approximation at the window's start (remaining path ≤
+//!   `dis_mm`, remaining reorientation ≤ `ori_deg`, speed ≤ `vel_pct`, remaining axis travel
+//!   ≤ `ptp_pct` of half) and the same distance criteria for the incoming move at its end;
+//! - with the radius reduced to at most half of the shorter neighbour (ABB's rule): the
+//!   outgoing move's remaining path and the incoming move's path so far are each at most
+//!   half of the move;
+//! - leaves the outgoing move's own incoming window alone (no cycle in three moves).
+//!
+//! The checks ([`WindowBounds`]) are the ones the tests hold every blended cycle to: the
+//! axis limits (by the cycle's own checks), `[joints]`, the zone, the path speed and the
+//! reorientation rate. A window that fails them is halved until it passes or vanishes (an
+//! exact stop), so the limits hold by construction, not by hope.
+
+use rho3_t35::consts::RAD_TO_DEG;
+use rho3_t35::cp::{CpMove, Geometry, PtpMove};
+use rho3_t35::df_lin::Ori;
+use rho3_t35::frame::Frame;
+use rho3_t35::geom::{norm, rot_angle_between, sub};
+use rho3_t35::timelaw::TimeLaw;
+
+use crate::approx::Approx;
+
+/// Relative slack of the window checks (dimensionless), as the axis checks'
+/// [`rho3_t35::cp::LIMIT_TOL_REL`]: rounding of the differences, not a margin.
+pub const WINDOW_TOL_REL: f64 = 1e-9;
+/// Absolute slack of the zone check (mm, or deg for a PTP zone): rounding of the sums.
+pub const ZONE_TOL_ABS: f64 = 1e-9;
+
+/// Path length of a CP move (mm).
+pub fn length(m: &CpMove) -> f64 {
+    match &m.geom {
+        Geometry::Lin(p) => p.length(),
+        Geometry::Circ(c) => c.length(),
+    }
+}
+
+/// Total reorientation extent of a CP move (deg): swivel, roll and, for `path`, the turn of
+/// the path frame; an upper bound of the rotation angle's growth per unit of r.
+fn ori_extent(m: &CpMove) -> f64 {
+    let rot = match &m.geom {
+        Geometry::Lin(p) => *p,
+        Geometry::Circ(c) => c.rot,
+    };
+    let mut e = (rot.theta.abs() + rot.phi.abs()) * RAD_TO_DEG;
+    if let (Ori::Path, Geometry::Circ(c)) = (m.ori, &m.geom) {
+        e += c.angle.abs() * RAD_TO_DEG;
+    }
+    e
+}
+
+/// Peak dr/dt on the controller's clock (1/s): the planned peak, stretched as the samples are.
+fn peak_rate(l: &TimeLaw) -> f64 {
+    l.vel * l.scale
+}
+
+/// dr/dt at sample `k` on the controller's clock (1/s).
+fn rate_at(l: &TimeLaw, k: u32) -> f64 {
+    l.at(k as f64 * l.ipo * l.scale).1 * l.scale
+}
+
+/// Most cycles a window may have from the phases alone: within the outgoing move's
+/// deceleration and the incoming move's acceleration, and after the outgoing move's own
+/// incoming window `b_in`.
+fn phase_bound(out: &TimeLaw, inn: &TimeLaw, b_in: u32) -> u32 {
+    let t = out.decel_time().min(inn.accel_time());
+    let b = (t / out.ipo * (1.0 + WINDOW_TOL_REL)).floor();
+    let b = if b.is_finite() && b > 0.0 {
+        b as u32
+    } else {
+        0
+    };
+    b.min(out.cycles.saturating_sub(b_in)).min(inn.cycles)
+}
+
+/// A planned window and why it is smaller than asked, if it is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Window {
+    /// Cycles of overlap.
+    pub cycles: u32,
+    /// The outgoing move's remaining path at the window's start (mm; CP), or remaining
+    /// fraction of its travel in percent of half (PTP).
+    pub at_start: f64,
+    /// The reason it is less than the request (radius halved to the shorter neighbour, the
+    /// phases of the time laws).
+    pub reduced: Option<String>,
+}
+
+/// The window of a CP pair for `a` (the outgoing move's approximation); `b_in` the
+/// outgoing move's own incoming window.
+pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u32) -> Window {
+    let (l1, l2) = (length(out), length(inn));
+    let half = 0.5 * l1.min(l2);
+    let mut reduced = None;
+    let radius = match a.dis_mm {
+        Some(d) if d > half => {
+            reduced = Some(format!(
+                "radius reduced to half of the shorter neighbour ({:.1} mm)",
+                l1.min(l2)
+            ));
+            half
+        }
+        Some(d) => d,
+        None => half,
+    };
+    let phase = phase_bound(&out.law, &inn.law, b_in);
+    let n1 = out.law.cycles;
+    let ok = |b: u32| {
+        let k1 = n1 - b;
+        let r1 = out.law.r_sample(k1);
+        let r2 = inn.law.r_sample(b);
+        if l1 * (1.0 - r1) > radius * (1.0 + WINDOW_TOL_REL)
+            || l2 * r2 > radius * (1.0 + WINDOW_TOL_REL)
+        {
+            return false;
+        }
+        if l1 * (1.0 - r1) > 0.5 * l1 || l2 * r2 > 0.5 * l2 {
+            return false;
+        }
+        if let Some(deg) = a.ori_deg {
+            let o1 = rot_angle_between(&out.target(r1).r, &corner.r) * RAD_TO_DEG;
+            let o2 = rot_angle_between(&inn.target(r2).r, &corner.r) * RAD_TO_DEG;
+            if o1 > deg || o2 > deg {
+                return false;
+            }
+        }
+        if let Some(p) = a.vel_pct {
+            if rate_at(&out.law, k1) > p / 100.0 * peak_rate(&out.law) * (1.0 + WINDOW_TOL_REL) {
+                return false;
+            }
+        }
+        true
+    };
+    let mut b = phase;
+    while b > 0 && !ok(b) {
+        b -= 1;
+    }
+    if b > 0 && reduced.is_none() && a.dis_mm.is_some() {
+        let left = l1 * (1.0 - out.law.r_sample(n1 - b));
+        // The time laws' phases, not the radius, bound the window.
+        if b == phase && left + 1e-6 < radius {
+            reduced = Some(format!(
+                "window bound by braking and starting ({:.3} s)",
+                b as f64 * out.law.ipo
+            ));
+        }
+    }
+    Window {
+        cycles: b,
+        at_start: l1 * (1.0 - out.law.r_sample(n1 - b)),
+        reduced,
+    }
+}
+
+/// The window of a PTP pair for `ptp_pct` (percent of half of each move's travel).
+pub fn ptp_window(out: &PtpMove, inn: &PtpMove, ptp_pct: f64, b_in: u32) -> Window {
+    let frac = 0.5 * ptp_pct / 100.0;
+    let phase = phase_bound(&out.law, &inn.law, b_in);
+    let n1 = out.law.cycles;
+    let ok = |b: u32| {
+        1.0 - out.law.r_sample(n1 - b) <= frac * (1.0 + WINDOW_TOL_REL)
+            && inn.law.r_sample(b) <= frac * (1.0 + WINDOW_TOL_REL)
+    };
+    let mut b = phase;
+    while b > 0 && !ok(b) {
+        b -= 1;
+    }
+    let left = 1.0 - out.law.r_sample(n1 - b);
+    let reduced = if b > 0 && b == phase && left + 1e-9 < frac {
+        Some(format!(
+            "window bound by braking and starting ({:.3} s)",
+            b as f64 * out.law.ipo
+        ))
+    } else {
+        None
+    };
+    Window {
+        cycles: b,
+        at_start: 200.0 * left,
+        reduced,
+    }
+}
+
+/// What every cycle of a window must keep, besides the axis limits and `[joints]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WindowBounds {
+    /// A CP window.
+    Cp {
+        /// The corner (mm).
+        corner: [f64; 3],
+        /// The zone radius (mm): the larger of the outgoing move's path left and the
+        /// incoming move's path done over the window.
+        zone_mm: f64,
+        /// The larger of the two moves' planned peak path speeds (mm/s), ≤ the programmed.
+        speed: f64,
+        /// The larger of the two moves' planned peak reorientation rates (deg/s).
+        ori_rate: f64,
+    },
+    /// A PTP window.
+    Ptp {
+        /// The corner axes (deg).
+        corner: [f64; 6],
+        /// Per axis, the larger of the outgoing travel left and the incoming travel done
+        /// over the window (deg).
+        zone_deg: [f64; 6],
+    },
+}
+
+impl WindowBounds {
+    /// The bounds of a CP window of `b` cycles.
+    pub fn cp(out: &CpMove, inn: &CpMove, corner: &Frame, b: u32) -> WindowBounds {
+        let (l1, l2) = (length(out), length(inn));
+        let zone =
+            (l1 * (1.0 - out.law.r_sample(out.law.cycles - b))).max(l2 * inn.law.r_sample(b));
+        WindowBounds::Cp {
+            corner: corner.p,
+            zone_mm: zone,
+            speed: (l1 * peak_rate(&out.law)).max(l2 * peak_rate(&inn.law)),
+            ori_rate: (ori_extent(out) * peak_rate(&out.law))
+                .max(ori_extent(inn) * peak_rate(&inn.law)),
+        }
+    }
+
+    /// The bounds of a PTP window of `b` cycles.
+    pub fn ptp(out: &PtpMove, inn: &PtpMove, b: u32) -> WindowBounds {
+        let left = 1.0 - out.law.r_sample(out.law.cycles - b);
+        let done = inn.law.r_sample(b);
+        WindowBounds::Ptp {
+            corner: core::array::from_fn(|i| out.to[i]),
+            zone_deg: core::array::from_fn(|i| {
+                ((out.to[i] - out.from[i]).abs() * left).max((inn.to[i] - inn.from[i]).abs() * done)
+            }),
+        }
+    }
+
+    /// The first bound the cycle from `prev` (the previous cycle's target, X..T) to `cur`
+    /// (target, and commanded axes for PTP) breaks, as a message; `dt` the IPO cycle (s).
+    pub fn check(&self, prev: &Frame, cur: &Frame, mk: &[f64], dt: f64) -> Option<String> {
+        let slack = 1.0 + WINDOW_TOL_REL;
+        match self {
+            WindowBounds::Cp {
+                corner,
+                zone_mm,
+                speed,
+                ori_rate,
+            } => {
+                let d = norm(&sub(&cur.p, corner));
+                if d > zone_mm * slack + ZONE_TOL_ABS {
+                    return Some(format!(
+                        "the TCP leaves the zone: {d:.6} mm > {zone_mm:.6} mm"
+                    ));
+                }
+                let v = norm(&sub(&cur.p, &prev.p)) / dt;
+                if v > speed * slack {
+                    return Some(format!("path speed {v:.3} mm/s > {speed:.3} mm/s"));
+                }
+                let w = rot_angle_between(&cur.r, &prev.r) * RAD_TO_DEG / dt;
+                if w > ori_rate * slack + ZONE_TOL_ABS / dt {
+                    return Some(format!(
+                        "reorientation rate {w:.3} deg/s > {ori_rate:.3} deg/s"
+                    ));
+                }
+                None
+            }
+            WindowBounds::Ptp { corner, zone_deg } => {
+                for i in 0..6 {
+                    let d = (mk[i] - corner[i]).abs();
+                    if d > zone_deg[i] * slack + ZONE_TOL_ABS {
+                        return Some(format!(
+                            "A{} leaves the zone: {d:.6}° > {:.6}°",
+                            i + 1,
+                            zone_deg[i]
+                        ));
+                    }
+                }
+                None
+            }
+        }
+    }
+}
