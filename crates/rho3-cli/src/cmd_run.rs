@@ -39,9 +39,24 @@ pub struct OutArgs {
 /// `rho3 run`.
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    /// Program TOML file [default: the embedded fixtures/programs/press_tending.toml].
+    /// Program TOML file, `-` for standard input [default: the embedded
+    /// fixtures/programs/press_tending.toml].
     #[arg(value_name = "PROGRAM.toml")]
     pub program: Option<PathBuf>,
+    /// Program override (percent of every move's speeds, on top of its own override_pct),
+    /// 0 < PCT <= 100.
+    #[arg(long = "override", value_name = "PCT", allow_negative_numbers = true)]
+    pub override_pct: Option<f64>,
+    /// IPO cycle (ms), 0.1 to 100, instead of the program's ipo_ms.
+    #[arg(long, value_name = "MS", allow_negative_numbers = true)]
+    pub ipo_ms: Option<f64>,
+    /// Time law, instead of the program's profile.
+    #[arg(long, value_enum)]
+    pub profile: Option<ProfileArg>,
+    /// Exact stops everywhere: every approximation the program asks for is reported and
+    /// ignored (to compare cycle times with the blended run).
+    #[arg(long)]
+    pub no_approx: bool,
     #[command(flatten)]
     pub out: OutArgs,
 }
@@ -149,13 +164,58 @@ fn program_error(errs: Vec<rho3_md::MdError>) -> CliError {
     )
 }
 
+/// The file name messages use for a program read from standard input.
+pub const STDIN_NAME: &str = "<stdin>";
+
 /// `rho3 run [PROGRAM]`.
 pub fn run_program(a: &RunArgs, quiet: bool) -> Result<bool, CliError> {
-    let program = match &a.program {
+    let mut program = match &a.program {
+        Some(p) if p.as_os_str() == "-" => {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut std::io::stdin(), &mut text)
+                .map_err(|e| CliError::Usage(format!("{STDIN_NAME}: cannot read: {e}")))?;
+            rho3_motion::parse_program(&text, STDIN_NAME).map_err(program_error)?
+        }
         Some(p) => rho3_motion::load_program(p).map_err(program_error)?,
         None => rho3_motion::press_tending(),
     };
-    execute(&program, &a.out, quiet)
+    if let Some(ov) = a.override_pct {
+        if !(ov > 0.0 && ov <= 100.0) {
+            return Err(range_error(SingleKey::Override, ov));
+        }
+        for m in &mut program.moves {
+            m.override_pct *= ov / 100.0;
+        }
+    }
+    if let Some(ms) = a.ipo_ms {
+        if !rho3_motion::program::ipo_ms_ok(ms) {
+            return Err(range_error(SingleKey::IpoMs, ms));
+        }
+        program.ipo_s = ms / 1000.0;
+    }
+    if let Some(p) = a.profile {
+        program.profile = profile_of(p);
+    }
+    let opts = rho3_motion::RunOptions {
+        no_approx: a.no_approx,
+    };
+    execute(&program, &a.out, &opts, quiet)
+}
+
+fn range_error(key: SingleKey, got: f64) -> CliError {
+    CliError::Usage(format!(
+        "{} {}, got {}",
+        flag(key),
+        key.rule(),
+        rho3_md::tree::fmt_num(got)
+    ))
+}
+
+fn profile_of(p: ProfileArg) -> Profile {
+    match p {
+        ProfileArg::Trapezoid => Profile::Trapezoid,
+        ProfileArg::Scurve => Profile::SCurve,
+    }
 }
 
 /// The command-line name of a single move's value.
@@ -186,20 +246,12 @@ pub fn run_one(a: &MoveArgs, via: Option<[f64; 3]>, quiet: bool) -> Result<bool,
         accel_mm_s2: a.accel,
         ori: a.ori,
         ipo_ms: a.ipo_ms,
-        profile: match a.profile {
-            ProfileArg::Trapezoid => Profile::Trapezoid,
-            ProfileArg::Scurve => Profile::SCurve,
-        },
+        profile: profile_of(a.profile),
         override_pct: a.override_pct,
         ..SingleMove::new(start, a.to)
     };
     let program = Program::single_move(&m, &md).map_err(|e| match e {
-        SingleMoveError::Range { key, got } => CliError::Usage(format!(
-            "{} {}, got {}",
-            flag(key),
-            key.rule(),
-            rho3_md::tree::fmt_num(got)
-        )),
+        SingleMoveError::Range { key, got } => range_error(key, got),
         SingleMoveError::PathOnLin => CliError::Usage("--ori path is for `rho3 circ` only".into()),
         SingleMoveError::StartPose(e) => {
             CliError::Usage(format!("--from: the pose has no solution: {e}"))
@@ -207,7 +259,7 @@ pub fn run_one(a: &MoveArgs, via: Option<[f64; 3]>, quiet: bool) -> Result<bool,
         SingleMoveError::Md(e) => CliError::Md(e),
         other => CliError::Usage(other.to_string()),
     })?;
-    execute(&program, &a.out, quiet)
+    execute(&program, &a.out, &rho3_motion::RunOptions::default(), quiet)
 }
 
 impl MoveArgs {
@@ -228,7 +280,12 @@ fn progress_bar(moves: usize, quiet: bool) -> ProgressBar {
 
 /// Runs, prints the summary, writes the CSV and the plot. `Ok(true)`: ran to the end.
 /// Every output path is checked before the run; the files are written together at the end.
-fn execute(program: &Program, o: &OutArgs, quiet: bool) -> Result<bool, CliError> {
+fn execute(
+    program: &Program,
+    o: &OutArgs,
+    opts: &rho3_motion::RunOptions,
+    quiet: bool,
+) -> Result<bool, CliError> {
     let format = o.plot.as_deref().map(Format::of).transpose()?;
     let mut outputs = Outputs::new();
     let csv = o.csv.as_deref().map(|p| outputs.add(p)).transpose()?;
@@ -240,7 +297,7 @@ fn execute(program: &Program, o: &OutArgs, quiet: bool) -> Result<bool, CliError
     let (md, md_name) = load_md(o.md.as_deref())?;
     let pb = progress_bar(program.moves.len(), quiet);
     let mut last_no = 0;
-    let run = rho3_motion::run(program, &md, &mut |p| {
+    let run = rho3_motion::run_with(program, &md, opts, &mut |p| {
         if p.no != last_no {
             pb.set_position(p.no as u64 - 1);
             last_no = p.no;

@@ -192,6 +192,60 @@ pub fn ptp_window(out: &PtpMove, inn: &PtpMove, ptp_pct: f64, b_in: u32) -> Wind
     }
 }
 
+/// The window of a PTP–CP pair (`ptp_first`) or CP–PTP pair, blended in joint space. The
+/// PTP side keeps `ptp_pct` of half its travel (PTP → CP; half when not given), the CP side
+/// `dis_mm`, `ori_deg` and `vel_pct` (CP → PTP) and at most half its path either way.
+pub fn mixed_window(ptp: &PtpMove, cp: &CpMove, ptp_first: bool, a: &Approx, b_in: u32) -> Window {
+    let (out, inn) = if ptp_first {
+        (&ptp.law, &cp.law)
+    } else {
+        (&cp.law, &ptp.law)
+    };
+    let phase = phase_bound(out, inn, b_in);
+    let l = length(cp);
+    let frac = if ptp_first {
+        0.5 * a.ptp_pct.unwrap_or(100.0) / 100.0
+    } else {
+        0.5
+    };
+    let radius = a.dis_mm.unwrap_or(f64::INFINITY).min(0.5 * l);
+    let n1 = out.cycles;
+    let ok = |b: u32| {
+        let r1 = out.r_sample(n1 - b);
+        let r2 = inn.r_sample(b);
+        let (ptp_left, cp_part) = if ptp_first {
+            (1.0 - r1, l * r2)
+        } else {
+            (r2, l * (1.0 - r1))
+        };
+        if ptp_left > frac * (1.0 + WINDOW_TOL_REL) || cp_part > radius * (1.0 + WINDOW_TOL_REL) {
+            return false;
+        }
+        if !ptp_first {
+            if let Some(p) = a.vel_pct {
+                if rate_at(out, n1 - b) > p / 100.0 * peak_rate(out) * (1.0 + WINDOW_TOL_REL) {
+                    return false;
+                }
+            }
+        }
+        true
+    };
+    let mut b = phase;
+    while b > 0 && !ok(b) {
+        b -= 1;
+    }
+    let at_start = if ptp_first {
+        200.0 * (1.0 - out.r_sample(n1 - b))
+    } else {
+        l * (1.0 - out.r_sample(n1 - b))
+    };
+    Window {
+        cycles: b,
+        at_start,
+        reduced: None,
+    }
+}
+
 /// What every cycle of a window must keep, besides the axis limits and `[joints]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum WindowBounds {
@@ -206,6 +260,14 @@ pub enum WindowBounds {
         speed: f64,
         /// The larger of the two moves' planned peak reorientation rates (deg/s).
         ori_rate: f64,
+    },
+    /// A PTP–CP or CP–PTP window: the TCP within the sphere around the corner through the
+    /// farther of the two window ends (mm).
+    Mixed {
+        /// The corner (mm).
+        corner: [f64; 3],
+        /// The zone radius (mm).
+        zone_mm: f64,
     },
     /// A PTP window.
     Ptp {
@@ -269,6 +331,15 @@ impl WindowBounds {
                 if w > ori_rate * slack + ZONE_TOL_ABS / dt {
                     return Some(format!(
                         "reorientation rate {w:.3} deg/s > {ori_rate:.3} deg/s"
+                    ));
+                }
+                None
+            }
+            WindowBounds::Mixed { corner, zone_mm } => {
+                let d = norm(&sub(&cur.p, corner));
+                if d > zone_mm * slack + ZONE_TOL_ABS {
+                    return Some(format!(
+                        "the TCP leaves the zone: {d:.6} mm > {zone_mm:.6} mm"
                     ));
                 }
                 None

@@ -9,6 +9,7 @@ use std::fmt::Write as _;
 use rho3_io::number::write_f64;
 use rho3_t35::timelaw::Profile;
 
+use crate::approx::Applied;
 use crate::run::Run;
 
 /// Median and maximum of a sample (0 for none).
@@ -97,6 +98,20 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
             pcts.join(" ")
         );
     }
+    if run.moves.iter().any(|m| m.approx.is_some()) {
+        let _ = writeln!(s, "approximation (requested -> applied):");
+        for m in run.moves.iter().filter(|m| m.approx.is_some()) {
+            let name: String = m.name.chars().take(22).collect();
+            let _ = writeln!(
+                s,
+                "{:>3}  {:<22} {} -> {}",
+                m.no,
+                name,
+                m.approx.as_deref().unwrap_or(""),
+                applied_text(&m.applied)
+            );
+        }
+    }
     let recs = &run.records[1.min(run.records.len())..];
     let cycles = recs.len();
     let dev_mm = recs.iter().map(|r| r.dev_mm).fold(0.0, f64::max);
@@ -164,6 +179,30 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
     s
 }
 
+/// What a run did with a requested approximation, for the summary.
+pub fn applied_text(a: &Applied) -> String {
+    match a {
+        Applied::ExactStop => "exact stop".into(),
+        Applied::Ignored(why) => format!("ignored ({why})"),
+        Applied::Blended {
+            window_s,
+            dis_mm,
+            pct,
+            reduced,
+        } => {
+            let at = match (dis_mm, pct) {
+                (Some(d), _) => format!(" from {d:.1} mm before the point"),
+                (None, Some(p)) => format!(" from {p:.1} % of half the travel left"),
+                _ => String::new(),
+            };
+            let why = reduced
+                .as_deref()
+                .map_or(String::new(), |r| format!("; {r}"));
+            format!("blended {window_s:.3} s{at}{why}")
+        }
+    }
+}
+
 /// The per-cycle CSV, in the number format of the point files (`rho3 diff` compares it:
 /// rows by `id`, `trans_err` exactly, `rk4..rk6` modulo 360).
 pub fn csv_text(run: &Run) -> String {
@@ -217,8 +256,30 @@ mod tests {
             4,
             "{s}"
         );
-        assert!(s.contains("\ntotal: 9 moves, 928 cycles, 11.136 s,"), "{s}");
+        assert!(s.contains("\ntotal: 9 moves, 779 cycles, 9.348 s,"), "{s}");
         assert!(s.ends_with("result: complete\n"), "{s}");
+        // Every requested approximation has its line; the exact-stop run is the old one.
+        assert!(s.contains("\napproximation (requested -> applied):\n  1  above infeed table     ptp 100 % -> blended 0.252 s"), "{s}");
+        assert_eq!(
+            s.lines().filter(|l| l.contains(" -> blended ")).count(),
+            5,
+            "{s}"
+        );
+        let exact = crate::run_with(
+            &p,
+            &rho3_md::piap120(),
+            &crate::RunOptions { no_approx: true },
+            &mut |_| {},
+        )
+        .unwrap();
+        let e = summary(&exact, "p.toml", "m.toml", p.profile);
+        assert!(e.contains("\ntotal: 9 moves, 928 cycles, 11.136 s,"), "{e}");
+        assert!(
+            e.contains(
+                "  3  lift, level the blank  dis 200 mm -> ignored (--no-approx: exact stop)\n"
+            ),
+            "{e}"
+        );
         let c = csv_text(&run);
         assert_eq!(c.lines().count(), run.records.len() + 1);
         assert!(c.starts_with("id,move,k,t_s,r,mk1,"), "{c}");

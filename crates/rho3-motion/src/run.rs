@@ -14,7 +14,9 @@
 use std::time::Instant;
 
 use rho3_md::{Joints, Loc, MachineData, MdError};
-use rho3_t35::blend::{cp_blend_step, cp_blend_target, frame_deviation, ptp_blend_step};
+use rho3_t35::blend::{
+    cp_blend_step, cp_blend_target, frame_deviation, mixed_blend_step, ptp_blend_step,
+};
 use rho3_t35::consts::{DEG_TO_RAD, RK_O, RK_T};
 use rho3_t35::cp::{
     cp_deviation, cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Cycle, PlanError,
@@ -22,13 +24,14 @@ use rho3_t35::cp::{
 };
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::{Frame, Vec3};
+use rho3_t35::geom::{norm, sub};
 use rho3_t35::{TransErr, REALFELD, TTRAFO_GLOBAL};
 
 use crate::approx::Applied;
 use crate::limits::{
     check_end, near_cause, ptp_target, soft_limit, LimitHit, ReachError, TargetError,
 };
-use crate::lookahead::{cp_window, length, ptp_window, Window, WindowBounds};
+use crate::lookahead::{cp_window, length, mixed_window, ptp_window, Window, WindowBounds};
 use crate::program::{Move, MoveKind, Program, PtpTarget};
 
 /// One IPO cycle of a run.
@@ -230,6 +233,8 @@ struct Blend {
     corner: Frame,
     /// Window cycles.
     b: u32,
+    /// The corner's state (axes and O, A, T): where a PTP → CP blend's CP axes start.
+    corner_st: AxisState,
 }
 
 /// Where a move is planned from: the axes (and O, A, T) reached or the corner's, and the
@@ -247,6 +252,8 @@ struct Runner<'p> {
     joints: Option<Joints>,
     out: Run,
     st: AxisState,
+    /// In a PTP–CP window: the axes the CP move alone would command.
+    virt: AxisState,
     cycle: u32,
 }
 
@@ -286,6 +293,7 @@ pub fn run_with(
             stop: None,
         },
         st: AxisState::at_rest(realfeld(&program.start), [0.0; 3]),
+        virt: AxisState::at_rest(realfeld(&program.start), [0.0; 3]),
         cycle: 0,
     };
     r.go(opts, progress);
@@ -407,6 +415,7 @@ impl Runner<'_> {
                 // The window's cycles on a copy first; a window that breaks a bound halves.
                 match self.dry_run(&planned, &bl) {
                     Ok(()) => {
+                        self.virt = virt_start(&planned, &bl, &self.st);
                         for j in 1..=bl.b {
                             if !self.blend_cycle(no, mv, &planned, &bl, j, n, progress) {
                                 return;
@@ -566,17 +575,14 @@ impl Runner<'_> {
                 Some(pct) => ptp_window(p1, p2, pct, b_in),
                 None => return (None, Applied::Ignored("a PTP blends with ptp_pct".into())),
             },
-            (Planned::Ptp(_), Planned::Cp(_)) => {
-                return (
-                    None,
-                    Applied::Ignored("PTP–CP blends are not implemented yet: exact stop".into()),
-                )
-            }
-            (Planned::Cp(_), Planned::Ptp(_)) => {
-                return (
-                    None,
-                    Applied::Ignored("CP–PTP blends are not implemented yet: exact stop".into()),
-                )
+            (Planned::Ptp(p), Planned::Cp(c)) | (Planned::Cp(c), Planned::Ptp(p)) => {
+                if c.ori == Ori::Joint {
+                    return (
+                        None,
+                        Applied::Ignored("`joint` orientation is not blended: exact stop".into()),
+                    );
+                }
+                mixed_window(p, c, matches!(cur, Planned::Ptp(_)), &a, b_in)
             }
         };
         if w.cycles == 0 {
@@ -594,6 +600,7 @@ impl Runner<'_> {
                 next,
                 corner,
                 b: w.cycles,
+                corner_st,
             }),
             Applied::Blended {
                 window_s: w.cycles as f64 * program.ipo_s,
@@ -644,7 +651,16 @@ impl Runner<'_> {
         self.cycle += 1;
         let k = n - bl.b + j;
         let t0 = Instant::now();
-        let step = blend_step(&mut self.g, planned, bl, k, j, &mut self.st, &self.limits);
+        let step = blend_step(
+            &mut self.g,
+            planned,
+            bl,
+            k,
+            j,
+            &mut self.virt,
+            &mut self.st,
+            &self.limits,
+        );
         let compute_ns = t0.elapsed().as_nanos() as u64;
         let dev = match (planned, &bl.next, step.cycle.trans_err) {
             (Planned::Cp(a), Planned::Cp(b), 0) => {
@@ -752,11 +768,35 @@ impl Runner<'_> {
     fn dry_run(&self, planned: &Planned, bl: &Blend) -> Result<(), String> {
         let mut g = self.g;
         let mut st = self.st;
+        let mut virt = virt_start(planned, bl, &self.st);
         let n = planned.cycles();
         let bounds = match (planned, &bl.next) {
             (Planned::Cp(a), Planned::Cp(b)) => WindowBounds::cp(a, b, &bl.corner, bl.b),
             (Planned::Ptp(a), Planned::Ptp(b)) => WindowBounds::ptp(a, b, bl.b),
-            _ => return Err("no blend of these kinds".into()),
+            (Planned::Ptp(p), Planned::Cp(c)) => {
+                let mut w = g;
+                let start = tcp_rk(&mut w, &p.axes(p.law.r_sample(n - bl.b)), &st.oat)
+                    .map_err(|e| e.to_string())?;
+                let end = c.target(c.law.r_sample(bl.b)).p;
+                let d0 = norm(&sub(&[start[0], start[1], start[2]], &bl.corner.p));
+                let d1 = norm(&sub(&end, &bl.corner.p));
+                WindowBounds::Mixed {
+                    corner: bl.corner.p,
+                    zone_mm: d0.max(d1),
+                }
+            }
+            (Planned::Cp(c), Planned::Ptp(p)) => {
+                let mut w = g;
+                let start = c.target(c.law.r_sample(n - bl.b)).p;
+                let end = tcp_rk(&mut w, &p.axes(p.law.r_sample(bl.b)), &st.oat)
+                    .map_err(|e| e.to_string())?;
+                let d0 = norm(&sub(&start, &bl.corner.p));
+                let d1 = norm(&sub(&[end[0], end[1], end[2]], &bl.corner.p));
+                WindowBounds::Mixed {
+                    corner: bl.corner.p,
+                    zone_mm: d0.max(d1),
+                }
+            }
         };
         let mut prev = self
             .out
@@ -764,7 +804,16 @@ impl Runner<'_> {
             .last()
             .map_or(Frame::IDENTITY, |r| frame_of(&r.target));
         for j in 1..=bl.b {
-            let step = blend_step(&mut g, planned, bl, n - bl.b + j, j, &mut st, &self.limits);
+            let step = blend_step(
+                &mut g,
+                planned,
+                bl,
+                n - bl.b + j,
+                j,
+                &mut virt,
+                &mut st,
+                &self.limits,
+            );
             if let Some(s) = step.stop {
                 return Err(s.to_string());
             }
@@ -794,22 +843,32 @@ impl Runner<'_> {
     }
 }
 
+/// Where the CP axes of a PTP–CP window start: the corner's (PTP → CP), or the axes
+/// reached (CP → PTP, whose CP axes run on from there).
+fn virt_start(planned: &Planned, bl: &Blend, st: &AxisState) -> AxisState {
+    match planned {
+        Planned::Ptp(_) => bl.corner_st,
+        Planned::Cp(_) => *st,
+    }
+}
+
 /// One blended cycle: sample `k` of the outgoing move, `j` of the incoming.
+#[allow(clippy::too_many_arguments)]
 fn blend_step(
     g: &mut TTRAFO_GLOBAL,
     planned: &Planned,
     bl: &Blend,
     k: u32,
     j: u32,
+    virt: &mut AxisState,
     st: &mut AxisState,
     lim: &AxisLimits,
 ) -> Step {
     match (planned, &bl.next) {
         (Planned::Cp(a), Planned::Cp(b)) => cp_blend_step(g, a, k, b, j, &bl.corner, st, lim),
         (Planned::Ptp(a), Planned::Ptp(b)) => ptp_blend_step(g, a, k, b, j, st, lim),
-        // The look-ahead makes no other blend; a plain cycle of the outgoing move.
-        (Planned::Cp(a), _) => cp_step(g, a, k, st, lim),
-        (Planned::Ptp(a), _) => ptp_step(g, a, k, st, lim),
+        (Planned::Ptp(p), Planned::Cp(c)) => mixed_blend_step(g, p, c, true, k, j, virt, st, lim),
+        (Planned::Cp(c), Planned::Ptp(p)) => mixed_blend_step(g, p, c, false, k, j, virt, st, lim),
     }
 }
 
@@ -1134,6 +1193,78 @@ mod tests {
         let text = text.replace("180.0]\n", "180.0]\ncfg = \"front,up,pos\"\n");
         let r = run_text(&text, &with_joints([-350.0; 6], [350.0; 6]));
         assert!(r.stop.is_none(), "{:?}", r.stop);
+    }
+
+    /// 20 LIN points 10 mm apart (a zig-zag of ±3 mm across), every one `dis_mm = 30`.
+    fn chain(profile: &str) -> String {
+        let mut t = format!(
+            "[program]\nname = \"chain\"\nprofile = \"{profile}\"\n[start]\naxes_deg = [0.0, 0.0, 0.0, -90.0, 90.0, 0.0]\n\
+             [defaults]\napprox = {{ dis_mm = 30.0 }}\nspeed_mm_s = 1000\n\
+             [[move]]\ntype = \"lin\"\nto = [1300.0, 0.0, 1000.0, 0.0, 0.0, 180.0]\napprox = {{ vel_pct = 1 }}\nspeed_mm_s = 200\n"
+        );
+        for i in 1..=20 {
+            let y = if i % 2 == 0 { 3.0 } else { -3.0 };
+            t.push_str(&format!(
+                "[[move]]\ntype = \"lin\"\nto = [{}.0, {y}, 1000.0, 0.0, 0.0, 180.0]\n",
+                1300 + 10 * i
+            ));
+        }
+        t
+    }
+
+    #[test]
+    fn a_chain_of_short_blended_segments_runs_without_a_stop() {
+        for profile in ["trapezoid", "scurve"] {
+            let md = rho3_md::piap120();
+            let p =
+                parse_program(&chain(profile), "chain.toml").unwrap_or_else(|e| panic!("{}", e[0]));
+            let r = run(&p, &md, &mut |_| {}).unwrap();
+            assert!(r.stop.is_none(), "{profile}: {:?}", r.stop);
+            let exact = run_with(&p, &md, &RunOptions { no_approx: true }, &mut |_| {}).unwrap();
+            // Moves 2..20 blend, radius reduced to half of 10 mm.
+            for m in &r.moves[1..20] {
+                match &m.applied {
+                    Applied::Blended {
+                        dis_mm: Some(d),
+                        reduced,
+                        ..
+                    } => {
+                        assert!(*d <= 5.0 + 1e-9, "{profile} move {}: {d}", m.no);
+                        assert!(
+                            reduced.as_deref().is_some_and(|x| x.contains("half")),
+                            "{profile} move {}: {reduced:?}",
+                            m.no
+                        );
+                    }
+                    other => panic!("{profile} move {}: {other:?}", m.no),
+                }
+            }
+            // The last move's blend is reported and ignored; it ends at rest on its point.
+            assert!(
+                matches!(&r.moves[20].applied, Applied::Ignored(w) if w.starts_with("last move"))
+            );
+            // No stop from the first blend to the end of move 20: the TCP never rests.
+            let first = r.moves[1].first;
+            let last = r.moves[20].first;
+            let slow = r.records[first..last]
+                .iter()
+                .map(|x| x.tcp_speed)
+                .fold(f64::MAX, f64::min);
+            assert!(slow > 1.0, "{profile}: path speed down to {slow} mm/s");
+            for x in &r.records {
+                for i in 0..6 {
+                    assert!(
+                        x.vel[i].abs() <= r.limits.vel[i] * (1.0 + 1e-9)
+                            && x.acc[i].abs() <= r.limits.acc[i] * (1.0 + 1e-9)
+                    );
+                }
+            }
+            // The chain (moves 2..21) against its exact-stop run.
+            let chain_s = |x: &Run| x.duration_s() - x.records[x.moves[1].first].time_s;
+            let (b, e) = (chain_s(&r), chain_s(&exact));
+            assert!(b < 0.85 * e, "{profile}: {b} s blended vs {e} s exact");
+            eprintln!("{profile}: chain {b} s blended, {e} s exact");
+        }
     }
 
     #[test]

@@ -120,6 +120,70 @@ pub fn ptp_blend_step(
     }
 }
 
+/// One cycle of a blend between a PTP and a CP move, in joint space as KUKA blends PTP–LIN
+/// and LIN–PTP: the CP move's own axes `q_cp` (RTRANP35 of its target, seeded with the
+/// previous cycle's `virt`, the axes the CP move alone would command) superposed on the PTP
+/// move's, relative to the corner axes. `ptp_first`: PTP → CP (`k_out` is the PTP's sample,
+/// the corner its goal); else CP → PTP (`k_out` is the CP's sample, the corner the PTP's
+/// start). The record's target is the TCP of the commanded axes (VTRANP35), its `r` the
+/// outgoing move's. `virt` moves on with the CP's axes unless the CP's transformation fails.
+#[allow(clippy::too_many_arguments)]
+pub fn mixed_blend_step(
+    g: &mut TTRAFO_GLOBAL,
+    ptp: &PtpMove,
+    cp: &CpMove,
+    ptp_first: bool,
+    k_out: u32,
+    k_in: u32,
+    virt: &mut AxisState,
+    st: &mut AxisState,
+    lim: &AxisLimits,
+) -> Step {
+    let (k_ptp, k_cp) = if ptp_first {
+        (k_out, k_in)
+    } else {
+        (k_in, k_out)
+    };
+    let r_ptp = ptp.law.r_sample(k_ptp);
+    let r_cp = cp.law.r_sample(k_cp);
+    let r = if ptp_first { r_ptp } else { r_cp };
+    let t = cp.target(r_cp);
+    let eps_ca = g.VAR.v34().EPS_CA;
+    let target = match pose_rk(&t, &virt.oat, eps_ca) {
+        Ok(x) => x,
+        Err(e) => return failed(st, r, [t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e),
+    };
+    let mut rk: REALFELD = [0.0; 20];
+    rk[..6].copy_from_slice(&target);
+    rk[AX_EXT..].copy_from_slice(&virt.mk[AX_EXT..]);
+    let mut q_cp = virt.mk;
+    let iter = match g.rtran(&rk, &mut q_cp) {
+        Ok(it) => it,
+        Err(e) => return failed(st, r, target, e),
+    };
+    virt.mk = q_cp;
+    virt.oat = [target[3], target[4], target[5]];
+    let q_ptp = ptp.axes(r_ptp);
+    let corner = if ptp_first { &ptp.to } else { &ptp.from };
+    let mut mk = st.mk;
+    for i in 0..6 {
+        mk[i] = q_ptp[i] + q_cp[i] - corner[i];
+    }
+    let mut oat = st.oat;
+    match tcp(g, &mk, &mut oat) {
+        Ok(p) => finish(
+            st,
+            r,
+            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
+            mk,
+            iter,
+            ptp.law.ipo,
+            lim,
+        ),
+        Err(e) => failed(st, r, [0.0; 6], e),
+    }
+}
+
 /// Deviation of a cycle's axes from a target frame `t`: the TCP of VTRANP35(`mk`) against it,
 /// as (mm, deg). The simulation's check of a blended cycle, as
 /// [`super::cp::cp_deviation`] is of a plain one.
