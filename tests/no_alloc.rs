@@ -9,6 +9,7 @@
 //! One interpolation cycle of every kind of move (`cp_step` of LIN with each orientation
 //! mode and of CIRC, `ptp_step`) is measured the same way, planned outside the measurement.
 
+use rho3_t35::blend::{cp_blend_step, mixed_blend_step, ptp_blend_step};
 use rho3_t35::consts::{DEFAULT_MAX_ITER, DEFAULT_TOL_POS, DEG_TO_RAD};
 use rho3_t35::cp::{cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Dyn, PtpMove};
 use rho3_t35::df_lin::Ori;
@@ -236,4 +237,75 @@ fn one_interpolation_cycle_allocates_nothing() {
         assert_eq!(m.count_total, 0, "ptp_step allocated, cycle {k}");
     }
     assert_eq!(st.mk, mk2);
+    // Blend windows: a LIN into a CIRC, a PTP into a PTP, a PTP into the LIN (and back).
+    let plan = |g: &mut rho3_t35::TTRAFO_GLOBAL, a: &Frame, aux, b: &Frame| {
+        CpMove::plan(
+            g,
+            &mk1,
+            a,
+            aux,
+            b,
+            Ori::Var,
+            &lim,
+            &axis,
+            Profile::Trapezoid,
+            100.0,
+            0.012,
+        )
+        .unwrap()
+    };
+    let lin = plan(g, &t1, None, &t2);
+    let back = plan(g, &t2, Some(&t_aux.p), &t1);
+    let out_ptp =
+        PtpMove::plan(&mk1, &mk2, &axis, 100.0, 100.0, Profile::Trapezoid, 0.012).unwrap();
+    let in_ptp = PtpMove::plan(&mk2, &mk1, &axis, 100.0, 100.0, Profile::Trapezoid, 0.012).unwrap();
+    let b = 4u32;
+    let n = lin.law.cycles;
+    let mut st = AxisState::at_rest(mk1, oat1);
+    for k in 1..=n - b {
+        assert!(cp_step(g, &lin, k, &mut st, &axis).stop.is_none());
+    }
+    let (mut v1, mut v2) = (st, st);
+    let mut st2 = st;
+    for j in 1..=b {
+        let m = allocation_counter::measure(|| {
+            let s = cp_blend_step(g, &lin, n - b + j, &back, j, &t2, &mut st, &axis);
+            std::hint::black_box(&s);
+            let s = ptp_blend_step(
+                g,
+                &out_ptp,
+                out_ptp.law.cycles.saturating_sub(b) + j,
+                &in_ptp,
+                j,
+                &mut st2,
+                &axis,
+            );
+            std::hint::black_box(&s);
+            let s = mixed_blend_step(
+                g,
+                &in_ptp,
+                &lin,
+                true,
+                in_ptp.law.cycles.saturating_sub(b) + j,
+                j,
+                &mut v1,
+                &mut st2,
+                &axis,
+            );
+            std::hint::black_box(&s);
+            let s = mixed_blend_step(
+                g,
+                &in_ptp,
+                &lin,
+                false,
+                n - b + j,
+                j,
+                &mut v2,
+                &mut st2,
+                &axis,
+            );
+            std::hint::black_box(&s);
+        });
+        assert_eq!(m.count_total, 0, "a blend step allocated, window cycle {j}");
+    }
 }

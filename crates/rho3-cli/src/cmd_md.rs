@@ -232,7 +232,10 @@ fn render(md: &MachineData, name: &str, g: &TTRAFO_GLOBAL) -> String {
     row(&mut s, "ZERO_OFS 1..3 (rad)", &v.ZERO_OFS[..3]);
     row(&mut s, "ZERO_OFS 4..6 (rad)", &v.ZERO_OFS[3..]);
     if let Some(j) = &md.joints {
-        let _ = writeln!(s, "\njoints (deg, reporting only)");
+        let _ = writeln!(
+            s,
+            "\njoints (deg, software limit switches of run, lin, circ)"
+        );
         row(&mut s, "min_deg 1..3", &j.min_deg[..3]);
         row(&mut s, "min_deg 4..6", &j.min_deg[3..]);
         row(&mut s, "max_deg 1..3", &j.max_deg[..3]);

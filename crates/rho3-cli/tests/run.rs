@@ -40,10 +40,81 @@ fn the_same_program_twice_gives_byte_identical_csv_that_rho3_diff_accepts() {
         header.ends_with(",rk6,trans_err,iter,dev_mm,dev_deg,tcp_mm_s"),
         "{header}"
     );
-    assert!(text.lines().count() > 900);
+    // The blended run: 779 cycles and the start.
+    assert_eq!(text.lines().count(), 781);
     let out = rho3().arg("diff").arg(&a).arg(&b).output().unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", stdout(&out));
     assert!(stdout(&out).contains("EQUAL"));
+}
+
+#[test]
+fn the_options_of_run_change_the_program_and_no_approx_gives_the_exact_stop_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let exact = dir.path().join("exact.csv");
+    let out = rho3()
+        .args(["run", "-q", "--no-approx", "--csv"])
+        .arg(&exact)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // The exact-stop run of before blending: 928 cycles and the start.
+    assert_eq!(
+        std::fs::read_to_string(&exact).unwrap().lines().count(),
+        930
+    );
+    let out = rho3()
+        .args([
+            "run",
+            "--override",
+            "50",
+            "--ipo-ms",
+            "4",
+            "--profile",
+            "scurve",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let s = stdout(&out);
+    assert!(s.starts_with("rho3 run: press tending (PIAP 120 kg) (<embedded press_tending.toml>) on <embedded piap120.toml>, IPO 4 ms, S-curve\n"), "{s}");
+    for (args, want) in [
+        (
+            ["--override", "0"],
+            "rho3: --override must be in 0 < x <= 100, got 0\n",
+        ),
+        (
+            ["--ipo-ms", "500"],
+            "rho3: --ipo-ms must be 0.1 to 100, got 500\n",
+        ),
+    ] {
+        let out = rho3().arg("run").args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2));
+        assert_eq!(stderr(&out), want);
+    }
+}
+
+#[test]
+fn a_program_on_standard_input_runs_and_its_messages_name_stdin() {
+    let text = rho3_motion::program::PRESS_TENDING_TOML;
+    let out = rho3()
+        .args(["run", "-q", "-"])
+        .write_stdin(text)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let out = rho3()
+        .args(["run", "-"])
+        .write_stdin("[program]\nname = \"t\"\n[start]\naxes_deg = [0, 0, 0, 0, 90, 0]\n[[move]]\ntype = \"lin\"\nto = [1, 2, 3, 0, 0, 0]\nzone = \"z7\"\n")
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let e = stderr(&out);
+    assert!(
+        e.starts_with(
+            "rho3: <stdin>:8:8: move[1].zone: must be fine or one of ABB's zones z0, z1, z5,"
+        ),
+        "{e}"
+    );
 }
 
 #[test]

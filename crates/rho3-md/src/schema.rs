@@ -56,7 +56,7 @@ pub struct MachineData {
     pub tool: Tool,
     /// `[limits]` (optional): the IK tolerances and bound, case 34 of the slot.
     pub limits: LimitsSection,
-    /// `[joints]` (optional): joint ranges, for reporting only.
+    /// `[joints]` (optional): joint ranges, the motion layer's software limit switches.
     pub joints: Option<Joints>,
     /// `[dynamics]` (optional): axis speed, acceleration and jerk limits of the motion layer.
     pub dynamics: DynamicsSection,
@@ -205,8 +205,9 @@ impl LimitsSection {
     }
 }
 
-/// `[joints]`: joint ranges of axes 1..6 (degrees). Reporting only: the transformation does
-/// not enforce them (spec §2: joint limits are the controller's job).
+/// `[joints]`: joint ranges of axes 1..6 (degrees): the software limit switches the motion
+/// layer (`rho3-motion`) enforces. The transformation does not (spec §2: joint limits are the
+/// controller's job).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Joints {
     /// Lower limits.

@@ -160,6 +160,26 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
         us(all_med),
         us(all_max)
     );
+    let mut bl: Vec<u64> = recs
+        .iter()
+        .filter(|r| r.blend_into > 0 && r.iter > 0)
+        .map(|r| r.compute_ns)
+        .collect();
+    let mut plain: Vec<u64> = recs
+        .iter()
+        .filter(|r| r.blend_into == 0 && r.iter > 0)
+        .map(|r| r.compute_ns)
+        .collect();
+    if !bl.is_empty() && !plain.is_empty() {
+        let (bl_med, _) = median_max(&mut bl);
+        let (pl_med, _) = median_max(&mut plain);
+        let _ = writeln!(
+            s,
+            "compute per cycle in blend windows (two DF + RTRANP35 + axis checks): median {}; blended / plain CP cycle = {:.2}",
+            us(bl_med),
+            bl_med as f64 / pl_med.max(1) as f64
+        );
+    }
     if vt_med > 0 {
         let _ = writeln!(
             s,

@@ -11,7 +11,9 @@ use plotters::style::FontStyle;
 use rho3_io::output::{check_extension, Staged};
 use rho3_motion::Run;
 
-use crate::style::{colour, register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED};
+use crate::style::{
+    colour, register_fonts, FONT, LIGHT as BOUNDARY, PALETTE, RED as LIMIT_RED, ZONE,
+};
 use crate::PlotError;
 
 /// Figure size (pixels).
@@ -166,16 +168,30 @@ where
         boundaries(&mut c, &starts, stop_t, 0.0..top)?;
         legend(&mut c)?;
     }
-    // 3. TCP speed.
+    // 3. TCP speed, the blend windows shaded.
+    let zones = blend_windows(run);
     {
-        let top = recs.iter().map(|r| r.tcp_speed).fold(1.0f64, f64::max) * 1.08;
+        let top = recs.iter().map(|r| r.tcp_speed).fold(1.0f64, f64::max) * 1.3;
         let mut c = chart(&panels[2], "TCP speed along the path", 0.0..t_end, 0.0..top)?;
         mesh(&mut c, "time (s)", "TCP speed (mm/s)")?;
+        if !zones.is_empty() {
+            c.draw_series(zones.iter().map(|&(a, b)| {
+                Rectangle::new(
+                    [(recs[a].time_s - run.ipo_s, 0.0), (recs[b].time_s, top)],
+                    ZONE.filled(),
+                )
+            }))?
+            .label("blend window (approximate positioning)")
+            .legend(|(x, y)| Rectangle::new([(x, y - 8), (x + 24, y + 8)], ZONE.filled()));
+        }
         c.draw_series(LineSeries::new(
             t.iter().zip(recs).map(|(&t, r)| (t, r.tcp_speed)),
             BLACK.stroke_width(2),
-        ))?;
+        ))?
+        .label("TCP speed")
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 24, y)], BLACK.stroke_width(3)));
         boundaries(&mut c, &starts, stop_t, 0.0..top)?;
+        legend(&mut c)?;
     }
     // 4. Path deviation, logarithmic; exact zeros (PTP, joint orientation) are left out.
     {
@@ -266,6 +282,19 @@ where
             (cb - hb)..(cb + hb),
         )?;
         mesh(&mut c, axes[a], axes[b])?;
+        // The blend zones under the path: where it leaves the programmed corner.
+        for (i, &(za, zb)) in zones.iter().enumerate() {
+            let pts: Vec<(f64, f64)> = recs[za.saturating_sub(1)..=zb]
+                .iter()
+                .map(|r| (r.target[a], r.target[b]))
+                .collect();
+            let s = c.draw_series(LineSeries::new(pts, ZONE.stroke_width(20)))?;
+            if i == 0 {
+                s.label("blend zone").legend(|(x, y)| {
+                    PathElement::new([(x, y), (x + 24, y)], ZONE.stroke_width(12))
+                });
+            }
+        }
         for m in &run.moves {
             let seg = run.move_records(m.no);
             let from = m.first.saturating_sub(1);
@@ -301,6 +330,26 @@ where
         legend(&mut c)?;
     }
     Ok(())
+}
+
+/// The blend windows of a run: first and last record index of each run of blended cycles.
+fn blend_windows(run: &Run) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut open: Option<usize> = None;
+    for (i, r) in run.records.iter().enumerate() {
+        match (r.blend_into > 0, open) {
+            (true, None) => open = Some(i),
+            (false, Some(a)) => {
+                out.push((a, i - 1));
+                open = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(a) = open {
+        out.push((a, run.records.len() - 1));
+    }
+    out
 }
 
 /// A tick label: no decimals for whole numbers, else one.

@@ -25,6 +25,8 @@ pub const RED: RGBColor = RGBColor(214, 39, 40);
 pub const GREY: RGBColor = RGBColor(127, 127, 127);
 /// Light grid and boundary lines.
 pub const LIGHT: RGBColor = RGBColor(170, 170, 170);
+/// Blend zones and windows of approximate positioning: a pale grey under the data.
+pub const ZONE: RGBColor = RGBColor(205, 205, 205);
 
 /// Colour `i` of the palette (repeating past its end).
 pub fn colour(i: usize) -> RGBColor {
