@@ -61,10 +61,15 @@ pub struct RtranArgs {
     #[command(flatten)]
     pub t: TrafoArgs,
     /// Every solution of each pose, nearest first: one output row per solution (id
-    /// `ID.RANK`), with columns n, rank, cfg, back, below, wrist_neg, index, kuka_s, abb_cfx,
-    /// abb_cf1, abb_cf4, abb_cf6 after `iter`.
+    /// `ID.RANK`), with columns n, rank, cfg, back, below, wrist_neg, index, kuka_s, kuka_t,
+    /// abb_cfx, abb_cf1, abb_cf4, abb_cf6 after `iter`.
     #[arg(long, conflicts_with = "cfg")]
     pub all: bool,
+    /// With --all: every solution and every extra 360° turn of an axis inside the machine
+    /// data's [joints] (the targets a PTP to the pose may pick), nearest first; n = 0 when none
+    /// lies inside.
+    #[arg(long, requires = "all")]
+    pub in_limits: bool,
     /// The nearest solution in one configuration: `front|back,up|down,pos|neg[,INDEX]`,
     /// `S=<0..7>[,INDEX]` (KUKA Status) or `cfx=<0..7>[,INDEX]` (ABB). Without INDEX any
     /// branch index; a row whose pose has no solution there gets TRANS_ERR 15.
@@ -83,6 +88,7 @@ impl RtranArgs {
     /// Which solutions.
     pub fn mode(&self) -> RtranMode {
         match (self.all, self.cfg) {
+            (true, _) if self.in_limits => RtranMode::AllInLimits,
             (true, _) => RtranMode::All,
             (false, Some((c, i))) => RtranMode::Config(c, i),
             (false, None) => RtranMode::Nearest,
@@ -301,6 +307,11 @@ fn through(
     quiet: bool,
 ) -> Result<(RunStats, Option<String>), CliError> {
     let (md, md_name) = load_md(t.md.as_deref())?;
+    if mode == RtranMode::AllInLimits && md.joints.is_none() {
+        return Err(CliError::Usage(format!(
+            "--in-limits: {md_name} has no [joints] ranges"
+        )));
+    }
     let mut t35 = T35::default();
     md.install(&mut t35, t.kin)?;
     let pb = progress(size, quiet);

@@ -316,6 +316,65 @@ fn bad_machine_data_stops_before_any_output() {
         ));
 }
 
+/// `rtran --all --in-limits`: every solution and extra turn inside `[joints]`, each a true
+/// solution inside the ranges, nearest first; without `[joints]` a usage error.
+#[test]
+fn rtran_all_in_limits_lists_the_turns_inside_the_ranges() {
+    let md = "fixtures/md/examples/piap150_limits_joints.toml";
+    let o = rho3()
+        .args([
+            "rtran",
+            "-q",
+            "--all",
+            "--in-limits",
+            "--md",
+            md,
+            "fixtures/cli/poses.csv",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let all = rows(&stdout(&o));
+    let (min, max) = (
+        [-170.0, -60.0, -80.0, -300.0, -120.0, -360.0],
+        [170.0, 85.0, 150.0, 300.0, 120.0, 360.0],
+    );
+    let mut turned = 0;
+    for row in &all[1..] {
+        let n: usize = row[3].parse().unwrap();
+        if n == 0 || row[1] != "0" {
+            continue;
+        }
+        let mk: Vec<f64> = row[16..22].iter().map(|x| x.parse().unwrap()).collect();
+        for k in 0..6 {
+            assert!(
+                mk[k] >= min[k] && mk[k] <= max[k],
+                "{}: A{} = {}",
+                row[0],
+                k + 1,
+                mk[k]
+            );
+        }
+        turned += mk.iter().any(|x| x.abs() > 180.0) as usize;
+    }
+    assert!(turned > 0, "no extra turn listed: {all:?}");
+    let o = rho3()
+        .args([
+            "rtran",
+            "-q",
+            "--all",
+            "--in-limits",
+            "fixtures/cli/poses.csv",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        stderr(&o),
+        "rho3: --in-limits: <embedded piap120.toml> has no [joints] ranges\n"
+    );
+}
+
 /// `rtran --all`: one row per solution, nearest first, the first one what plain `rtran`
 /// returns, each a true solution; `--cfg` finds every configuration `--all` lists and gives
 /// TRANS_ERR 15 for one the pose lacks.
@@ -351,8 +410,8 @@ fn rtran_all_and_cfg() {
     assert_eq!(
         all[0].join(","),
         format!(
-            "id,trans_err,iter,n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,\
-             abb_cf4,abb_cf6,{}",
+            "id,trans_err,iter,n,rank,cfg,back,below,wrist_neg,index,kuka_s,kuka_t,abb_cfx,\
+             abb_cf1,abb_cf4,abb_cf6,{}",
             cols("mk", 6)
         )
     );
@@ -367,7 +426,7 @@ fn rtran_all_and_cfg() {
             let near = nearest.iter().find(|r| r[0] == id).unwrap();
             for k in 0..6 {
                 let (a, b): (f64, f64) =
-                    (row[15 + k].parse().unwrap(), near[3 + k].parse().unwrap());
+                    (row[16 + k].parse().unwrap(), near[3 + k].parse().unwrap());
                 assert!(
                     (a - b).abs() < 1e-7,
                     "{id} axis {}: --all {a} vs rtran {b}",
@@ -375,7 +434,7 @@ fn rtran_all_and_cfg() {
                 );
             }
         }
-        let _ = writeln!(vin, "{},1,{},0,0,0,0,0,0", row[0], row[15..21].join(","));
+        let _ = writeln!(vin, "{},1,{},0,0,0,0,0,0", row[0], row[16..22].join(","));
         let flags = ["front", "back"][row[6].parse::<usize>().unwrap()].to_string()
             + ","
             + ["up", "down"][row[7].parse::<usize>().unwrap()]
@@ -383,7 +442,19 @@ fn rtran_all_and_cfg() {
             + ["pos", "neg"][row[8].parse::<usize>().unwrap()]
             + ","
             + &row[9];
-        labels.push((id.to_string(), flags, row[15..21].to_vec()));
+        // KUKA's Turn bits are the signs of the axes.
+        let turn: u8 = row[11].parse().unwrap();
+        for k in 0..6 {
+            let neg = row[16 + k].parse::<f64>().unwrap() < 0.0;
+            assert_eq!(
+                turn & (1 << k) != 0,
+                neg,
+                "{}: turn {turn} axis {}",
+                row[0],
+                k + 1
+            );
+        }
+        labels.push((id.to_string(), flags, row[16..22].to_vec()));
     }
     // Every solution is one: VTRAN gives the pose back.
     std::fs::write(p("back_in.csv"), vin).unwrap();

@@ -51,6 +51,9 @@ pub enum RtranMode {
     Nearest,
     /// Every solution, one row each, nearest first.
     All,
+    /// Every solution and every extra 360° turn of an axis that keeps the pose and lies
+    /// inside `[joints]`, one row each, nearest first (`rtran --all --in-limits`).
+    AllInLimits,
     /// The nearest solution in one configuration (flags, and the branch index when the
     /// flag says so).
     Config(ik::Config, bool),
@@ -142,7 +145,7 @@ pub fn transform(
 
     let mut line = String::with_capacity(64 + 24 * n);
     line.push_str("id,trans_err,iter");
-    if mode == RtranMode::All {
+    if matches!(mode, RtranMode::All | RtranMode::AllInLimits) {
         line.push_str(ALL_COLUMNS);
     }
     for c in numbered(old, n) {
@@ -191,8 +194,9 @@ pub fn transform(
                         Err(e) => (e.code(), 0),
                     }
                 }
-                RtranMode::All => {
-                    let rows = all_rows(t35, kin8, id, &a, &b, n);
+                RtranMode::All | RtranMode::AllInLimits => {
+                    let lim = joints.filter(|_| mode == RtranMode::AllInLimits);
+                    let rows = all_rows(t35, kin8, id, &a, &b, n, lim);
                     st.rows += 1;
                     let code = rows.0;
                     st.codes[(code.max(0) as usize).min(31)] += 1;
@@ -250,10 +254,78 @@ fn vtran_output_axes(header: &[String]) -> Option<usize> {
 }
 
 /// The columns `rho3 rtran --all` adds after `iter`: the number of solutions, the rank
-/// (0 = nearest), the configuration byte and its flags, the branch index, KUKA's Status,
-/// ABB's cfx and the quadrants cf1, cf4, cf6 of the axes.
+/// (0 = nearest), the configuration byte and its flags, the branch index, KUKA's Status and
+/// Turn (bit i set: axis i + 1 < 0), ABB's cfx and the quadrants cf1, cf4, cf6 of the axes.
 const ALL_COLUMNS: &str =
-    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,abb_cfx,abb_cf1,abb_cf4,abb_cf6";
+    ",n,rank,cfg,back,below,wrist_neg,index,kuka_s,kuka_t,abb_cfx,abb_cf1,abb_cf4,abb_cf6";
+
+/// Most extra turns either way `--in-limits` tries per axis.
+pub const MAX_EXTRA_TURNS: i32 = 2;
+/// A turned variant is the same pose when its TCP is within this of the solution's (mm, and
+/// deg for O, A, T modulo 360).
+pub const SAME_POSE_TOL: f64 = 1e-6;
+
+/// KUKA's Turn of axes `mk` (deg): bit i set when axis i + 1 is negative.
+pub fn kuka_turn(mk: &[f64]) -> u8 {
+    (0..6).fold(0u8, |t, i| t | (((mk[i] < 0.0) as u8) << i))
+}
+
+/// Every variant of solution `mk` by extra turns (at most [`MAX_EXTRA_TURNS`] per axis) that
+/// lies inside `j` and keeps the TCP of `mk` (VTRANP35 in slot `kin`; the coupling can make a
+/// turn of one axis move another joint).
+fn turned_in_limits(t35: &mut T35, kin: i8, mk: &REALFELD, j: &Joints) -> Vec<REALFELD> {
+    let mut base = [0.0; 20];
+    if t35.vtranp35(mk, &mut base, kin).is_err() {
+        return Vec::new();
+    }
+    let options: Vec<Vec<f64>> = (0..6)
+        .map(|i| {
+            (-MAX_EXTRA_TURNS..=MAX_EXTRA_TURNS)
+                .map(|k| mk[i] + 360.0 * k as f64)
+                .filter(|x| *x >= j.min_deg[i] && *x <= j.max_deg[i])
+                .collect()
+        })
+        .collect();
+    let mut out = Vec::new();
+    let mut idx = [0usize; 6];
+    if options.iter().any(Vec::is_empty) {
+        return out;
+    }
+    loop {
+        let mut v = *mk;
+        for i in 0..6 {
+            v[i] = options[i][idx[i]];
+        }
+        let mut rk = [0.0; 20];
+        rk[3..6].copy_from_slice(&base[3..6]);
+        let same = t35.vtranp35(&v, &mut rk, kin).is_ok()
+            && (0..6).all(|i| {
+                let d = rk[i] - base[i];
+                let d = if i >= 3 {
+                    d - 360.0 * (d / 360.0).round()
+                } else {
+                    d
+                };
+                d.abs() <= SAME_POSE_TOL
+            });
+        if same {
+            out.push(v);
+        }
+        // The next combination.
+        let mut a = 0;
+        while a < 6 {
+            idx[a] += 1;
+            if idx[a] < options[a].len() {
+                break;
+            }
+            idx[a] = 0;
+            a += 1;
+        }
+        if a == 6 {
+            return out;
+        }
+    }
+}
 
 /// `rho3 rtran --all` for one point: its rows (id `ID.RANK`), and the code.
 fn all_rows(
@@ -263,6 +335,7 @@ fn all_rows(
     rk: &REALFELD,
     old: &REALFELD,
     n: usize,
+    in_limits: Option<&Joints>,
 ) -> (i16, String) {
     let mut sols = [[0.0; 20]; ik::MAX_SOLUTIONS];
     let mut cfg = [ik::Config::from_byte(0); ik::MAX_SOLUTIONS];
@@ -279,20 +352,21 @@ fn all_rows(
             Some(c) => {
                 let quadrant = |x: f64| (x / 90.0).floor() as i64;
                 s.push_str(&format!(
-                    ",{},{},{},{},{},{},{},{},{},{}",
+                    ",{},{},{},{},{},{},{},{},{},{},{}",
                     c.to_byte(),
                     c.back as u8,
                     c.below as u8,
                     c.wrist_neg as u8,
                     c.index,
                     c.kuka_status(),
+                    kuka_turn(&mk[..6]),
                     c.abb_cfx(),
                     quadrant(mk[0]),
                     quadrant(mk[3]),
                     quadrant(mk[5])
                 ));
             }
-            None => s.push_str(",0,0,0,0,0,0,0,0,0,0"),
+            None => s.push_str(",0,0,0,0,0,0,0,0,0,0,0"),
         }
         for &x in &mk[..n] {
             s.push(',');
@@ -300,14 +374,46 @@ fn all_rows(
         }
         s.push('\n');
     };
-    match r {
-        Ok(count) => {
+    match (r, in_limits) {
+        (Ok(count), None) => {
             for k in 0..count.min(ik::MAX_SOLUTIONS) {
                 row(&mut s, k, 0, count, Some(&cfg[k]), &sols[k]);
             }
             (0, s)
         }
-        Err(e) => {
+        (Ok(count), Some(j)) => {
+            let kin = kin.unwrap_or(1);
+            let mut v: Vec<(REALFELD, ik::Config, (f64, f64))> = Vec::new();
+            for k in 0..count.min(ik::MAX_SOLUTIONS) {
+                for m in turned_in_limits(t35, kin, &sols[k], j) {
+                    let rad = |x: &REALFELD| -> [f64; 6] {
+                        core::array::from_fn(|i| x[i] * rho3_t35::consts::DEG_TO_RAD)
+                    };
+                    let d = rho3_t35::axis_distance(&rad(&m), &rad(old));
+                    v.push((m, cfg[k], d));
+                }
+            }
+            // Nearest first by RTRAN's metric (stable: solutions, then turns, in order).
+            let mut order: Vec<usize> = (0..v.len()).collect();
+            order.sort_by(|&a, &b| {
+                if rho3_t35::nearer(v[a].2, v[b].2) {
+                    std::cmp::Ordering::Less
+                } else if rho3_t35::nearer(v[b].2, v[a].2) {
+                    std::cmp::Ordering::Greater
+                } else {
+                    std::cmp::Ordering::Equal
+                }
+            });
+            if v.is_empty() {
+                // No solution inside the ranges: one row, n = 0, the incoming axes.
+                row(&mut s, 0, 0, 0, None, old);
+            }
+            for (rank, &i) in order.iter().enumerate() {
+                row(&mut s, rank, 0, v.len(), Some(&v[i].1), &v[i].0);
+            }
+            (0, s)
+        }
+        (Err(e), _) => {
             row(&mut s, 0, e.code(), 0, None, old);
             (e.code(), s)
         }
