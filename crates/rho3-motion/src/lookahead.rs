@@ -360,3 +360,131 @@ impl WindowBounds {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rho3_t35::consts::DEG_TO_RAD;
+    use rho3_t35::cp::AxisLimits;
+    use rho3_t35::timelaw::Profile;
+    use rho3_t35::{REALFELD, TTRAFO_GLOBAL};
+
+    const AXES: AxisLimits = AxisLimits {
+        vel: [1e6; 6],
+        acc: [1e9; 6],
+        jerk: [1e12; 6],
+    };
+
+    fn slot() -> (TTRAFO_GLOBAL, REALFELD, Frame) {
+        let mut g = TTRAFO_GLOBAL::zeroed();
+        rho3_md::piap120().init_slot(&mut g).unwrap();
+        let mut mk = [0.0; 20];
+        mk[..6].copy_from_slice(&[10.0, 5.0, -10.0, 20.0, 40.0, -30.0]);
+        let mut rk = [0.0; 20];
+        g.vtran(&mk, &mut rk).unwrap();
+        let f = Frame::from_xyz_oat(
+            [rk[0], rk[1], rk[2]],
+            [rk[3] * DEG_TO_RAD, rk[4] * DEG_TO_RAD, rk[5] * DEG_TO_RAD],
+        );
+        (g, mk, f)
+    }
+
+    fn lin(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, a: &Frame, b: &Frame, v: f64) -> CpMove {
+        let mut lim = crate::program::default_limits();
+        lim.path.vel = v;
+        CpMove::plan(
+            g,
+            mk,
+            a,
+            None,
+            b,
+            Ori::Var,
+            &lim,
+            &AXES,
+            Profile::Trapezoid,
+            100.0,
+            0.012,
+        )
+        .unwrap()
+    }
+
+    fn shifted(f: &Frame, d: [f64; 3]) -> Frame {
+        let mut x = *f;
+        for i in 0..3 {
+            x.p[i] += d[i];
+        }
+        x
+    }
+
+    #[test]
+    fn the_radius_is_reduced_to_half_of_the_shorter_neighbour() {
+        let (mut g, mk, t1) = slot();
+        let c = shifted(&t1, [200.0, 0.0, 0.0]);
+        let e = shifted(&c, [0.0, 60.0, 0.0]);
+        let (m1, m2) = (
+            lin(&mut g, &mk, &t1, &c, 1000.0),
+            lin(&mut g, &mk, &c, &e, 1000.0),
+        );
+        let a = Approx {
+            dis_mm: Some(100.0),
+            ..Approx::default()
+        };
+        let w = cp_window(&m1, &m2, &c, &a, 0);
+        assert!(w.cycles > 0);
+        assert!(w.at_start <= 30.0 + 1e-9, "{w:?}");
+        assert_eq!(
+            w.reduced.as_deref(),
+            Some("radius reduced to half of the shorter neighbour (60.0 mm)")
+        );
+        // The incoming move's path in the window is within the radius too.
+        assert!(60.0 * m2.law.r_sample(w.cycles) <= 30.0 + 1e-9);
+        // A small radius is kept and bounds the window.
+        let a = Approx {
+            dis_mm: Some(10.0),
+            ..Approx::default()
+        };
+        let w2 = cp_window(&m1, &m2, &c, &a, 0);
+        assert!(w2.cycles < w.cycles && w2.at_start <= 10.0 + 1e-9, "{w2:?}");
+        assert_eq!(w2.reduced, None);
+        // One cycle more would break it.
+        let n1 = m1.law.cycles;
+        let left = 200.0 * (1.0 - m1.law.r_sample(n1 - w2.cycles - 1));
+        let done = 60.0 * m2.law.r_sample(w2.cycles + 1);
+        assert!(left > 10.0 || done > 10.0, "{left} {done}");
+    }
+
+    #[test]
+    fn the_window_stays_in_the_braking_and_the_starting_phases() {
+        let (mut g, mk, t1) = slot();
+        let c = shifted(&t1, [800.0, 0.0, 0.0]);
+        let e = shifted(&c, [0.0, 800.0, 0.0]);
+        let (m1, m2) = (
+            lin(&mut g, &mk, &t1, &c, 1000.0),
+            lin(&mut g, &mk, &c, &e, 1000.0),
+        );
+        let a = Approx {
+            dis_mm: Some(300.0),
+            ..Approx::default()
+        };
+        let w = cp_window(&m1, &m2, &c, &a, 0);
+        let t = w.cycles as f64 * 0.012;
+        assert!(t <= m1.law.decel_time() + 1e-9 && t <= m2.law.accel_time() + 1e-9);
+        let why = w.reduced.clone().unwrap_or_default();
+        assert!(
+            why.starts_with("window bound by braking and starting"),
+            "{why}"
+        );
+        // A window already taken at the start of the outgoing move leaves no overlap of three.
+        let w3 = cp_window(&m1, &m2, &c, &a, m1.law.cycles - 3);
+        assert!(w3.cycles <= 3);
+        // C_VEL: the window starts once the braking move is down to the percentage.
+        let v = Approx {
+            vel_pct: Some(50.0),
+            ..Approx::default()
+        };
+        let wv = cp_window(&m1, &m2, &c, &v, 0);
+        assert!(wv.cycles > 0 && wv.cycles < w.cycles, "{wv:?} {w:?}");
+        let k = m1.law.cycles - wv.cycles;
+        assert!(rate_at(&m1.law, k) <= 0.5 * peak_rate(&m1.law) * (1.0 + 1e-9));
+    }
+}
