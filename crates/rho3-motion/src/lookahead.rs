@@ -410,8 +410,8 @@ mod tests {
 
     fn shifted(f: &Frame, d: [f64; 3]) -> Frame {
         let mut x = *f;
-        for i in 0..3 {
-            x.p[i] += d[i];
+        for (p, d) in x.p.iter_mut().zip(d) {
+            *p += d;
         }
         x
     }
