@@ -5,7 +5,9 @@
 //! `cargo bench -p rho3-t35 --bench cycle`. Two LIN moves of the piap120 arm at a right
 //! angle with a reorientation; the cycles of the first move and of a 20-cycle blend window
 //! into the second are recorded once, and each measurement repeats one recorded cycle from
-//! its recorded state (the state copy is in both).
+//! its recorded state (the state copy is in all). The plain cycle is measured twice: over the
+//! whole move, and on the window's own cycles without the blend (the same states), which is
+//! the like-for-like comparison (RTRAN's work depends on the step between cycles).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use rho3_t35::blend::cp_blend_step;
@@ -109,12 +111,27 @@ fn bench(c: &mut Criterion) {
         assert!(s.stop.is_none(), "{:?}", s.stop);
     }
     let mks: Vec<REALFELD> = plain.iter().map(|(_, s)| s.mk).collect();
-    c.bench_function("CP cycle (plain)", |b| {
+    c.bench_function("CP cycle (plain, whole move)", |b| {
         let mut i = 0;
         b.iter(|| {
             i = (i + 1) % plain.len();
             let (k, mut s) = plain[i];
             black_box(cp_step(&mut g, &m1, black_box(k), &mut s, &AXES));
+        })
+    });
+    // The same window cycles, unblended: the outgoing move alone from the same states.
+    c.bench_function("CP cycle (plain, window cycles)", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % window.len();
+            let (j, mut s) = window[i];
+            black_box(cp_step(
+                &mut g,
+                &m1,
+                n1 - WINDOW + black_box(j),
+                &mut s,
+                &AXES,
+            ));
         })
     });
     c.bench_function("CP cycle (blended)", |b| {
