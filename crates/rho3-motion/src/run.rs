@@ -1189,10 +1189,43 @@ mod tests {
             s.message
         );
         assert!(r.is_empty());
-        // Pinned: the configuration is kept, or the move refused.
-        let text = text.replace("180.0]\n", "180.0]\ncfg = \"front,up,pos\"\n");
-        let r = run_text(&text, &with_joints([-350.0; 6], [350.0; 6]));
-        assert!(r.stop.is_none(), "{:?}", r.stop);
+        // Pinned: the run ends on the pinned configuration's solution nearest the start.
+        let wide = with_joints([-350.0; 6], [350.0; 6]);
+        let mut g = TTRAFO_GLOBAL::zeroed();
+        wide.init_slot(&mut g).unwrap();
+        let pose = [1500.0, 900.0, 1000.0, 90.0, 0.0, 180.0];
+        let start = realfeld(&[0.0, 0.0, 0.0, -90.0, 90.0, 0.0]);
+        for label in ["front,up,pos", "front,down,neg", "back,up,pos"] {
+            let pin = crate::limits::Pin {
+                cfg: Some((label.parse().unwrap(), false)),
+                turn: None,
+            };
+            let text = text.replace("180.0]\n", &format!("180.0]\ncfg = \"{label}\"\n"));
+            let r = run_text(&text, &wide);
+            match ptp_target(&g, &start, &pose, wide.joints.as_ref(), &pin) {
+                Ok(want) => {
+                    assert!(r.stop.is_none(), "{label}: {:?}", r.stop);
+                    let got = r.records.last().unwrap().mk;
+                    for i in 0..6 {
+                        assert!(
+                            (got[i] - want[i]).abs() < 1e-9,
+                            "{label} A{}: {} vs {}",
+                            i + 1,
+                            got[i],
+                            want[i]
+                        );
+                    }
+                }
+                Err(e) => {
+                    let s = r.stop.as_ref().expect("must stop");
+                    assert!(
+                        s.message.starts_with(&e.to_string()),
+                        "{label}: {}",
+                        s.message
+                    );
+                }
+            }
+        }
     }
 
     /// 20 LIN points 10 mm apart (a zig-zag of ±3 mm across), every one `dis_mm = 30`.

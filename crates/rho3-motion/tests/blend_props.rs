@@ -140,6 +140,25 @@ fn check(p: &Program, r: &Run, peaks: &mut Peaks) -> Result<(), TestCaseError> {
                 );
             }
         }
+        // No speed step (C1): between two CP cycles the path speed changes by at most what
+        // the two moves' path accelerations together allow in one cycle (both default).
+        if i > 1 {
+            let (a, b) = (&r.records[i - 1], &r.records[i - 2]);
+            let cp = |x: &rho3_motion::Record| {
+                x.move_no > 0
+                    && cp_end(p, x.move_no).is_some()
+                    && (x.blend_into == 0 || cp_end(p, x.blend_into).is_some())
+            };
+            if cp(x) && cp(a) && cp(b) {
+                let dv = (x.tcp_speed - a.tcp_speed).abs();
+                let bound = 2.0 * rho3_motion::program::DEFAULT_ACCEL_MM_S2 * ipo;
+                prop_assert!(
+                    dv <= bound * (1.0 + TOL) + 1e-6,
+                    "cycle {}: speed step {dv} mm/s",
+                    x.cycle
+                );
+            }
+        }
         // On the path (outside a zone: its own; inside a CP zone: the blended target).
         prop_assert!(
             x.dev_mm <= 1e-6,
