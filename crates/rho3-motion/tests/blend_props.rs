@@ -100,6 +100,10 @@ struct Peaks {
     blended_cycles: usize,
     other_blend_cycles: usize,
     stopped: usize,
+    /// S-curve programs: axis jerk by finite differences over its limit, in blend windows and
+    /// outside them (measured, not bounded: axis jerk is neither planned nor checked).
+    jerk_blend: f64,
+    jerk_plain: f64,
     programs: usize,
 }
 
@@ -108,6 +112,18 @@ fn check(p: &Program, r: &Run, peaks: &mut Peaks) -> Result<(), TestCaseError> {
     let n = r.records.len();
     // A stopping cycle carries what would have been commanded: not held to the bounds.
     let upto = if r.stop.is_some() { n - 1 } else { n };
+    if p.profile == rho3_t35::timelaw::Profile::SCurve {
+        for w in r.records[..upto].windows(2).skip(1) {
+            for a in 0..6 {
+                let j = (w[1].acc[a] - w[0].acc[a]).abs() / ipo / r.limits.jerk[a];
+                if w[1].blend_into > 0 {
+                    peaks.jerk_blend = peaks.jerk_blend.max(j);
+                } else {
+                    peaks.jerk_plain = peaks.jerk_plain.max(j);
+                }
+            }
+        }
+    }
     for (i, x) in r.records[..upto].iter().enumerate() {
         for a in 0..6 {
             let rv = x.vel[a].abs() / r.limits.vel[a];
@@ -269,6 +285,10 @@ fn random_blended_programs_keep_every_bound() {
         check(&p, &r, &mut peaks.borrow_mut()).map_err(|e| TestCaseError::fail(format!("{e}\n{t}")))
     });
     let pk = peaks.borrow();
+    eprintln!(
+        "S-curve axis jerk / limit (measured, not bounded): blend windows {:.3}, elsewhere {:.3}",
+        pk.jerk_blend, pk.jerk_plain
+    );
     eprintln!(
         "{} programs ({} stopped at a limit of a plain move), {} blended CP cycles, {} PTP and PTP-CP: peak axis speed/limit {:.6}, accel/limit {:.6}, path speed/programmed {:.6}, distance/zone {:.6}",
         pk.programs, pk.stopped, pk.blended_cycles, pk.other_blend_cycles, pk.vel, pk.acc, pk.path, pk.zone
