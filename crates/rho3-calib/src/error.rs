@@ -74,6 +74,9 @@ pub enum CalibError {
     /// The candidate poses or the pose selection failed.
     #[error("{0}")]
     Poses(String),
+    /// An option out of its range (the command line's usage error).
+    #[error("{0}")]
+    Usage(String),
     /// A figure could not be drawn.
     #[error("plot: {0}")]
     Plot(#[from] rho3_plot::PlotError),

@@ -69,6 +69,7 @@ pub mod output;
 pub mod plot;
 pub mod poses;
 pub mod sim;
+pub mod spanned;
 pub mod workflow;
 
 pub use error::CalibError;

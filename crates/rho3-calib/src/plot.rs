@@ -1,8 +1,35 @@
-//! The calibration figure of `rho3 calibrate --plot` (SVG), drawn with the workspace's one
-//! plot style (`rho3-plot`).
+//! The calibration figure of `rho3 calibrate --plot` (SVG or PNG, as the file name says),
+//! drawn with the workspace's one plot style (`rho3-plot`).
 
-pub use rho3_plot::panels::{cdf, svg, Curve, Legend, Panel};
+use std::path::Path;
+
+pub use rho3_plot::panels::{cdf, png, svg, Curve, Legend, Panel};
+pub use rho3_plot::Format;
 use rho3_plot::PlotError;
+
+/// Width of one panel of the calibration figures (px).
+pub const PANEL_WIDTH: u32 = 620;
+/// Height of the calibration figures (px).
+pub const PANEL_HEIGHT: u32 = 460;
+
+/// A figure: panels side by side, drawn as SVG text or into a PNG file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Figure {
+    /// The panels, left to right.
+    pub panels: Vec<Panel>,
+}
+
+impl Figure {
+    /// As SVG text.
+    pub fn svg(&self) -> Result<String, PlotError> {
+        svg(&self.panels, PANEL_WIDTH, PANEL_HEIGHT)
+    }
+
+    /// As a PNG image into `file` (its name must end in `.png`; see [`rho3_plot::panels::png`]).
+    pub fn png(&self, file: &Path) -> Result<(), PlotError> {
+        png(&self.panels, PANEL_WIDTH, PANEL_HEIGHT, file)
+    }
+}
 
 /// A series of the calibration figure: label, fit-set errors, validation errors (mm).
 pub type ErrorSeries = (String, Vec<f64>, Option<Vec<f64>>);
@@ -10,7 +37,7 @@ pub type ErrorSeries = (String, Vec<f64>, Option<Vec<f64>>);
 /// The calibration figure: the error of every pose before and after (fit set, then the
 /// validation set after a marker line), and the CDF of the validation errors (of the fit set
 /// when there is no validation set). `series` are (label, fit errors, validation errors).
-pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, PlotError> {
+pub fn calibration_figure(series: &[ErrorSeries]) -> Figure {
     let nfit = series.first().map_or(0, |s| s.1.len());
     let has_val = series.iter().any(|s| s.2.is_some());
     let per_pose = Panel {
@@ -76,7 +103,9 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Result<String, PlotError> {
         x_integer: false,
         y_zero: false,
     };
-    svg(&[per_pose, cdf_panel], 620, 460)
+    Figure {
+        panels: vec![per_pose, cdf_panel],
+    }
 }
 
 #[cfg(test)]
@@ -93,6 +122,7 @@ mod tests {
                 Some(vec![0.025, 0.04]),
             ),
         ])
+        .svg()
         .unwrap();
         assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
         for t in [

@@ -30,17 +30,30 @@ use nalgebra::Vector3;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
-use serde::Deserialize;
 
 use crate::chain::rot_oat_deg;
 use crate::chain::{rot, Axis, Pose};
 use crate::error::CalibError;
 use crate::meas::{Measurement, PoseRow};
 use crate::model::{Model, ModelKind, ModelOpts, Nominal};
+use crate::spanned::{Doc, Section};
+
+/// The sections of an errors file.
+const SECTIONS: &[&str] = &["arm", "zero", "coupling", "tool", "registration", "dh"];
+/// What an array of n numbers must be, by n.
+const ARRAY_TEXT: [&str; 8] = [
+    "an empty array",
+    "an array of 1 number",
+    "an array of 2 numbers",
+    "an array of 3 numbers",
+    "an array of 4 numbers",
+    "an array of 5 numbers",
+    "an array of 6 numbers",
+    "an array of 7 numbers",
+];
 
 /// The errors of a simulated robot (the errors file).
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Errors {
     /// `[arm]`.
     pub arm: ArmErrors,
@@ -57,32 +70,28 @@ pub struct Errors {
 }
 
 /// `[arm] dl_mm`.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ArmErrors {
     /// Added to L1..L7 (mm).
     pub dl_mm: [f64; 7],
 }
 
 /// `[zero] offset_deg`.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ZeroErrors {
     /// Added to the nominal zero offsets (deg).
     pub offset_deg: [f64; 6],
 }
 
 /// `[coupling] df`.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct CouplingErrors {
     /// Added to F1..F4.
     pub df: [f64; 4],
 }
 
 /// `[tool]`.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct ToolErrors {
     /// Added to the tool position (mm).
     pub dxyz_mm: [f64; 3],
@@ -91,8 +100,7 @@ pub struct ToolErrors {
 }
 
 /// `[registration]`.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct RegistrationTruth {
     /// Robot foot origin in the device frame (mm).
     pub xyz_mm: [f64; 3],
@@ -101,8 +109,7 @@ pub struct RegistrationTruth {
 }
 
 /// `[dh]`: errors outside the T35 model.
-#[derive(Clone, Debug, Default, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct DhErrors {
     /// Joint angle offsets (deg), after the coupling.
     pub dtheta_deg: [f64; 6],
@@ -117,39 +124,51 @@ pub struct DhErrors {
 }
 
 impl Errors {
-    /// Parses an errors file's text; `file` names it in messages.
+    /// Parses an errors file's text; `file` names it in messages, which are those of machine
+    /// data: `FILE:LINE:COL: KEY: RULE, got VALUE`.
     pub fn parse(text: &str, file: &str) -> Result<Errors, CalibError> {
-        let e: Errors = toml::from_str(text).map_err(|e| CalibError::Toml {
-            file: file.to_string(),
-            msg: e.to_string().trim_end().replace('\n', " "),
-        })?;
-        let all = e
-            .arm
-            .dl_mm
-            .iter()
-            .chain(&e.zero.offset_deg)
-            .chain(&e.coupling.df)
-            .chain(&e.tool.dxyz_mm)
-            .chain(&e.tool.doat_deg)
-            .chain(&e.registration.xyz_mm)
-            .chain(&e.registration.oat_deg)
-            .chain(&e.dh.dtheta_deg)
-            .chain(&e.dh.d_mm)
-            .chain(&e.dh.a_mm)
-            .chain(&e.dh.alpha_deg)
-            .chain([&e.dh.beta2_deg]);
-        let bad = |msg: &str| CalibError::Toml {
-            file: file.to_string(),
-            msg: msg.to_string(),
+        let d = Doc::parse(text, file, SECTIONS)?;
+        let mut e = Errors::default();
+        let arr = |s: &Section<'_>, key: &str, out: &mut [f64]| -> Result<(), CalibError> {
+            let n = out.len();
+            if let Some(v) = d.array(s, key, n, ARRAY_TEXT[n])? {
+                out.copy_from_slice(&v);
+            }
+            Ok(())
         };
-        if all.into_iter().any(|x| !x.is_finite()) {
-            return Err(bad("every error must be a finite number"));
+        let s = d.section("arm", &["dl_mm"])?;
+        arr(&s, "dl_mm", &mut e.arm.dl_mm)?;
+        let s = d.section("zero", &["offset_deg"])?;
+        arr(&s, "offset_deg", &mut e.zero.offset_deg)?;
+        let s = d.section("coupling", &["df"])?;
+        arr(&s, "df", &mut e.coupling.df)?;
+        let s = d.section("tool", &["dxyz_mm", "doat_deg"])?;
+        arr(&s, "dxyz_mm", &mut e.tool.dxyz_mm)?;
+        arr(&s, "doat_deg", &mut e.tool.doat_deg)?;
+        let s = d.section("registration", &["xyz_mm", "oat_deg"])?;
+        arr(&s, "xyz_mm", &mut e.registration.xyz_mm)?;
+        arr(&s, "oat_deg", &mut e.registration.oat_deg)?;
+        let s = d.section(
+            "dh",
+            &["dtheta_deg", "d_mm", "a_mm", "alpha_deg", "beta2_deg"],
+        )?;
+        arr(&s, "dtheta_deg", &mut e.dh.dtheta_deg)?;
+        arr(&s, "d_mm", &mut e.dh.d_mm)?;
+        arr(&s, "a_mm", &mut e.dh.a_mm)?;
+        arr(&s, "alpha_deg", &mut e.dh.alpha_deg)?;
+        if let Some(b) = d.number(&s, "beta2_deg")? {
+            e.dh.beta2_deg = b;
         }
         if e.dh.d_mm[1] != 0.0 {
-            return Err(bad(
-                "dh.d_mm[1] must be 0: joint 2 has Hayati's beta2 in place of d2 \
-                 (axes 2 and 3 are parallel); give dh.beta2_deg or dh.d_mm[2]",
-            ));
+            return Err(d
+                .invalid(
+                    &s,
+                    "d_mm",
+                    "d_mm[1] must be 0: joint 2 has Hayati's beta2 in place of d2 (axes 2 and \
+                     3 are parallel); give dh.beta2_deg or dh.d_mm[2]",
+                    Some(e.dh.d_mm[1]),
+                )
+                .into());
         }
         Ok(e)
     }
@@ -284,21 +303,33 @@ mod tests {
         .unwrap();
         assert_eq!(e.arm.dl_mm[1], 0.8);
         assert_eq!(e.dh.beta2_deg, 0.01);
-        let m = Errors::parse("[arm]\ndl = 1\n", "e.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(
-            m.starts_with("e.toml: ") && m.contains("unknown field `dl`"),
-            "{m}"
+        let msg = |t: &str| Errors::parse(t, "e.toml").unwrap_err().to_string();
+        assert_eq!(
+            msg("[arm]\ndl = 1\n"),
+            "e.toml:2:1: arm.dl: unknown key (allowed: dl_mm)"
         );
-        let m = Errors::parse("[dh]\nd_mm = [0, 1, 0, 0, 0, 0]\n", "e.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(m.contains("dh.d_mm[1] must be 0"), "{m}");
-        let m = Errors::parse("[arm]\ndl_mm = [0, 1, 0]\n", "e.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(m.starts_with("e.toml: "), "{m}");
+        assert_eq!(
+            msg("[dh]\nd_mm = [0, 1, 0, 0, 0, 0]\n"),
+            "e.toml:2:8: dh.d_mm: d_mm[1] must be 0: joint 2 has Hayati's beta2 in place of d2 \
+             (axes 2 and 3 are parallel); give dh.beta2_deg or dh.d_mm[2], got 1"
+        );
+        assert_eq!(
+            msg("# comment\n[arm]\ndl_mm = [0, 1, 0]\n"),
+            "e.toml:3:9: arm.dl_mm: must be an array of 7 numbers, got an array of 3 elements"
+        );
+        assert_eq!(
+            msg("[tool]\ndxyz_mm = [0, \"1\", 0]\n"),
+            "e.toml:2:15: tool.dxyz_mm[1]: must be a number, got string \"1\""
+        );
+        assert_eq!(
+            msg("[tools]\n"),
+            "e.toml:1:2: tools: unknown section (allowed: arm, zero, coupling, tool, \
+             registration, dh)"
+        );
+        assert_eq!(
+            msg("[zero]\noffset_deg = [0, 0, inf, 0, 0, 0]\n"),
+            "e.toml:2:21: zero.offset_deg[2] (A3): must be a finite number, got inf"
+        );
     }
 
     #[test]

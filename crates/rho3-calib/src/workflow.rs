@@ -33,7 +33,7 @@ pub struct CalibrateInput<'a> {
     pub couplings: bool,
     /// Make the Markdown report.
     pub report: bool,
-    /// Make the SVG figure.
+    /// Make the figure.
     pub plot: bool,
 }
 
@@ -46,8 +46,8 @@ pub struct Outcome {
     pub registration: String,
     /// The report (Markdown), when asked for.
     pub report: Option<String>,
-    /// The figure (SVG), when asked for.
-    pub plot_svg: Option<String>,
+    /// The figure, when asked for (drawn as SVG or PNG by the caller).
+    pub figure: Option<plot::Figure>,
     /// The summary `rho3 calibrate` prints.
     pub summary: String,
 }
@@ -190,7 +190,7 @@ pub fn calibrate(
             observability: Some(ob),
         })
     });
-    let plot_svg = match o.plot {
+    let figure = match o.plot {
         true => {
             let series: Vec<plot::ErrorSeries> = rows
                 .iter()
@@ -203,7 +203,7 @@ pub fn calibrate(
                     )
                 })
                 .collect();
-            Some(plot::calibration_figure(&series)?)
+            Some(plot::calibration_figure(&series))
         }
         false => None,
     };
@@ -296,7 +296,7 @@ pub fn calibrate(
         calibrated,
         registration: reg,
         report,
-        plot_svg,
+        figure,
         summary: s,
     })
 }
@@ -327,6 +327,16 @@ pub fn choose_poses(
     o: &PosesInput,
     output: &str,
 ) -> Result<(String, String), CalibError> {
+    if o.n == 0 || o.candidates == 0 {
+        return Err(CalibError::Usage(format!(
+            "{} must be at least 1",
+            if o.n == 0 {
+                "-n/--poses"
+            } else {
+                "--candidates"
+            }
+        )));
+    }
     let mut c = CandidateOpts::for_md(md);
     c.count = o.candidates;
     c.seed = o.seed;
@@ -534,6 +544,6 @@ mod tests {
         let c = rho3_md::parse_str(&out.calibrated, "c.toml").unwrap();
         assert!((c.arm.l2 - md.arm.l2 - 0.8).abs() < 1e-6, "{}", c.arm.l2);
         assert!(out.report.unwrap().contains("T35 model"));
-        assert!(out.plot_svg.unwrap().starts_with("<svg"));
+        assert!(out.figure.unwrap().svg().unwrap().starts_with("<svg"));
     }
 }

@@ -71,8 +71,9 @@ pub struct CalibrateArgs {
     /// correlations, condition number.
     #[arg(long, value_name = "REPORT.md")]
     report: Option<PathBuf>,
-    /// Write an SVG plot: error per pose before and after, CDF of the validation errors.
-    #[arg(long, value_name = "FILE.svg")]
+    /// Write the figure: error per pose before and after, CDF of the validation errors; SVG
+    /// or PNG as the name ends (.svg, .png).
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
 }
 
@@ -206,7 +207,14 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         .map(|p| outputs.add(p))
         .transpose()?;
     let report_i = a.report.as_deref().map(|p| outputs.add(p)).transpose()?;
-    let plot_i = a.plot.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let plot_i = a
+        .plot
+        .as_deref()
+        .map(|p| {
+            let format = rho3_calib::plot::Format::of(p)?;
+            Ok::<_, CliError>((outputs.add_keeping_extension(p)?, format))
+        })
+        .transpose()?;
     let (text, _) = read_md(md)?;
     let md_name = md.display().to_string();
     let fitset = meas::read_measurements(meas_path)?;
@@ -252,8 +260,16 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     if let (Some(i), Some(t)) = (report_i, &r.report) {
         outputs.write(i, t.as_bytes())?;
     }
-    if let (Some(i), Some(t)) = (plot_i, &r.plot_svg) {
-        outputs.write(i, t.as_bytes())?;
+    if let (Some((i, format)), Some(f)) = (plot_i, &r.figure) {
+        match format {
+            rho3_calib::plot::Format::Svg => {
+                let svg = f.svg().map_err(rho3_calib::CalibError::from)?;
+                outputs.write(i, svg.as_bytes())?;
+            }
+            rho3_calib::plot::Format::Png => f
+                .png(outputs.get(i).temp_path())
+                .map_err(rho3_calib::CalibError::from)?,
+        }
     }
     outputs.commit()?;
     let mut s = r.summary;

@@ -177,8 +177,13 @@ fn calibrate_workflow_writes_machine_data_the_core_accepts() {
         "complete",
         "--validate",
         &d("val.csv"),
+        "--plot",
+        &d("c.png"),
     ]);
     assert!(out.contains("complete -> T35 data"), "{out}");
+    // --plot c.png is a real PNG (issue 18: it was SVG text in a .png).
+    let png = std::fs::read(d("c.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "c.png is not a PNG");
     run_ok(&["md", "check", &d("cal2.toml")]);
 }
 
@@ -314,7 +319,11 @@ fn simulate_and_poses_reject_bad_input() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown field `dl`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("e.toml:2:1: arm.dl: unknown key (allowed: dl_mm)"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!dir.path().join("m.csv").exists());
     let o = rho3()
         .args([
@@ -349,4 +358,77 @@ fn md_show_prints_the_zero_offsets() {
         .find(|l| l.contains("ZERO_OFS 4..6 (rad)"))
         .unwrap();
     assert!(z.contains(" -0.04363323129985824"), "{out}");
+}
+
+/// Issue 18's defects: zero poses or candidates are usage errors (exit 2, no panic), a figure
+/// name that is neither .svg nor .png is refused before any work, and a bad errors file is
+/// reported as FILE:LINE:COL: KEY: RULE.
+#[test]
+fn zero_counts_bad_figure_names_and_bad_errors_files_are_usage_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    let fails = |args: &[&str], want: &str| {
+        let o = rho3().args(args).output().unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains(want),
+            "{args:?}: expected `{want}` in {}",
+            stderr(&o)
+        );
+    };
+    let md = "fixtures/md/piap150.toml";
+    let p = d("p.csv");
+    fails(
+        &["calibrate", "poses", "--md", md, "-n", "0", "-o", &p],
+        "rho3: -n/--poses must be at least 1",
+    );
+    fails(
+        &[
+            "calibrate",
+            "poses",
+            "--md",
+            md,
+            "--candidates",
+            "0",
+            "-o",
+            &p,
+        ],
+        "rho3: --candidates must be at least 1",
+    );
+    fails(
+        &[
+            "calibrate",
+            "--md",
+            md,
+            "fixtures/cli/poses.csv",
+            "-o",
+            &d("c.toml"),
+            "--plot",
+            &d("c.jpg"),
+        ],
+        "c.jpg: the file must end in .svg or .png",
+    );
+    let e = d("e.toml");
+    std::fs::write(&e, "# errors\n[arm]\ndl_mm = [0, 1]\n").unwrap();
+    fails(
+        &[
+            "calibrate",
+            "simulate",
+            "--md",
+            md,
+            "--errors",
+            &e,
+            "fixtures/cli/poses.csv",
+            "-o",
+            &d("m.csv"),
+        ],
+        &format!(
+            "rho3: {e}:3:9: arm.dl_mm: must be an array of 7 numbers, got an array of 2 elements"
+        ),
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "only e.toml"
+    );
 }

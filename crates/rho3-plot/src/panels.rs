@@ -1,4 +1,4 @@
-//! Line and marker charts as SVG text, one or more panels side by side: the calibration
+//! Line and marker charts as SVG text or a PNG image, one or more panels side by side: the calibration
 //! figure of `rho3 calibrate --plot` and the charts of the documentation are made of them.
 
 use plotters::coord::Shift;
@@ -253,6 +253,28 @@ pub fn svg(panels: &[Panel], width: u32, height: u32) -> Result<String, PlotErro
     Ok(out)
 }
 
+/// The panels side by side, `width` × `height` pixels each, as a PNG image written to `file`
+/// (created or truncated; for an all-or-none write, the temporary path of a
+/// [`rho3_io::output::Staged`] file made with `keeping_extension`: the encoder chooses the
+/// format by the extension, which must be `.png`).
+pub fn png(
+    panels: &[Panel],
+    width: u32,
+    height: u32,
+    file: &std::path::Path,
+) -> Result<(), PlotError> {
+    register_fonts();
+    let n = panels.len().max(1) as u32;
+    let root = BitMapBackend::new(file, (width * n, height)).into_drawing_area();
+    root.fill(&WHITE).map_err(PlotError::draw)?;
+    let areas = root.split_evenly((1, n as usize));
+    for (a, p) in areas.iter().zip(panels) {
+        draw(a, p)?;
+    }
+    root.present().map_err(PlotError::draw)?;
+    Ok(())
+}
+
 /// The empirical CDF of `errors`: (error, share of poses with at most that error).
 pub fn cdf(errors: &[f64]) -> Vec<(f64, f64)> {
     let mut e: Vec<f64> = errors.to_vec();
@@ -289,11 +311,20 @@ mod tests {
             x_integer: true,
             y_zero: false,
         };
-        let s = svg(&[p.clone(), p], 300, 200).unwrap();
+        let s = svg(&[p.clone(), p.clone()], 300, 200).unwrap();
         assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
         for t in ["Errors", "nominal", "validation", "error (mm)"] {
             assert!(s.contains(t), "{t}");
         }
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("p.png");
+        png(&[p], 300, 200, &f).unwrap();
+        let bytes = std::fs::read(&f).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "not a PNG signature");
+        // IHDR: width and height, big-endian, right after the signature and chunk header.
+        let wh =
+            |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
+        assert_eq!((wh(16), wh(20)), (300, 200));
         assert_eq!(
             cdf(&[3.0, 1.0, 2.0]),
             [(1.0, 1.0 / 3.0), (2.0, 2.0 / 3.0), (3.0, 1.0)]
