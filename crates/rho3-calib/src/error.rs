@@ -55,7 +55,7 @@ pub enum CalibError {
     /// The measurements do not fit the nominal robot at all.
     #[error(
         "the measurements do not fit the robot: {rms_mm:.1} mm RMS after the best \
-         registration (limit {limit_mm} mm){}; check the units, the axis order and the \
+         registration and reflector (limit {limit_mm} mm){}; check the units, the axis order and the \
          machine data",
         scale_hint(*.scale)
     )]

@@ -136,25 +136,146 @@ pub fn best_fit(a: &[Vector3<f64>], b: &[Vector3<f64>]) -> (Pose, f64, f64) {
     (pose, (sse / n).sqrt(), scale)
 }
 
-/// `model` with its registration start set by the best fit of its points to the measured
-/// ones; fails with [`CalibError::NoFit`] when even that leaves more than [`NO_FIT_RMS_MM`].
-pub fn start(model: &Model, meas: &[Measurement]) -> Result<Model, CalibError> {
-    let mut m = model.clone();
-    m.reg0 = Pose::identity();
-    for v in &mut m.values[crate::model::REG..crate::model::REG + 6] {
+/// Most rounds of the alternation of [`start`] (rigid fit, then the reflector by linear least
+/// squares). Each round costs two passes over the poses; the rounds shrink the change of the
+/// reflector by a constant factor (block coordinate descent on a least-squares problem), and
+/// poses spread over the joint space make that factor small: 5 to 30 rounds are typical.
+pub const START_ROUNDS_MAX: usize = 500;
+
+/// The alternation of [`start`] stops when the reflector moves less than this in a round (mm).
+pub const START_TOOL_TOL_MM: f64 = 1e-9;
+
+/// What [`start_frames`] found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StartFit {
+    /// The registration (robot foot in the device frame).
+    pub reg: Pose,
+    /// The reflector in the flange frame (mm).
+    pub tool_xyz: Vector3<f64>,
+    /// The tool orientation in the flange frame (full poses; else the model's).
+    pub tool_r: Matrix3<f64>,
+    /// RMS position error left (mm).
+    pub rms: f64,
+    /// Best-fit similarity scale of measured against modelled points (1 for consistent
+    /// units).
+    pub scale: f64,
+    /// Rounds of the alternation.
+    pub rounds: usize,
+}
+
+/// The registration and the reflector of `model` (at its robot values) that fit `meas` best,
+/// together: rounds of the rigid fit of the modelled points to the measured ones ([`best_fit`])
+/// and of the reflector position that fits best through that registration (linear least
+/// squares, closed form: the mean of `(R·F_i.r)ᵀ·(m_i − R·F_i.p − t)` over the poses, as the
+/// flange rotations are orthogonal), from the model's tool, until the reflector moves less
+/// than [`START_TOOL_TOL_MM`] ([`START_ROUNDS_MAX`] rounds at most). With full poses the tool
+/// orientation is fitted too (the rotation nearest to the mean of `(R·F_i.r)ᵀ·M_i`).
+pub fn start_frames(model: &Model, meas: &[Measurement]) -> StartFit {
+    let mut flange = model.clone();
+    flange.reg0 = Pose::identity();
+    for v in &mut flange.values[crate::model::REG..crate::model::REG + 6] {
         *v = 0.0;
     }
-    let a: Vec<Vector3<f64>> = meas.iter().map(|x| m.predict(&x.mk).p).collect();
+    for v in &mut flange.values[crate::model::TOOL..crate::model::TOOL + 3] {
+        *v = 0.0;
+    }
+    let tool_r = model.tool_r();
+    let frames: Vec<Pose> = meas
+        .iter()
+        .map(|x| {
+            let e = flange.predict(&x.mk);
+            Pose {
+                r: e.r * tool_r.transpose(),
+                p: e.p,
+            }
+        })
+        .collect();
     let b: Vec<Vector3<f64>> = meas.iter().map(|x| x.p).collect();
-    let (reg, rms, scale) = best_fit(&a, &b);
-    if rms.is_nan() || rms > NO_FIT_RMS_MM {
+    let v = &model.values;
+    let t0 = crate::model::TOOL;
+    let mut tool = Vector3::new(v[t0], v[t0 + 1], v[t0 + 2]);
+    let n = meas.len().max(1) as f64;
+    let mut rounds = 0;
+    let (reg, rms, scale) = loop {
+        rounds += 1;
+        let a: Vec<Vector3<f64>> = frames.iter().map(|f| f.apply(&tool)).collect();
+        let (reg, rms, scale) = best_fit(&a, &b);
+        let rt = reg.r.transpose();
+        let next = frames
+            .iter()
+            .zip(&b)
+            .map(|(f, m)| f.r.transpose() * (rt * (m - reg.p) - f.p))
+            .sum::<Vector3<f64>>()
+            / n;
+        let moved = (next - tool).norm();
+        if !next.iter().all(|x| x.is_finite()) {
+            break (reg, rms, scale);
+        }
+        tool = next;
+        if moved < START_TOOL_TOL_MM || rounds >= START_ROUNDS_MAX {
+            let a: Vec<Vector3<f64>> = frames.iter().map(|f| f.apply(&tool)).collect();
+            break best_fit(&a, &b);
+        }
+    };
+    let tool_r = if model.opts.full_pose && meas.iter().all(|m| m.r.is_some()) {
+        let sum: Matrix3<f64> = frames
+            .iter()
+            .zip(meas)
+            .map(|(f, m)| (reg.r * f.r).transpose() * m.r.unwrap_or_else(Matrix3::identity))
+            .sum();
+        nearest_rotation(&sum).unwrap_or(tool_r)
+    } else {
+        tool_r
+    };
+    StartFit {
+        reg,
+        tool_xyz: tool,
+        tool_r,
+        rms,
+        scale,
+        rounds,
+    }
+}
+
+/// The rotation nearest to `m` (Frobenius norm), by SVD; `None` for a degenerate `m`.
+fn nearest_rotation(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let svd = m.svd(true, true);
+    let (u, vt) = (svd.u?, svd.v_t?);
+    let mut d = Matrix3::identity();
+    if (u * vt).determinant() < 0.0 {
+        d[(2, 2)] = -1.0;
+    }
+    let r = u * d * vt;
+    r.iter().all(|x| x.is_finite()).then_some(r)
+}
+
+/// `model` with its registration start and its reflector (and with full poses the tool
+/// orientation) set by [`start_frames`]; fails with [`CalibError::NoFit`] when even that
+/// leaves more than [`NO_FIT_RMS_MM`]. The reflector need not be in the machine data's
+/// `[tool]`: the start finds it wherever it is.
+pub fn start(model: &Model, meas: &[Measurement]) -> Result<Model, CalibError> {
+    let f = start_frames(model, meas);
+    if f.rms.is_nan() || f.rms > NO_FIT_RMS_MM {
         return Err(CalibError::NoFit {
-            rms_mm: rms,
-            scale,
+            rms_mm: f.rms,
+            scale: f.scale,
             limit_mm: NO_FIT_RMS_MM,
         });
     }
-    m.reg0 = reg;
+    let mut m = model.clone();
+    for v in &mut m.values[crate::model::REG..crate::model::REG + 6] {
+        *v = 0.0;
+    }
+    m.reg0 = f.reg;
+    for i in 0..3 {
+        m.values[crate::model::TOOL + i] = f.tool_xyz[i];
+    }
+    if m.opts.full_pose {
+        for v in &mut m.values[crate::model::TOOL + 3..crate::model::TOOL + 6] {
+            *v = 0.0;
+        }
+        m.tool_r0 = f.tool_r;
+    }
     Ok(m)
 }
 
@@ -242,10 +363,24 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 }
 
-/// Calibrates `model` (its values are the nominal start) on `meas`. `progress` is called
+/// Calibrates `model` (its values are the nominal start) on `meas`, Levenberg–Marquardt from
+/// the [`start`] (registration and reflector fitted to the nominal arm). `progress` is called
 /// once per LM iteration with the iteration and the RMS residual (mm).
 pub fn calibrate(
     model: &Model,
+    meas: &[Measurement],
+    progress: &mut dyn FnMut(usize, f64),
+) -> Result<FitResult, CalibError> {
+    calibrate_from(model, None, meas, progress)
+}
+
+/// As [`calibrate`], Levenberg–Marquardt started from `init` when given (a model of the same
+/// parameters, e.g. the complete model staged from the T35 solution,
+/// [`Model::complete_from_t35`]) instead of the [`start`]; `before` and `start` of the result
+/// are the nominal model at the [`start`] either way.
+pub fn calibrate_from(
+    model: &Model,
+    init: Option<&Model>,
     meas: &[Measurement],
     progress: &mut dyn FnMut(usize, f64),
 ) -> Result<FitResult, CalibError> {
@@ -270,8 +405,17 @@ pub fn calibrate(
     }
     let start = start(model, meas)?;
     let before = Stats::model(&start, meas);
-    let (_, j0) = start.residuals(meas, true);
-    let id = ident::analyse(&start, &j0.expect("jacobian"));
+    let lm_start = match init {
+        Some(m) if m.params == model.params => m.clone(),
+        Some(_) => {
+            return Err(CalibError::Mixed(
+                "the staged start has other parameters than the model".into(),
+            ))
+        }
+        None => start.clone(),
+    };
+    let (_, j0) = lm_start.residuals(meas, true);
+    let id = ident::analyse(&lm_start, &j0.expect("jacobian"));
     let missing: Vec<String> = reference
         .free
         .iter()
@@ -283,9 +427,9 @@ pub fn calibrate(
     }
     let free = id.free.clone();
     let s: Vec<f64> = free.iter().map(|&k| id.col_norm[k]).collect();
-    let p0: Vec<f64> = free.iter().map(|&k| start.values[k]).collect();
+    let p0: Vec<f64> = free.iter().map(|&k| lm_start.values[k]).collect();
     let problem = Problem {
-        model: RefCell::new(start.clone()),
+        model: RefCell::new(lm_start.clone()),
         meas,
         free: free.clone(),
         p0,
@@ -338,7 +482,8 @@ pub fn calibrate(
             name: m.params[k].name.clone(),
             unit: m.params[k].unit,
             group: m.params[k].group,
-            nominal: start.values[k],
+            // The machine data's value (the registration's increments are 0).
+            nominal: model.values[k],
             value: m.values[k],
             std: free.iter().position(|&f| f == k).map(|i| std[i]),
             fixed: id

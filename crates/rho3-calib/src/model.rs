@@ -555,6 +555,54 @@ impl Model {
         }
     }
 
+    /// This complete model (its options and nominal kept) at the values the T35 model `t35`
+    /// stands for: the registration frame and the tool of `t35`, the DH lengths and twists of
+    /// its L1..L7 ([`dh_nominal`]), the joint offsets its zero offsets make through the
+    /// coupling (`dθ = PM_1·C·(z − z_nominal)`), β2 and the DH errors T35 cannot hold 0. It
+    /// predicts what `t35` predicts (the staged start of the complete model: the T35 solution
+    /// first, then the errors beyond it). For a T35 model, a copy of `self`.
+    pub fn complete_from_t35(&self, t35: &Model) -> Model {
+        let mut m = self.clone();
+        if self.opts.kind == ModelKind::T35 {
+            return m;
+        }
+        let u = t35.t35_update();
+        m.reg0 = t35.registration();
+        for v in &mut m.values[REG..REG + 6] {
+            *v = 0.0;
+        }
+        for i in 0..3 {
+            m.values[TOOL + i] = u.tool_xyz[i];
+        }
+        if m.opts.full_pose {
+            m.tool_r0 = t35.tool_r();
+            for v in &mut m.values[TOOL + 3..TOOL + 6] {
+                *v = 0.0;
+            }
+        }
+        let (d, a, al) = dh_nominal(&u.l);
+        let n = &self.nominal;
+        let dz: [f64; 6] = core::array::from_fn(|i| u.z_deg[i] - n.z_deg[i]);
+        let f = n.f;
+        let c = [
+            dz[0],
+            dz[1],
+            dz[2] + f[3] * dz[1],
+            dz[3],
+            dz[4] + f[0] * dz[3],
+            dz[5] + f[1] * dz[3] + f[2] * dz[4],
+        ];
+        for i in 0..6 {
+            let k = self.robot0 + 4 * i;
+            m.values[k] = n.pm * c[i];
+            let hayati = i == 1 && self.opts.kind == ModelKind::Complete;
+            m.values[k + 1] = if hayati { 0.0 } else { d[i] };
+            m.values[k + 2] = a[i];
+            m.values[k + 3] = al[i];
+        }
+        m
+    }
+
     /// The T35 model with the values of `u` and this model's registration.
     pub fn t35_of(&self, u: &MdUpdate) -> Model {
         let mut nom = self.nominal;
@@ -758,6 +806,32 @@ mod tests {
         m.rebase();
         let after = m.predict(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
         assert!((before.p - after.p).norm() < 1e-9 && (before.r - after.r).norm() < 1e-13);
+        // The staged start of the complete model predicts what the T35 model does.
+        let mut t35 = Model::new(
+            {
+                let mut o = ModelOpts::new(ModelKind::T35);
+                o.full_pose = true;
+                o
+            },
+            &nom,
+        );
+        t35.reg0 = m.reg0;
+        t35.set("L2", t35.get("L2") + 0.8);
+        t35.set("L6", t35.get("L6") - 0.3);
+        t35.set("z3", t35.get("z3") + 0.05);
+        t35.set("z5", t35.get("z5") - 0.04);
+        t35.set("tool.x", 55.0);
+        t35.set("tool.ry", 1.5);
+        let staged = m.complete_from_t35(&t35);
+        for mk in poses() {
+            let (a, b) = (t35.predict(&mk), staged.predict(&mk));
+            assert!(
+                (a.p - b.p).norm() < 1e-9,
+                "staged start {mk:?}: {}",
+                (a.p - b.p).norm()
+            );
+            assert!((a.r - b.r).norm() < 1e-12, "staged start {mk:?}");
+        }
         // With only T35-representable errors the projection is exact.
         let t = m.t35_of(&m.t35_update());
         for mk in poses() {

@@ -78,9 +78,7 @@ pub fn calibrate(
     let t35 = fit::calibrate(&t35_model, fitset, &mut |it, rms| {
         progress("T35 model", it, rms)
     })?;
-    let complete = fit::calibrate(&complete_model, fitset, &mut |it, rms| {
-        progress("complete model", it, rms)
-    })?;
+    let complete = complete_fit(&complete_model, &t35, fitset, progress)?.best;
 
     let vstats = |m: &Model| val.map(|(v, _)| Stats::model(m, v));
     let (chosen, chosen_label) = match o.model {
@@ -301,6 +299,47 @@ pub fn calibrate(
     })
 }
 
+/// The two fits of the complete model: one started from the T35 solution, one direct.
+#[derive(Clone, Debug)]
+pub struct CompleteFits {
+    /// The one with the smaller sum of squared residuals on the fit set (the staged one on a
+    /// tie).
+    pub best: fit::FitResult,
+    /// `true` when `best` is the staged one.
+    pub staged_won: bool,
+    /// SSE (mm²) of the staged fit.
+    pub staged_sse: f64,
+    /// SSE (mm²) of the direct fit.
+    pub direct_sse: f64,
+}
+
+/// The complete model fitted twice, staged (Levenberg–Marquardt from the T35 solution `t35`
+/// through [`Model::complete_from_t35`]) and direct (from the nominal arm at the [`fit::start`]),
+/// the better kept: so that the answer does not depend on the start (issue 18: from a tool
+/// guess 20 mm off, the direct start alone stopped in a minimum twice the noise floor).
+pub fn complete_fit(
+    complete_model: &Model,
+    t35: &fit::FitResult,
+    fitset: &[Measurement],
+    progress: &mut dyn FnMut(&str, usize, f64),
+) -> Result<CompleteFits, CalibError> {
+    let init = complete_model.complete_from_t35(&t35.model);
+    let staged = fit::calibrate_from(complete_model, Some(&init), fitset, &mut |it, rms| {
+        progress("complete model (from T35)", it, rms)
+    })?;
+    let direct = fit::calibrate(complete_model, fitset, &mut |it, rms| {
+        progress("complete model (direct)", it, rms)
+    })?;
+    let (staged_sse, direct_sse) = (staged.sse, direct.sse);
+    let staged_won = staged_sse <= direct_sse || direct_sse.is_nan();
+    Ok(CompleteFits {
+        best: if staged_won { staged } else { direct },
+        staged_won,
+        staged_sse,
+        direct_sse,
+    })
+}
+
 /// What [`choose_poses`] does.
 #[derive(Clone, Copy, Debug)]
 pub struct PosesInput {
@@ -474,7 +513,7 @@ pub fn simulate(
         output,
         match start {
             Ok(s) => format!(
-                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration",
+                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration and reflector",
                 s.rms, s.max
             ),
             Err(_) => String::new(),
