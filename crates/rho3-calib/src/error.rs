@@ -74,6 +74,40 @@ pub enum CalibError {
     /// The candidate poses or the pose selection failed.
     #[error("{0}")]
     Poses(String),
+    /// The machine data are not those a complete model was written with.
+    #[error(
+        "{md} is not the machine data {complete} was written with ({written}): {key} is {md_value} \
+         there, {complete_value} in {complete}"
+    )]
+    MdMismatch {
+        /// The machine data's name.
+        md: String,
+        /// The complete model's name.
+        complete: String,
+        /// The machine data the complete model names.
+        written: String,
+        /// The key that differs.
+        key: String,
+        /// Its value in the machine data.
+        md_value: f64,
+        /// Its value in the complete model's record.
+        complete_value: f64,
+    },
+    /// A target that cannot be compensated.
+    #[error("{file}:{line}: {id}: cannot compensate: {reason}")]
+    Target {
+        /// The file.
+        file: String,
+        /// The target's line.
+        line: usize,
+        /// Its id (a point's id, a program's move).
+        id: String,
+        /// Why.
+        reason: String,
+    },
+    /// The core refused a transformation.
+    #[error("{0}")]
+    Trans(String),
     /// An option out of its range (the command line's usage error).
     #[error("{0}")]
     Usage(String),

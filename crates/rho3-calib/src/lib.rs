@@ -60,7 +60,10 @@
 //! ```
 
 pub mod chain;
+pub mod compensate;
+pub mod complete;
 pub mod error;
+pub mod filter;
 pub mod fit;
 pub mod ident;
 pub mod meas;

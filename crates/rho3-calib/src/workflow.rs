@@ -4,10 +4,12 @@
 
 use std::fmt::Write as _;
 
+use crate::compensate::Compensator;
+use crate::complete::{CompleteFile, T35Record};
 use crate::error::CalibError;
 use crate::fit::{self, Stats};
 use crate::meas::{self, Measurement, PoseRow};
-use crate::model::{Model, ModelKind, ModelOpts, Nominal};
+use crate::model::{MdUpdate, Model, ModelKind, ModelOpts, Nominal};
 use crate::output::{self, SummaryRow};
 use crate::poses::{self, CandidateOpts};
 use crate::{plot, sim};
@@ -35,6 +37,8 @@ pub struct CalibrateInput<'a> {
     pub report: bool,
     /// Make the figure.
     pub plot: bool,
+    /// Make the complete-model file ([`crate::complete`]).
+    pub complete_out: bool,
 }
 
 /// Everything [`calibrate`] made.
@@ -48,6 +52,8 @@ pub struct Outcome {
     pub report: Option<String>,
     /// The figure, when asked for (drawn as SVG or PNG by the caller).
     pub figure: Option<plot::Figure>,
+    /// The complete-model file (TOML), when asked for.
+    pub complete: Option<String>,
     /// The summary `rho3 calibrate` prints.
     pub summary: String,
 }
@@ -135,6 +141,42 @@ pub fn calibrate(
         ),
     ];
     let calibrated = output::calibrated_toml(text, &md_name, &update, &header)?;
+    let complete_text = match o.complete_out {
+        true => {
+            let cal = rho3_md::parse_str(&calibrated, o.output_name)?;
+            let n = Nominal::from_md(&cal);
+            let rec = T35Record {
+                file: o.output_name.to_string(),
+                update: MdUpdate {
+                    l: n.l,
+                    z_deg: n.z_deg,
+                    f: Some(n.f),
+                    tool_xyz: n.tool_xyz,
+                    tool_oat: Some(cal.tool_oat_deg()),
+                },
+                registration: chosen.model.registration(),
+            };
+            let f = CompleteFile::of_fit(&complete, &md_name, rec)?;
+            let mut h = vec![format!(
+                "complete model of rho3 calibrate from {} ({} poses{}) and {md_name}, for {}",
+                o.meas_name,
+                fitset.len(),
+                if full { ", full poses" } else { "" },
+                o.output_name
+            )];
+            h.push(format!(
+                "fit RMS {:.4} mm{}",
+                complete.after.rms,
+                match (val, vstats(&complete.model)) {
+                    (Some((_, name)), Some(v)) =>
+                        format!(", validation ({name}) RMS {:.4} mm", v.rms),
+                    _ => String::new(),
+                }
+            ));
+            Some(f.to_toml(&h))
+        }
+        false => None,
+    };
     let reg = output::registration_toml(
         &chosen.model.registration(),
         &[format!(
@@ -295,6 +337,7 @@ pub fn calibrate(
         registration: reg,
         report,
         figure,
+        complete: complete_text,
         summary: s,
     })
 }
@@ -522,6 +565,47 @@ pub fn simulate(
     Ok((meas::measurements_csv(&m), summary))
 }
 
+/// What [`compensate`] works on.
+#[derive(Clone, Copy, Debug)]
+pub struct CompensateInput<'a> {
+    /// The calibrated machine data's TOML text and its name.
+    pub md: (&'a str, &'a str),
+    /// The complete-model file's text and its name.
+    pub complete: (&'a str, &'a str),
+    /// The point file (`.csv`) or motion program (`.toml`): its text and its name, whose
+    /// extension tells which.
+    pub input: (&'a str, &'a str),
+    /// The output's name, for the summary.
+    pub output: &'a str,
+}
+
+/// `rho3 calibrate compensate`: the compensated point file or program and the summary.
+pub fn compensate(o: &CompensateInput<'_>) -> Result<(String, String), CalibError> {
+    let ext = std::path::Path::new(o.input.1)
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let is_csv = match ext.as_deref() {
+        Some("csv") => true,
+        Some("toml") => false,
+        _ => {
+            return Err(CalibError::Usage(format!(
+                "{}: compensate reads a point file (.csv) or a motion program (.toml)",
+                o.input.1
+            )))
+        }
+    };
+    let md = rho3_md::parse_str(o.md.0, o.md.1)?;
+    let complete = CompleteFile::parse(o.complete.0, o.complete.1)?;
+    let mut c = Compensator::new(&md, o.md.1, &complete, o.complete.1)?;
+    let (text, st) = if is_csv {
+        crate::filter::points(o.input.0, o.input.1, &mut c)?
+    } else {
+        crate::filter::program(o.input.0, o.input.1, &mut c)?
+    };
+    Ok((text, st.summary(o.input.1, o.output)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -571,6 +655,7 @@ mod tests {
                 couplings: false,
                 report: true,
                 plot: true,
+                complete_out: false,
             },
             &mut |_, _, _| {},
         )

@@ -75,6 +75,10 @@ pub struct CalibrateArgs {
     /// or PNG as the name ends (.svg, .png).
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
+    /// Also write the complete model: every parameter with its standard deviation, the
+    /// registration, and the T35 machine data written with it (for `calibrate compensate`).
+    #[arg(long, value_name = "COMPLETE.toml")]
+    complete_out: Option<PathBuf>,
 }
 
 /// The subcommands.
@@ -85,6 +89,46 @@ enum CalibSub {
     Poses(PosesArgs),
     /// Measurements of a perturbed robot with Gaussian noise, for planning and tests.
     Simulate(SimulateArgs),
+    /// Compensate the Cartesian targets of a point file (.csv, as rtran reads) or a motion
+    /// program (.toml) so that the robot, as the complete model describes it, reaches them.
+    Compensate(CompensateArgs),
+    /// Validate complete-model files: `FILE: ok (...)` per file; exit 0 when all are valid.
+    Check(CheckArgs),
+    /// Print a complete-model file: every parameter with nominal, estimate, change, sigma.
+    Show(ShowArgs),
+}
+
+/// `rho3 calibrate compensate`.
+#[derive(Args, Debug)]
+pub struct CompensateArgs {
+    /// The calibrated machine data the controller runs (written with COMPLETE.toml).
+    #[arg(long, value_name = "CALIBRATED.toml")]
+    md: PathBuf,
+    /// The complete model (calibrate --complete-out).
+    #[arg(long, value_name = "COMPLETE.toml")]
+    complete: PathBuf,
+    /// A point file id,kin,rk1..rk6,mk1..mk6 (.csv) or a motion program (.toml).
+    #[arg(value_name = "IN")]
+    input: PathBuf,
+    /// The compensated file (same format).
+    #[arg(short, long, value_name = "OUT")]
+    output: PathBuf,
+}
+
+/// `rho3 calibrate check`.
+#[derive(Args, Debug)]
+pub struct CheckArgs {
+    /// Complete-model files.
+    #[arg(value_name = "COMPLETE.toml", required = true)]
+    files: Vec<PathBuf>,
+}
+
+/// `rho3 calibrate show`.
+#[derive(Args, Debug)]
+pub struct ShowArgs {
+    /// A complete-model file.
+    #[arg(value_name = "COMPLETE.toml")]
+    file: PathBuf,
 }
 
 /// `rho3 calibrate poses`.
@@ -189,6 +233,9 @@ pub fn run(c: &CalibrateCmd, quiet: bool) -> Result<String, CliError> {
         None => calibrate(&c.run, quiet)?,
         Some(CalibSub::Poses(a)) => poses(a)?,
         Some(CalibSub::Simulate(a)) => simulate(a)?,
+        Some(CalibSub::Compensate(a)) => compensate(a)?,
+        Some(CalibSub::Check(a)) => check(a, quiet)?,
+        Some(CalibSub::Show(a)) => rho3_calib::complete::CompleteFile::load(&a.file)?.show(),
     };
     Ok(if quiet { String::new() } else { s })
 }
@@ -207,6 +254,11 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         .map(|p| outputs.add(p))
         .transpose()?;
     let report_i = a.report.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let complete_i = a
+        .complete_out
+        .as_deref()
+        .map(|p| outputs.add(p))
+        .transpose()?;
     let plot_i = a
         .plot
         .as_deref()
@@ -239,6 +291,7 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
             couplings: a.couplings,
             report: a.report.is_some(),
             plot: a.plot.is_some(),
+            complete_out: a.complete_out.is_some(),
         },
         &mut |label, it, rms| {
             if let Some(pb) = &pb {
@@ -260,6 +313,9 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     if let (Some(i), Some(t)) = (report_i, &r.report) {
         outputs.write(i, t.as_bytes())?;
     }
+    if let (Some(i), Some(t)) = (complete_i, &r.complete) {
+        outputs.write(i, t.as_bytes())?;
+    }
     if let (Some((i, format)), Some(f)) = (plot_i, &r.figure) {
         match format {
             rho3_calib::plot::Format::Svg => {
@@ -277,6 +333,7 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         ("registration", &a.registration),
         ("report", &a.report),
         ("plot", &a.plot),
+        ("complete model", &a.complete_out),
     ] {
         if let Some(p) = p {
             s.push_str(&format!("{what}: {}\n", p.display()));
@@ -327,5 +384,59 @@ fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
     )?;
     outputs.write(i, csv.as_bytes())?;
     outputs.commit()?;
+    Ok(s)
+}
+
+fn read(path: &Path) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|source| {
+        CliError::Calib(rho3_calib::CalibError::Io {
+            file: path.display().to_string(),
+            source,
+        })
+    })
+}
+
+fn compensate(a: &CompensateArgs) -> Result<String, CliError> {
+    let mut outputs = Outputs::new();
+    let i = outputs.add(&a.output)?;
+    let names = [&a.md, &a.complete, &a.input].map(|p| p.display().to_string());
+    let texts = [read(&a.md)?, read(&a.complete)?, read(&a.input)?];
+    let out_name = a.output.display().to_string();
+    let (text, s) = workflow::compensate(&workflow::CompensateInput {
+        md: (&texts[0], &names[0]),
+        complete: (&texts[1], &names[1]),
+        input: (&texts[2], &names[2]),
+        output: &out_name,
+    })?;
+    outputs.write(i, text.as_bytes())?;
+    outputs.commit()?;
+    Ok(s)
+}
+
+/// `rho3 calibrate check`: `FILE: ok (...)` per valid file on stdout, the error of a bad one
+/// on stderr; a usage error (exit 2) when any is bad.
+fn check(a: &CheckArgs, quiet: bool) -> Result<String, CliError> {
+    let mut s = String::new();
+    let mut bad = 0;
+    for f in &a.files {
+        match rho3_calib::complete::CompleteFile::load(f) {
+            Ok(c) => {
+                if !quiet {
+                    s.push_str(&format!("{}: ok ({})\n", f.display(), c.check_line()));
+                }
+            }
+            Err(e) => {
+                eprintln!("{e}");
+                bad += 1;
+            }
+        }
+    }
+    if bad > 0 {
+        print!("{s}");
+        return Err(CliError::Usage(format!(
+            "{bad} of {} complete-model files invalid",
+            a.files.len()
+        )));
+    }
     Ok(s)
 }

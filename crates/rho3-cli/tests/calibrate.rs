@@ -432,3 +432,148 @@ fn zero_counts_bad_figure_names_and_bad_errors_files_are_usage_errors() {
         "only e.toml"
     );
 }
+
+/// The complete model as a file, checked and shown, and a point file and a program
+/// compensated with it: ids, old axes, comments and PTP axes kept, every target within 1 µm
+/// of the complete model; a target out of reach refused with its id, nothing written.
+#[test]
+fn complete_model_file_check_show_and_compensate() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    let out = run_ok(&[
+        "calibrate",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal.toml"),
+        "--validate",
+        &d("val.csv"),
+        "--complete-out",
+        &d("complete.toml"),
+    ]);
+    assert!(
+        out.contains(&format!("complete model: {}", d("complete.toml"))),
+        "{out}"
+    );
+    let check = run_ok(&["calibrate", "check", &d("complete.toml")]);
+    assert!(
+        check.starts_with(&format!(
+            "{}: ok (complete model, positions, ",
+            d("complete.toml")
+        )),
+        "{check}"
+    );
+    let show = run_ok(&["calibrate", "show", &d("complete.toml")]);
+    for s in [
+        "beta2",
+        "alpha5",
+        "fixed",
+        "T35 machine data written with it: ",
+    ] {
+        assert!(show.contains(s), "show lacks `{s}`:\n{show}");
+    }
+    // A bad complete file: FILE:LINE:COL: KEY, exit 2.
+    let text = std::fs::read_to_string(d("complete.toml")).unwrap();
+    std::fs::write(d("bad.toml"), text.replace("pm_1 = 1", "pm_1 = 3")).unwrap();
+    let o = rho3()
+        .args(["calibrate", "check", &d("complete.toml"), &d("bad.toml")])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).contains(": ok ("), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains(&format!("{}:", d("bad.toml")))
+            && stderr(&o).contains(": nominal.pm_1: must be 1 or -1, got 3"),
+        "{}",
+        stderr(&o)
+    );
+    // The CLI's point file (rtran's input) compensated.
+    let pts = "id,kin,rk1,rk2,rk3,rk4,rk5,rk6,mk1,mk2,mk3,mk4,mk5,mk6\n\
+               a,1,1800,200,1500,0,90,0,0,0,0,0,45,0\n\
+               b,1,1500,-400,1200,10,80,5,0,0,0,0,45,0\n";
+    std::fs::write(d("pts.csv"), pts).unwrap();
+    let s = run_ok(&[
+        "calibrate",
+        "compensate",
+        "--md",
+        &d("cal.toml"),
+        "--complete",
+        &d("complete.toml"),
+        &d("pts.csv"),
+        "-o",
+        &d("comp.csv"),
+    ]);
+    assert!(
+        s.starts_with(&format!(
+            "rho3 calibrate compensate: 2 targets of {}",
+            d("pts.csv")
+        )),
+        "{s}"
+    );
+    let comp = std::fs::read_to_string(d("comp.csv")).unwrap();
+    let rows: Vec<&str> = comp.lines().collect();
+    assert_eq!(rows[0], pts.lines().next().unwrap());
+    assert!(
+        rows[1].starts_with("a,1,") && rows[1].ends_with(",0,0,0,0,45,0"),
+        "{comp}"
+    );
+    assert!(rows[2].starts_with("b,1,"), "{comp}");
+    // rtran runs the compensated file.
+    run_ok(&[
+        "rtran",
+        "--md",
+        &d("cal.toml"),
+        &d("comp.csv"),
+        "-o",
+        &d("axes.csv"),
+    ]);
+    // A target out of reach: refused with its file, line and id, nothing written.
+    std::fs::write(d("far.csv"), pts.replace("\nb,1,1500", "\nb,1,9500")).unwrap();
+    let o = rho3()
+        .args([
+            "calibrate",
+            "compensate",
+            "--md",
+            &d("cal.toml"),
+            "--complete",
+            &d("complete.toml"),
+            &d("far.csv"),
+            "-o",
+            &d("far_out.csv"),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(&format!(
+            "{}:3: b: cannot compensate: RTRANP35 cannot solve it",
+            d("far.csv")
+        )),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("far_out.csv").exists());
+    // Other machine data than those the model was written with: refused.
+    let o = rho3()
+        .args([
+            "calibrate",
+            "compensate",
+            "--md",
+            "fixtures/md/piap150.toml",
+            "--complete",
+            &d("complete.toml"),
+            &d("pts.csv"),
+            "-o",
+            &d("x.csv"),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("fixtures/md/piap150.toml is not the machine data"),
+        "{}",
+        stderr(&o)
+    );
+}
