@@ -23,6 +23,10 @@
 //! - [`sim`]: measurements of a perturbed robot with noise, for planning and tests.
 //! - [`output`]: the calibrated machine data (comments and other keys kept), the
 //!   registration file, the report; [`plot`] the SVG figure (in `rho3-plot`'s style).
+//! - [`complete`]: the complete model as a file (`--complete-out`); [`compensate`] the
+//!   correction of targets with it, [`filter`] of point files and programs.
+//! - [`iso`]: ISO 9283 pose accuracy AP and repeatability RP for the report.
+//! - [`spanned`]: this crate's TOML files read the way machine data is.
 //! - [`workflow`]: `rho3 calibrate`, `calibrate poses` and `calibrate simulate` as one call
 //!   each ([`workflow::calibrate`] fits both models, chooses one and returns every output).
 //!
@@ -66,6 +70,7 @@ pub mod error;
 pub mod filter;
 pub mod fit;
 pub mod ident;
+pub mod iso;
 pub mod meas;
 pub mod model;
 pub mod output;

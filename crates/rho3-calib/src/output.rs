@@ -316,6 +316,59 @@ pub fn report(inp: &ReportInput<'_>) -> String {
     s
 }
 
+/// The report's section on accuracy in ISO 9283's terms; `figure` the figure's file to link.
+pub fn accuracy_section(a: &crate::iso::Accuracy, figure: Option<&str>) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "## Accuracy (ISO 9283)\n\nPose accuracy AP (ISO 9283 §7.2.1: the distance of the \
+         barycentre of the attained positions from the commanded one) of the {} commanded poses \
+         of `{}` ({} rows; rows with the same axes are visits of one pose). Commanded: what the \
+         controller is told with each model; after compensation the attained position is the \
+         measured one moved by the complete model from the pose to the compensated axes.\n",
+        a.poses, a.set, a.rows
+    );
+    let _ = writeln!(
+        s,
+        "| state | AP mean (mm) | AP max (mm) | poses |\n|---|---:|---:|---:|"
+    );
+    for (label, v) in &a.ap {
+        let (mean, max) = crate::iso::mean_max(v);
+        let _ = writeln!(s, "| {label} | {mean:.4} | {max:.4} | {} |", v.len());
+    }
+    if a.refused > 0 {
+        let _ = writeln!(
+            s,
+            "\n{} poses could not be compensated (out of reach) and are left out of the last row.",
+            a.refused
+        );
+    }
+    if a.rp.is_empty() {
+        let _ = writeln!(
+            s,
+            "\nRepeatability RP (ISO 9283 §7.2.2) needs poses measured more than once (the same \
+             axes under several ids); `{}` has none.",
+            a.set
+        );
+    } else {
+        let (mean, max) = crate::iso::mean_max(&a.rp);
+        let _ = writeln!(
+            s,
+            "\nRepeatability RP = l̄ + 3·S_l (ISO 9283 §7.2.2) of the {} poses measured more \
+             than once: mean {mean:.4} mm, max {max:.4} mm (the same for every model: it is the \
+             robot's scatter).",
+            a.rp.len()
+        );
+    }
+    if let Some(f) = figure {
+        let _ = writeln!(
+            s,
+            "\n![calibration figure: errors per pose, their distribution, AP]({f})"
+        );
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -108,6 +108,44 @@ pub fn calibration_figure(series: &[ErrorSeries]) -> Figure {
     }
 }
 
+/// The panel of ISO 9283 pose accuracy: the distribution of AP over the poses, one curve per
+/// state (before, T35, complete, compensated).
+pub fn accuracy_panel(a: &crate::iso::Accuracy) -> Panel {
+    Panel {
+        title: "Pose accuracy AP (ISO 9283)".into(),
+        x_label: "AP (mm)".into(),
+        y_label: "share of poses".into(),
+        log_x: true,
+        log_y: false,
+        curves: {
+            let mut c: Vec<Curve> =
+                a.ap.iter()
+                    .enumerate()
+                    .map(|(k, (label, v))| Curve {
+                        label: label.split(" (").next().unwrap_or(label).to_string(),
+                        points: cdf(v),
+                        colour: k,
+                        // The compensated curve lies on the complete model's (that is the point of
+                        // compensating): its markers show it under that line.
+                        markers: k + 1 == a.ap.len(),
+                        markers_only: false,
+                    })
+                    .collect();
+            // The complete model's line drawn last, over the compensated markers.
+            if c.len() >= 2 {
+                let n = c.len();
+                c.swap(n - 2, n - 1);
+            }
+            c
+        },
+        vlines: Vec::new(),
+        legend: Legend::LowerRight,
+        room: (0.0, 25.0),
+        x_integer: false,
+        y_zero: false,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

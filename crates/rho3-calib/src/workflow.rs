@@ -8,6 +8,7 @@ use crate::compensate::Compensator;
 use crate::complete::{CompleteFile, T35Record};
 use crate::error::CalibError;
 use crate::fit::{self, Stats};
+use crate::iso::Accuracy;
 use crate::meas::{self, Measurement, PoseRow};
 use crate::model::{MdUpdate, Model, ModelKind, ModelOpts, Nominal};
 use crate::output::{self, SummaryRow};
@@ -39,6 +40,8 @@ pub struct CalibrateInput<'a> {
     pub plot: bool,
     /// Make the complete-model file ([`crate::complete`]).
     pub complete_out: bool,
+    /// The figure's file name, for the report's link to it.
+    pub plot_name: Option<&'a str>,
 }
 
 /// Everything [`calibrate`] made.
@@ -141,42 +144,56 @@ pub fn calibrate(
         ),
     ];
     let calibrated = output::calibrated_toml(text, &md_name, &update, &header)?;
-    let complete_text = match o.complete_out {
-        true => {
-            let cal = rho3_md::parse_str(&calibrated, o.output_name)?;
-            let n = Nominal::from_md(&cal);
-            let rec = T35Record {
-                file: o.output_name.to_string(),
-                update: MdUpdate {
-                    l: n.l,
-                    z_deg: n.z_deg,
-                    f: Some(n.f),
-                    tool_xyz: n.tool_xyz,
-                    tool_oat: Some(cal.tool_oat_deg()),
-                },
-                registration: chosen.model.registration(),
-            };
-            let f = CompleteFile::of_fit(&complete, &md_name, rec)?;
-            let mut h = vec![format!(
-                "complete model of rho3 calibrate from {} ({} poses{}) and {md_name}, for {}",
-                o.meas_name,
-                fitset.len(),
-                if full { ", full poses" } else { "" },
-                o.output_name
-            )];
-            h.push(format!(
-                "fit RMS {:.4} mm{}",
-                complete.after.rms,
-                match (val, vstats(&complete.model)) {
-                    (Some((_, name)), Some(v)) =>
-                        format!(", validation ({name}) RMS {:.4} mm", v.rms),
-                    _ => String::new(),
-                }
-            ));
-            Some(f.to_toml(&h))
-        }
-        false => None,
+    let cal = rho3_md::parse_str(&calibrated, o.output_name)?;
+    let complete_file = {
+        let n = Nominal::from_md(&cal);
+        let rec = T35Record {
+            file: o.output_name.to_string(),
+            update: MdUpdate {
+                l: n.l,
+                z_deg: n.z_deg,
+                f: Some(n.f),
+                tool_xyz: n.tool_xyz,
+                tool_oat: Some(cal.tool_oat_deg()),
+            },
+            registration: chosen.model.registration(),
+        };
+        CompleteFile::of_fit(&complete, &md_name, rec)?
     };
+    let complete_text = o.complete_out.then(|| {
+        let mut h = vec![format!(
+            "complete model of rho3 calibrate from {} ({} poses{}) and {md_name}, for {}",
+            o.meas_name,
+            fitset.len(),
+            if full { ", full poses" } else { "" },
+            o.output_name
+        )];
+        h.push(format!(
+            "fit RMS {:.4} mm{}",
+            complete.after.rms,
+            match (val, vstats(&complete.model)) {
+                (Some((_, name)), Some(v)) => format!(", validation ({name}) RMS {:.4} mm", v.rms),
+                _ => String::new(),
+            }
+        ));
+        complete_file.to_toml(&h)
+    });
+    // ISO 9283 accuracy of the validation set (the fit set without one), for the report and
+    // the figure.
+    let accuracy = (o.report || o.plot)
+        .then(|| {
+            let (set, set_name) = val.unwrap_or((fitset, o.meas_name));
+            accuracy(
+                &cal,
+                o.output_name,
+                &complete_file,
+                &[&t35.start, &t35.model, &complete.model],
+                &written,
+                set,
+                set_name,
+            )
+        })
+        .transpose()?;
     let reg = output::registration_toml(
         &chosen.model.registration(),
         &[format!(
@@ -228,7 +245,10 @@ pub fn calibrate(
             chosen,
             others: vec![(other_label, other)],
             observability: Some(ob),
-        })
+        }) + &accuracy
+            .as_ref()
+            .map(|a| output::accuracy_section(a, o.plot_name))
+            .unwrap_or_default()
     });
     let figure = match o.plot {
         true => {
@@ -243,7 +263,11 @@ pub fn calibrate(
                     )
                 })
                 .collect();
-            Some(plot::calibration_figure(&series))
+            let mut f = plot::calibration_figure(&series);
+            if let Some(a) = &accuracy {
+                f.panels.push(plot::accuracy_panel(a));
+            }
+            Some(f)
         }
         false => None,
     };
@@ -339,6 +363,61 @@ pub fn calibrate(
         figure,
         complete: complete_text,
         summary: s,
+    })
+}
+
+/// [`Accuracy`] of `set`: AP of `models` (nominal, T35, complete: commanded = the model's
+/// prediction at the pose's axes), and after compensation (the controller runs `cal`, whose
+/// device-frame model is `written`; see [`crate::iso`]).
+fn accuracy(
+    cal: &rho3_md::MachineData,
+    cal_name: &str,
+    complete: &CompleteFile,
+    models: &[&Model; 3],
+    written: &Model,
+    set: &[Measurement],
+    set_name: &str,
+) -> Result<Accuracy, CalibError> {
+    let groups = crate::iso::poses(set);
+    let mut ap = Vec::new();
+    for (label, m) in [
+        "before calibration (nominal machine data)",
+        "T35 model (calibrated machine data)",
+        "complete model",
+    ]
+    .iter()
+    .zip(models)
+    {
+        ap.push((
+            label.to_string(),
+            crate::iso::ap(set, &groups, &mut |x| Some(m.predict(&x.mk).p)),
+        ));
+    }
+    let mut comp = Compensator::new(cal, cal_name, complete, "the complete model")?;
+    let c = &complete.model;
+    let mut refused = 0;
+    let mut after = Vec::new();
+    for g in &groups {
+        let mk = set[g[0]].mk;
+        let Ok(x) = comp.vtran(&mk, [0.0; 3]) else {
+            refused += 1;
+            continue;
+        };
+        let Ok(k) = comp.compensate(&x, &mk) else {
+            refused += 1;
+            continue;
+        };
+        let attained = crate::iso::barycentre(set, g) + c.predict(&k.mk).p - c.predict(&mk).p;
+        after.push((attained - written.predict(&mk).p).norm());
+    }
+    ap.push(("compensated (calibrate compensate)".into(), after));
+    Ok(Accuracy {
+        set: set_name.to_string(),
+        poses: groups.len(),
+        rows: set.len(),
+        ap,
+        rp: crate::iso::rp(set, &groups),
+        refused,
     })
 }
 
@@ -642,6 +721,23 @@ mod tests {
             "{s}"
         );
         let m = meas::parse_measurements(&meas_csv, "m.csv").unwrap();
+        // A validation set visiting every pose twice, with noise: RP exists.
+        let si2 = SimulateInput {
+            noise_mm: 0.015,
+            seed: 2,
+            ..si
+        };
+        let (v1, _) = simulate(&md, &e, &rows, &si2, "v.csv").unwrap();
+        let mut val = meas::parse_measurements(&v1, "v.csv").unwrap();
+        let again: Vec<Measurement> = val
+            .iter()
+            .map(|x| Measurement {
+                id: format!("{}b", x.id),
+                p: x.p + nalgebra::Vector3::new(0.01, -0.02, 0.005),
+                ..x.clone()
+            })
+            .collect();
+        val.extend(again);
         let text = rho3_md::PIAP120_TOML;
         let out = calibrate(
             &CalibrateInput {
@@ -649,13 +745,14 @@ mod tests {
                 md_name: "piap120.toml",
                 meas: &m,
                 meas_name: "m.csv",
-                validate: None,
+                validate: Some((&val, "v.csv")),
                 output_name: "c.toml",
                 model: ModelKind::T35,
                 couplings: false,
                 report: true,
                 plot: true,
                 complete_out: false,
+                plot_name: Some("c.svg"),
             },
             &mut |_, _, _| {},
         )
@@ -667,7 +764,26 @@ mod tests {
         );
         let c = rho3_md::parse_str(&out.calibrated, "c.toml").unwrap();
         assert!((c.arm.l2 - md.arm.l2 - 0.8).abs() < 1e-6, "{}", c.arm.l2);
-        assert!(out.report.unwrap().contains("T35 model"));
+        let report = out.report.unwrap();
+        assert!(report.contains("T35 model"));
+        assert!(
+            report.contains("of the 30 commanded poses of `v.csv` (60 rows;"),
+            "{report}"
+        );
+        assert!(
+            report.contains("| compensated (calibrate compensate) | "),
+            "{report}"
+        );
+        // Each pose's two visits are 0.0229 mm apart: l = 0.01146 mm both, S_l = 0.
+        let d = nalgebra::Vector3::new(0.01, -0.02, 0.005).norm() / 2.0;
+        assert!(
+            report.contains(&format!(
+                "of the 30 poses measured more than once: mean {d:.4} mm, max {d:.4} mm"
+            )),
+            "{report}"
+        );
+        assert!(report
+            .contains("![calibration figure: errors per pose, their distribution, AP](c.svg)"));
         assert!(out.figure.unwrap().svg().unwrap().starts_with("<svg"));
     }
 }

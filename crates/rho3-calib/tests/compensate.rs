@@ -66,6 +66,7 @@ fn setup() -> Setup {
             report: false,
             plot: false,
             complete_out: true,
+            plot_name: None,
         },
         &mut |_, _, _| {},
     )

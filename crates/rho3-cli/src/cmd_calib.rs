@@ -278,6 +278,18 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     let val_name = a.validate.as_ref().map(|p| p.display().to_string());
     let meas_name = meas_path.display().to_string();
     let output_name = output.display().to_string();
+    // The report links the figure by its path relative to the report's folder when both are
+    // in one folder, else by the path as given.
+    let plot_link = a.plot.as_ref().map(|p| {
+        let same = a
+            .report
+            .as_ref()
+            .is_some_and(|r| rho3_io::output::parent_dir(r) == rho3_io::output::parent_dir(p));
+        match (same, p.file_name()) {
+            (true, Some(f)) => f.to_string_lossy().into_owned(),
+            _ => p.display().to_string(),
+        }
+    });
     let pb = spinner(quiet);
     let r = workflow::calibrate(
         &CalibrateInput {
@@ -292,6 +304,7 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
             report: a.report.is_some(),
             plot: a.plot.is_some(),
             complete_out: a.complete_out.is_some(),
+            plot_name: plot_link.as_deref(),
         },
         &mut |label, it, rms| {
             if let Some(pb) = &pb {

@@ -160,11 +160,15 @@ fn calibrate_workflow_writes_machine_data_the_core_accepts() {
         "Strongest correlations",
         "O1 = ",
         "| L2 | mm |",
+        "## Accuracy (ISO 9283)",
+        "| compensated (calibrate compensate) | ",
+        "![calibration figure: errors per pose, their distribution, AP](plot.svg)",
     ] {
         assert!(report.contains(s), "report lacks `{s}`");
     }
     let svg = std::fs::read_to_string(d("plot.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("Validation errors"));
+    assert!(svg.contains("Pose accuracy AP (ISO 9283)"));
     // The complete model writes only its T35 part, and says so.
     let out = run_ok(&[
         "calibrate",
