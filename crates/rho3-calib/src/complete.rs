@@ -23,6 +23,8 @@
 //! f = [..4]                  # F1..F4
 //! zero_offset_deg = [..6]    # [zero] offset_deg
 //! pm_1 = 1
+//! tool_xyz_mm = [..3]
+//! tool_oat_deg = [..3]
 //!
 //! [registration]             # the robot foot in the device frame
 //! xyz_mm = [..3]
@@ -94,6 +96,7 @@ const NOMINAL_KEYS: &[&str] = &[
     "f",
     "zero_offset_deg",
     "pm_1",
+    "tool_xyz_mm",
     "tool_oat_deg",
 ];
 const FRAME_KEYS: &[&str] = &["xyz_mm", "oat_deg"];
@@ -229,6 +232,7 @@ impl CompleteFile {
         let _ = writeln!(s, "f = {}", arr(&n.f));
         let _ = writeln!(s, "zero_offset_deg = {}", arr(&n.z_deg));
         let _ = writeln!(s, "pm_1 = {}", n.pm as i64);
+        let _ = writeln!(s, "tool_xyz_mm = {}", arr(&n.tool_xyz));
         let _ = writeln!(s, "tool_oat_deg = {}", arr(&oat_deg_of(&n.tool_r)));
         let reg = m.registration();
         let _ = writeln!(
@@ -364,13 +368,14 @@ impl CompleteFile {
         if pm != 1.0 && pm != -1.0 {
             return Err(d.invalid(&ns, "pm_1", "must be 1 or -1", Some(pm)).into());
         }
+        let nxyz = d.array_req(&ns, "tool_xyz_mm", 3, a3)?;
         let noat = d.array_req(&ns, "tool_oat_deg", 3, a3)?;
         let nominal = Nominal {
             l: core::array::from_fn(|i| l[i]),
             f: core::array::from_fn(|i| f[i]),
             z_deg: core::array::from_fn(|i| z[i]),
             pm,
-            tool_xyz: [0.0; 3],
+            tool_xyz: [nxyz[0], nxyz[1], nxyz[2]],
             tool_r: rot_oat_deg([noat[0], noat[1], noat[2]]),
         };
         let frame = |s: &Section<'_>, p: &str, o: &str| -> Result<Pose, CalibError> {
@@ -654,6 +659,7 @@ mod tests {
             assert!((a.p - b.p).norm() < 1e-9, "{mk:?}: {}", (a.p - b.p).norm());
         }
         assert!(f.sigma.iter().filter(|s| **s > 0.0).count() > 20);
+        assert_eq!(back.model.nominal, f.model.nominal);
         let show = back.show();
         assert!(show.contains("beta2") && show.contains("alpha3"), "{show}");
         assert!(show.contains("fixed"), "{show}");
