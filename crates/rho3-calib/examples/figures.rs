@@ -8,6 +8,17 @@
 //!   (noise 15 µm) against the number of poses, optimised (O1) against random sets;
 //! - `calib_dh_condition.svg`: the condition number of the complete model's scaled Jacobian
 //!   against the twist between axes 2 and 3, plain DH against Hayati.
+//! - `calib_reflector.svg`: a reflector 0 to 500 mm off the flange, `[tool]` zero: the
+//!   validation RMS of both models and how far off the reflector is found (issue 18).
+//! - `calib_start.svg`: the complete model's validation RMS from tool guesses within 500 mm,
+//!   the start of before issue 18 (LM from the registration fitted with the guessed tool)
+//!   against today's (registration and reflector fitted together, staged and direct fits).
+//! - `calib_compensation.svg`: targets run through RTRAN with the calibrated T35 data against
+//!   the simulated truth, uncompensated and compensated, and the complete model's own
+//!   validation errors.
+//!
+//! `figures DIR [NAME...]` makes only the named ones (`pose_count`, `dh_condition`,
+//! `reflector`, `start`, `compensation`); with `RHO3_PNG_DIR` set, PNG copies go there too.
 //!
 //! The numbers behind them are printed too. Deterministic (fixed seeds).
 
@@ -177,14 +188,340 @@ fn dh_condition(dir: &std::path::Path) {
     std::fs::write(dir.join("calib_dh_condition.svg"), svg).expect("write");
 }
 
-fn main() {
-    let dir = PathBuf::from(
-        std::env::args()
-            .nth(1)
-            .unwrap_or_else(|| "docs/figures".into()),
+/// Writes `panels` as `DIR/NAME.svg` (and a PNG copy into `RHO3_PNG_DIR` when set).
+fn save(dir: &std::path::Path, name: &str, panels: Vec<Panel>) {
+    let f = plot::Figure { panels };
+    std::fs::write(dir.join(format!("{name}.svg")), f.svg().expect("svg")).expect("write");
+    if let Ok(png) = std::env::var("RHO3_PNG_DIR") {
+        f.png(&PathBuf::from(png).join(format!("{name}.png")))
+            .expect("png");
+    }
+}
+
+/// piap150 with `[tool]` zero: the nominal file knows no reflector.
+fn nominal_no_tool() -> Nominal {
+    let mut n = Nominal::from_md(&md());
+    n.tool_xyz = [0.0; 3];
+    n
+}
+
+/// The arm of `fixtures/calib/errors.toml` with the reflector at `r` (mm, flange frame).
+fn nest_errors(r: [f64; 3]) -> Errors {
+    let mut e = Errors::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/calib/errors.toml"
+    )))
+    .expect("fixtures/calib/errors.toml");
+    e.tool.dxyz_mm = r;
+    e
+}
+
+/// A direction of the unit sphere, deterministic in `k`.
+fn direction(k: usize) -> [f64; 3] {
+    let z = 1.0 - 2.0 * ((k as f64 * 0.618_034) % 1.0);
+    let phi = k as f64 * 2.399_963;
+    let s = (1.0 - z * z).sqrt();
+    [s * phi.cos(), s * phi.sin(), z]
+}
+
+fn cand(n: usize, seed: u64) -> Vec<[f64; 6]> {
+    let md = md();
+    let mut o = CandidateOpts::for_md(&md);
+    o.count = n;
+    o.seed = seed;
+    poses::candidates(&md, &o).expect("candidates")
+}
+
+fn reflector(dir: &std::path::Path) {
+    let nom = nominal_no_tool();
+    let fit_poses = cand(60, 31);
+    let val_poses = cand(200, 32);
+    let (mut t35v, mut compv, mut miss, mut miss_t35) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    println!(
+        "reflector_mm  start_rounds  t35_val_rms  complete_val_rms  t35_found-true_mm  complete_found-true_mm"
     );
+    for k in 0..=10 {
+        let dist = 50.0 * k as f64;
+        let d = direction(k + 3);
+        let r = [dist * d[0], dist * d[1], dist * d[2]];
+        let truth = nest_errors(r).truth(&nom, false);
+        let meas = sim::measure(&truth, &fit_poses, NOISE_MM, 0.0, 1);
+        let val = sim::measure(&truth, &val_poses, NOISE_MM, 0.0, 2);
+        let t35m = Model::new(ModelOpts::new(ModelKind::T35), &nom);
+        let cm = Model::new(ModelOpts::new(ModelKind::Complete), &nom);
+        let rounds = fit::start_frames(&t35m, &meas).rounds;
+        let t35 = calibrate(&t35m, &meas, &mut |_, _| {}).expect("T35");
+        let c = rho3_calib::workflow::complete_fit(&cm, &t35, &meas, &mut |_, _, _| {})
+            .expect("complete")
+            .best;
+        // The distance of the reflector from the flange centre: what the tool cannot trade
+        // with the axis-6 zero (a turn about axis 6 moves the reflector but keeps it).
+        let norm = |m: &Model| {
+            ["tool.x", "tool.y", "tool.z"]
+                .iter()
+                .map(|k| m.get(k).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let off = norm(&c.model) - norm(&truth);
+        let off_t35 = norm(&t35.model) - norm(&truth);
+        let (a, b) = (
+            Stats::model(&t35.model, &val).rms,
+            Stats::model(&c.model, &val).rms,
+        );
+        println!("{dist:12.0}  {rounds:12}  {a:11.4}  {b:16.4}  {off_t35:17.4}  {off:22.4}");
+        t35v.push((dist, a));
+        compv.push((dist, b));
+        miss.push((dist, off));
+        miss_t35.push((dist, off_t35));
+    }
+    let curve = |label: &str, points, colour| Curve {
+        label: label.into(),
+        points,
+        colour,
+        markers: true,
+        markers_only: false,
+    };
+    let p1 = Panel {
+        title: "[tool] zero, reflector unknown: validation RMS".into(),
+        x_label: "reflector distance from the flange (mm)".into(),
+        y_label: "validation RMS (mm)".into(),
+        log_x: false,
+        log_y: true,
+        curves: vec![
+            curve("T35 model", t35v, 1),
+            curve("complete model", compv, 2),
+        ],
+        vlines: Vec::new(),
+        legend: Legend::UpperRight,
+        room: (3.0, 0.0),
+        x_integer: true,
+        y_zero: false,
+    };
+    let p2 = Panel {
+        title: "The reflector found: its distance from the flange".into(),
+        x_label: "reflector distance from the flange (mm)".into(),
+        y_label: "found minus true (mm)".into(),
+        log_x: false,
+        log_y: false,
+        curves: vec![
+            curve("T35 model", miss_t35, 1),
+            curve("complete model", miss, 2),
+        ],
+        vlines: Vec::new(),
+        legend: Legend::UpperRight,
+        room: (0.4, 0.0),
+        x_integer: true,
+        y_zero: false,
+    };
+    save(dir, "calib_reflector", vec![p1, p2]);
+}
+
+/// The start of before issue 18: the registration fitted with the guessed tool, then LM.
+fn old_start(model: &Model, meas: &[Measurement]) -> Option<Model> {
+    let mut m = model.clone();
+    let a: Vec<_> = meas.iter().map(|x| m.predict(&x.mk).p).collect();
+    let b: Vec<_> = meas.iter().map(|x| x.p).collect();
+    let (reg, rms, _) = fit::best_fit(&a, &b);
+    if rms > fit::NO_FIT_RMS_MM {
+        return None;
+    }
+    m.reg0 = reg;
+    Some(m)
+}
+
+fn start_independence(dir: &std::path::Path) {
+    let reflector = [40.0, -60.0, 167.2];
+    let fit_poses = cand(60, 41);
+    let val_poses = cand(300, 42);
+    let truth = nest_errors(reflector).truth(&nominal_no_tool(), false);
+    let meas = sim::measure(&truth, &fit_poses, NOISE_MM, 0.0, 1);
+    let val = sim::measure(&truth, &val_poses, NOISE_MM, 0.0, 2);
+    let (mut new, mut old) = (Vec::new(), Vec::new());
+    println!("guess_off_mm  guess_from_flange_mm  old_start_val_rms  new_val_rms");
+    for k in 0..24 {
+        // Guesses from the true reflector outwards, up to 500 mm from the flange.
+        let off = 25.0 * k as f64;
+        let d = direction(k + 11);
+        let g: [f64; 3] = core::array::from_fn(|i| reflector[i] + off * d[i]);
+        let from_flange = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+        if from_flange > 500.0 {
+            continue;
+        }
+        let mut nom = nominal_no_tool();
+        nom.tool_xyz = g;
+        let t35m = Model::new(ModelOpts::new(ModelKind::T35), &nom);
+        let cm = Model::new(ModelOpts::new(ModelKind::Complete), &nom);
+        let t35 = calibrate(&t35m, &meas, &mut |_, _| {}).expect("T35");
+        let c = rho3_calib::workflow::complete_fit(&cm, &t35, &meas, &mut |_, _, _| {})
+            .expect("complete")
+            .best;
+        let v_new = Stats::model(&c.model, &val).rms;
+        let v_old = old_start(&cm, &meas).and_then(|s| {
+            fit::calibrate_from(&cm, Some(&s), &meas, &mut |_, _| {})
+                .ok()
+                .map(|r| Stats::model(&r.model, &val).rms)
+        });
+        println!(
+            "{off:12.0}  {from_flange:20.1}  {:>17}  {v_new:11.4}",
+            v_old.map_or("refused".into(), |v| format!("{v:.4}"))
+        );
+        new.push((off, v_new));
+        if let Some(v) = v_old {
+            old.push((off, v));
+        }
+    }
+    let p = Panel {
+        title: "Complete model from tool guesses (reflector 182 mm off the flange)".into(),
+        x_label: "tool guess: distance from the true reflector (mm)".into(),
+        y_label: "validation RMS (mm)".into(),
+        log_x: false,
+        log_y: true,
+        curves: vec![
+            Curve {
+                label: "before issue 18: registration with the guess, LM".into(),
+                points: old,
+                colour: 0,
+                markers: true,
+                markers_only: false,
+            },
+            Curve {
+                label: "registration + reflector, staged and direct".into(),
+                points: new,
+                colour: 2,
+                markers: true,
+                markers_only: false,
+            },
+        ],
+        vlines: Vec::new(),
+        legend: Legend::UpperLeft,
+        room: (6.0, 0.0),
+        x_integer: true,
+        y_zero: false,
+    };
+    save(dir, "calib_start", vec![p]);
+}
+
+fn compensation(dir: &std::path::Path) {
+    use rho3_calib::compensate::Compensator;
+    use rho3_calib::complete::CompleteFile;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/calib/piap150_no_tool.toml"
+    ))
+    .expect("piap150_no_tool.toml");
+    let md = rho3_md::parse_str(&text, "piap150_no_tool.toml").expect("md");
+    let e = Errors::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/calib/nest.toml"
+    )))
+    .expect("nest.toml");
+    let truth = e.truth(&Nominal::from_md(&md), false);
+    let meas = sim::measure(&truth, &cand(60, 51), NOISE_MM, 0.0, 1);
+    let val_poses = cand(300, 52);
+    let val = sim::measure(&truth, &val_poses, NOISE_MM, 0.0, 2);
+    let out = rho3_calib::workflow::calibrate(
+        &rho3_calib::workflow::CalibrateInput {
+            md_text: &text,
+            md_name: "piap150_no_tool.toml",
+            meas: &meas,
+            meas_name: "meas.csv",
+            validate: Some((&val, "val.csv")),
+            output_name: "calibrated.toml",
+            model: ModelKind::T35,
+            couplings: false,
+            report: false,
+            plot: false,
+            complete_out: true,
+            plot_name: None,
+        },
+        &mut |_, _, _| {},
+    )
+    .expect("calibrate");
+    let cal = rho3_md::parse_str(&out.calibrated, "calibrated.toml").expect("cal");
+    let complete =
+        CompleteFile::parse(&out.complete.expect("complete"), "complete.toml").expect("complete");
+    let mut c =
+        Compensator::new(&cal, "calibrated.toml", &complete, "complete.toml").expect("compensator");
+    let to_device = complete
+        .t35
+        .registration
+        .mul(&sim::registration(cal.base.xyz_mm, cal.base.oat_deg).inverse());
+    let (mut before, mut after) = (Vec::new(), Vec::new());
+    for mk in &val_poses {
+        let x = c.vtran(mk, [0.0; 3]).expect("vtran");
+        let want = to_device.apply(&nalgebra::Vector3::new(x[0], x[1], x[2]));
+        let (Ok(q), Ok(k)) = (c.rtran(&x, mk), c.compensate(&x, mk)) else {
+            continue;
+        };
+        before.push((truth.predict(&q).p - want).norm());
+        after.push((truth.predict(&k.mk).p - want).norm());
+    }
+    let cv = Stats::model(&complete.model, &val);
+    let (b, a) = (Stats::of(before), Stats::of(after));
+    println!(
+        "compensation, {} targets against the truth: uncompensated RMS {:.4} max {:.4} mm, \
+         compensated RMS {:.4} max {:.4} mm; complete model validation RMS {:.4} mm; ratio {:.3}",
+        a.errors.len(),
+        b.rms,
+        b.max,
+        a.rms,
+        a.max,
+        cv.rms,
+        a.rms / cv.rms
+    );
+    let curve = |label: String, v: &[f64], colour| Curve {
+        label,
+        points: plot::cdf(v),
+        colour,
+        markers: false,
+        markers_only: false,
+    };
+    let p = Panel {
+        title: "Targets through RTRAN with the calibrated T35 data, against the truth".into(),
+        x_label: "position error (mm)".into(),
+        y_label: "share of targets".into(),
+        log_x: true,
+        log_y: false,
+        curves: vec![
+            curve(format!("uncompensated (RMS {:.3} mm)", b.rms), &b.errors, 1),
+            curve(format!("compensated (RMS {:.4} mm)", a.rms), &a.errors, 2),
+            curve(
+                format!("complete model, validation (RMS {:.4} mm)", cv.rms),
+                &cv.errors,
+                4,
+            ),
+        ],
+        vlines: Vec::new(),
+        legend: Legend::UpperLeft,
+        room: (0.5, 0.0),
+        x_integer: false,
+        y_zero: false,
+    };
+    save(dir, "calib_compensation", vec![p]);
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let dir = PathBuf::from(args.next().unwrap_or_else(|| "docs/figures".into()));
+    let names: Vec<String> = args.collect();
+    let want = |n: &str| names.is_empty() || names.iter().any(|x| x == n);
     std::fs::create_dir_all(&dir).expect("output directory");
-    dh_condition(&dir);
-    pose_count(&dir);
+    if want("dh_condition") {
+        dh_condition(&dir);
+    }
+    if want("pose_count") {
+        pose_count(&dir);
+    }
+    if want("reflector") {
+        reflector(&dir);
+    }
+    if want("start") {
+        start_independence(&dir);
+    }
+    if want("compensation") {
+        compensation(&dir);
+    }
     println!("written to {}", dir.display());
 }

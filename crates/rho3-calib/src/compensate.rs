@@ -12,7 +12,9 @@
 //! A target `X` is compensated by the fixed-point iteration `X'₀ = X`, `q_k = RTRAN_CAL(X'_k)`
 //! (from the target's own old axes, as the controller will solve it), `E_k = W(q_k) ⊖ X`,
 //! `X'_{k+1} = X'_k ⊖ E_k` (the position error subtracted, the orientation error turned back),
-//! until `W(q_k)` is within [`TOL_MM`] and [`TOL_RAD`] of `X`. The models differ by a few mm and
+//! until `W(q_k)` is within [`TOL_MM`] and [`TOL_RAD`] of `X`. A complete model fitted to
+//! positions only (a reflector) has measured no orientation: then only the position is
+//! corrected and the target keeps its O, A, T ([`Compensator::orientation`]). The models differ by a few mm and
 //! mrad, so the iteration contracts by about that ratio per step: 3 or 4 steps;
 //! [`MAX_ITERATIONS`] bounds it. A target that RTRAN cannot solve, or that does not converge,
 //! is refused with its id.
@@ -63,6 +65,7 @@ pub struct Compensator {
     real: Model,
     delta: Pose,
     eps_ca: f64,
+    orientation: bool,
 }
 
 /// A frame of x, y, z (mm) and O, A, T (deg).
@@ -142,6 +145,7 @@ impl Compensator {
             real,
             delta: tool_rec.inverse().mul(&tool_cal),
             eps_ca: cal.limits().eps_ca,
+            orientation: complete.model.opts.full_pose,
         })
     }
 
@@ -204,7 +208,7 @@ impl Compensator {
             if it == 1 {
                 before = (dp.norm(), ang.to_degrees());
             }
-            if dp.norm() < TOL_MM && ang < TOL_RAD {
+            if dp.norm() < TOL_MM && (ang < TOL_RAD || !self.orientation) {
                 return Ok(Compensated {
                     rk,
                     mk: q,
@@ -218,8 +222,12 @@ impl Compensator {
             if !(dp.norm().is_finite() && ang.is_finite()) {
                 break;
             }
-            // The error rotation w·xᵀ turned back on the target.
-            let e = w.r * x.r.transpose();
+            // The error rotation w·xᵀ turned back on the target (full-pose models only).
+            let e = if self.orientation {
+                w.r * x.r.transpose()
+            } else {
+                Matrix3::identity()
+            };
             xc = Pose {
                 r: e.transpose() * xc.r,
                 p: xc.p - dp,
@@ -248,6 +256,14 @@ pub fn halfway_oat(a: [f64; 3], b: [f64; 3], eps_ca: f64) -> [f64; 3] {
 }
 
 impl Compensator {
+    /// `true` when orientations are compensated too: the complete model was fitted to full
+    /// poses. A model fitted to positions has seen no orientation (and with a reflector near
+    /// axis 6 cannot tell the direction of axis 6), so its targets keep their O, A, T and only
+    /// the position is corrected.
+    pub fn orientation(&self) -> bool {
+        self.orientation
+    }
+
     /// The singular threshold of O, A, T of the machine data.
     pub fn eps_ca(&self) -> f64 {
         self.eps_ca

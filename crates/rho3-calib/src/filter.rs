@@ -36,11 +36,14 @@ pub struct FilterStats {
     pub after_deg_max: f64,
     /// Iterations at most.
     pub iterations_max: usize,
+    /// Orientations compensated too (a full-pose model).
+    pub orientation: bool,
 }
 
 impl FilterStats {
-    fn of(c: &[Compensated]) -> FilterStats {
+    fn of(c: &[Compensated], orientation: bool) -> FilterStats {
         FilterStats {
+            orientation,
             targets: c.len(),
             before: Stats::of(c.iter().map(|x| x.before_mm).collect()),
             after: Stats::of(c.iter().map(|x| x.after_mm).collect()),
@@ -72,6 +75,12 @@ impl FilterStats {
             "compensated                 {:>11.6} {:>12.6} {:>11.7}",
             self.after.rms, self.after.max, self.after_deg_max
         );
+        if !self.orientation {
+            let _ = writeln!(
+                s,
+                "(positions corrected; O, A, T kept: the complete model was fitted to positions)"
+            );
+        }
         s
     }
 }
@@ -137,7 +146,7 @@ pub fn points(
         }
         .into());
     }
-    Ok((out, FilterStats::of(&done)))
+    Ok((out, FilterStats::of(&done, c.orientation())))
 }
 
 /// An array of finite numbers with its layout kept, the numbers replaced.
@@ -204,7 +213,7 @@ pub fn program(
     let mut done = Vec::new();
     let moves = doc.get_mut("move").and_then(Item::as_array_of_tables_mut);
     let Some(moves) = moves else {
-        return Ok((doc.to_string(), FilterStats::of(&done)));
+        return Ok((doc.to_string(), FilterStats::of(&done, c.orientation())));
     };
     let eps_ca = c.eps_ca();
     for (k, (t, mv)) in moves.iter_mut().zip(&prog.moves).enumerate() {
@@ -257,5 +266,5 @@ pub fn program(
             first(e, file)
         ),
     })?;
-    Ok((out, FilterStats::of(&done)))
+    Ok((out, FilterStats::of(&done, c.orientation())))
 }

@@ -421,11 +421,16 @@ fn accuracy(
     })
 }
 
+/// The direct fit of the complete model replaces the staged one only when its sum of squared
+/// residuals is lower by more than this share (dimensionless): less is a tie, numerical noise
+/// of two minimisations of one minimum.
+pub const SSE_TIE_REL: f64 = 1e-6;
+
 /// The two fits of the complete model: one started from the T35 solution, one direct.
 #[derive(Clone, Debug)]
 pub struct CompleteFits {
     /// The one with the smaller sum of squared residuals on the fit set (the staged one on a
-    /// tie).
+    /// tie, [`SSE_TIE_REL`]).
     pub best: fit::FitResult,
     /// `true` when `best` is the staged one.
     pub staged_won: bool,
@@ -453,7 +458,10 @@ pub fn complete_fit(
         progress("complete model (direct)", it, rms)
     })?;
     let (staged_sse, direct_sse) = (staged.sse, direct.sse);
-    let staged_won = staged_sse <= direct_sse || direct_sse.is_nan();
+    // A tie (within SSE_TIE_REL) goes to the staged fit: on a degenerate family of equally
+    // good answers (a reflector on axis 6 leaves the direction of axis 6 free) it is the one
+    // next to the T35 solution, not one with the wrist twisted by tens of degrees.
+    let staged_won = direct_sse >= staged_sse * (1.0 - SSE_TIE_REL) || direct_sse.is_nan();
     Ok(CompleteFits {
         best: if staged_won { staged } else { direct },
         staged_won,

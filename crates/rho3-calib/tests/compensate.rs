@@ -219,3 +219,55 @@ fn programs_keep_comments_and_axes_targets_and_machine_data_must_match() {
         "{e}"
     );
 }
+
+/// A complete model fitted to full poses compensates the orientation too, to 1 µrad.
+#[test]
+fn full_pose_models_compensate_the_orientation_too() {
+    let text = nominal_text();
+    let md = rho3_md::parse_str(&text, "nominal.toml").unwrap();
+    let mut e = common::complete_errors();
+    e.tool.dxyz_mm = [40.0, -60.0, 167.2];
+    let truth = e.truth(&Nominal::from_md(&md), true);
+    let fitset = sim::measure(&truth, &common::poses(60, 23), 0.015, 0.01, 1);
+    let out = workflow::calibrate(
+        &workflow::CalibrateInput {
+            md_text: &text,
+            md_name: "nominal.toml",
+            meas: &fitset,
+            meas_name: "meas.csv",
+            validate: None,
+            output_name: "cal.toml",
+            model: ModelKind::T35,
+            couplings: false,
+            report: false,
+            plot: false,
+            complete_out: true,
+            plot_name: None,
+        },
+        &mut |_, _, _| {},
+    )
+    .unwrap();
+    let cal = rho3_md::parse_str(&out.calibrated, "cal.toml").unwrap();
+    let complete = CompleteFile::parse(&out.complete.unwrap(), "complete.toml").unwrap();
+    assert!(complete.model.opts.full_pose);
+    let mut c = Compensator::new(&cal, "cal.toml", &complete, "complete.toml").unwrap();
+    assert!(c.orientation());
+    let mut worst_before: f64 = 0.0;
+    for mk in common::poses(20, 24) {
+        let x = c.vtran(&mk, [0.0; 3]).unwrap();
+        let Ok(k) = c.compensate(&x, &mk) else {
+            continue;
+        };
+        worst_before = worst_before.max(k.before_deg);
+        assert!(
+            k.after_mm < TOL_MM && k.after_deg < rho3_calib::compensate::TOL_RAD.to_degrees(),
+            "{mk:?}: {} mm, {} deg left",
+            k.after_mm,
+            k.after_deg
+        );
+    }
+    assert!(
+        worst_before > 1e-3,
+        "uncompensated orientation error {worst_before} deg"
+    );
+}
