@@ -273,8 +273,12 @@ fn reflector(dir: &std::path::Path) {
         println!("{dist:12.0}  {rounds:12}  {a:11.4}  {b:16.4}  {off_t35:17.4}  {off:22.4}");
         t35v.push((dist, a));
         compv.push((dist, b));
-        miss.push((dist, off));
-        miss_t35.push((dist, off_t35));
+        // At 0 mm the reflector is on axis 6: positions cannot tell axis 6's direction, the
+        // complete model's wrist and tool trade freely (its positions stay right): not drawn.
+        if dist > 0.0 {
+            miss.push((dist, off));
+            miss_t35.push((dist, off_t35));
+        }
     }
     let curve = |label: &str, points, colour| Curve {
         label: label.into(),
@@ -288,16 +292,16 @@ fn reflector(dir: &std::path::Path) {
         x_label: "reflector distance from the flange (mm)".into(),
         y_label: "validation RMS (mm)".into(),
         log_x: false,
-        log_y: true,
+        log_y: false,
         curves: vec![
             curve("T35 model", t35v, 1),
             curve("complete model", compv, 2),
         ],
         vlines: Vec::new(),
         legend: Legend::UpperRight,
-        room: (3.0, 0.0),
+        room: (0.35, 0.0),
         x_integer: true,
-        y_zero: false,
+        y_zero: true,
     };
     let p2 = Panel {
         title: "The reflector found: its distance from the flange".into(),
@@ -339,6 +343,7 @@ fn start_independence(dir: &std::path::Path) {
     let meas = sim::measure(&truth, &fit_poses, NOISE_MM, 0.0, 1);
     let val = sim::measure(&truth, &val_poses, NOISE_MM, 0.0, 2);
     let (mut new, mut old) = (Vec::new(), Vec::new());
+    let mut refused_from = f64::INFINITY;
     println!("guess_off_mm  guess_from_flange_mm  old_start_val_rms  new_val_rms");
     for k in 0..24 {
         // Guesses from the true reflector outwards, up to 500 mm from the flange.
@@ -368,24 +373,18 @@ fn start_independence(dir: &std::path::Path) {
             v_old.map_or("refused".into(), |v| format!("{v:.4}"))
         );
         new.push((off, v_new));
-        if let Some(v) = v_old {
-            old.push((off, v));
+        match v_old {
+            Some(v) => old.push((off, v)),
+            None => refused_from = refused_from.min(off),
         }
     }
     let p = Panel {
         title: "Complete model from tool guesses (reflector 182 mm off the flange)".into(),
         x_label: "tool guess: distance from the true reflector (mm)".into(),
-        y_label: "validation RMS (mm)".into(),
+        y_label: "complete model: validation RMS (mm)".into(),
         log_x: false,
-        log_y: true,
+        log_y: false,
         curves: vec![
-            Curve {
-                label: "before issue 18: registration with the guess, LM".into(),
-                points: old,
-                colour: 0,
-                markers: true,
-                markers_only: false,
-            },
             Curve {
                 label: "registration + reflector, staged and direct".into(),
                 points: new,
@@ -393,12 +392,21 @@ fn start_independence(dir: &std::path::Path) {
                 markers: true,
                 markers_only: false,
             },
+            Curve {
+                label: format!(
+                    "before issue 18: registration with the guess (refused from {refused_from:.0} mm)"
+                ),
+                points: old,
+                colour: 0,
+                markers: true,
+                markers_only: true,
+            },
         ],
         vlines: Vec::new(),
         legend: Legend::UpperLeft,
-        room: (6.0, 0.0),
+        room: (0.6, 0.0),
         x_integer: true,
-        y_zero: false,
+        y_zero: true,
     };
     save(dir, "calib_start", vec![p]);
 }
@@ -458,6 +466,7 @@ fn compensation(dir: &std::path::Path) {
         before.push((truth.predict(&q).p - want).norm());
         after.push((truth.predict(&k.mk).p - want).norm());
     }
+    lin_between_compensated_ends(&mut c);
     let cv = Stats::model(&complete.model, &val);
     let (b, a) = (Stats::of(before), Stats::of(after));
     println!(
@@ -485,21 +494,78 @@ fn compensation(dir: &std::path::Path) {
         log_x: true,
         log_y: false,
         curves: vec![
-            curve(format!("uncompensated (RMS {:.3} mm)", b.rms), &b.errors, 1),
-            curve(format!("compensated (RMS {:.4} mm)", a.rms), &a.errors, 2),
-            curve(
-                format!("complete model, validation (RMS {:.4} mm)", cv.rms),
-                &cv.errors,
-                4,
-            ),
+            curve("uncompensated".into(), &b.errors, 1),
+            curve("compensated".into(), &a.errors, 2),
+            curve("complete model (validation)".into(), &cv.errors, 4),
         ],
         vlines: Vec::new(),
-        legend: Legend::UpperLeft,
-        room: (0.5, 0.0),
+        legend: Legend::LowerRight,
+        room: (0.0, 60.0),
         x_integer: false,
         y_zero: false,
     };
     save(dir, "calib_compensation", vec![p]);
+}
+
+/// A LIN between compensated end points: the controller interpolates the straight line
+/// between the compensated targets in its own (T35) space; how far does the robot, as the
+/// complete model says, leave the straight line between the original ones? The LIN moves of
+/// the press-tending program (on the calibrated 150 kg arm), sampled every 1 % of the path.
+fn lin_between_compensated_ends(c: &mut rho3_calib::compensate::Compensator) {
+    let prog = rho3_motion::press_tending();
+    let mut axes = prog.start;
+    let mut from = c.vtran(&axes, [0.0; 3]).expect("vtran");
+    println!("LIN between compensated end points (press tending on the calibrated 150 kg arm):");
+    println!("move                        length_mm  max_dev_mm  dev_uncompensated_mm");
+    let mut worst: f64 = 0.0;
+    for mv in &prog.moves {
+        let to = match mv.kind {
+            rho3_motion::program::MoveKind::Lin { to, .. } => to,
+            rho3_motion::program::MoveKind::Ptp { target, .. } => {
+                let p = match target {
+                    rho3_motion::program::PtpTarget::Pose(p) => p,
+                    rho3_motion::program::PtpTarget::Axes(a) => {
+                        c.vtran(&a, [0.0; 3]).expect("vtran")
+                    }
+                };
+                from = p;
+                axes = c.compensate(&p, &axes).map(|k| k.mk).unwrap_or(axes);
+                continue;
+            }
+            rho3_motion::program::MoveKind::Circ { to, .. } => {
+                from = to;
+                axes = c.compensate(&to, &axes).map(|k| k.mk).unwrap_or(axes);
+                continue;
+            }
+        };
+        let (Ok(a), Ok(b)) = (c.compensate(&from, &axes), c.compensate(&to, &axes)) else {
+            from = to;
+            continue;
+        };
+        let (mut dev, mut dev0) = (0.0f64, 0.0f64);
+        let mut q = a.mk;
+        for k in 0..=100 {
+            let s = k as f64 / 100.0;
+            // Position straight, O, A, T linear (the LIN's orientation moves little here).
+            let lerp = |x: &[f64; 6], y: &[f64; 6]| -> [f64; 6] {
+                core::array::from_fn(|i| x[i] + s * (y[i] - x[i]))
+            };
+            let want = lerp(&from, &to);
+            let cmd = lerp(&a.rk, &b.rk);
+            let Ok(qc) = c.rtran(&cmd, &q) else { continue };
+            q = qc;
+            dev = dev.max(c.error(&qc, &want).0);
+            if let Ok(q0) = c.rtran(&want, &qc) {
+                dev0 = dev0.max(c.error(&q0, &want).0);
+            }
+        }
+        let len = ((0..3).map(|i| (to[i] - from[i]).powi(2)).sum::<f64>()).sqrt();
+        println!("{:<27} {len:10.1}  {dev:10.4}  {dev0:20.4}", mv.name);
+        worst = worst.max(dev);
+        from = to;
+        axes = b.mk;
+    }
+    println!("largest deviation between compensated end points: {worst:.4} mm");
 }
 
 fn main() {
