@@ -25,6 +25,7 @@
 //!   registration file, the report; [`plot`] the SVG figure (in `rho3-plot`'s style).
 //! - [`complete`]: the complete model as a file (`--complete-out`); [`compensate`] the
 //!   correction of targets with it, [`filter`] of point files and programs.
+//! - [`along`]: accuracy along a motion run (`rho3 run --accuracy`).
 //! - [`iso`]: ISO 9283 pose accuracy AP and repeatability RP for the report.
 //! - [`spanned`]: this crate's TOML files read the way machine data is.
 //! - [`workflow`]: `rho3 calibrate`, `calibrate poses` and `calibrate simulate` as one call
@@ -63,6 +64,7 @@
 //! assert!(r.after.rms < 1e-6);
 //! ```
 
+pub mod along;
 pub mod chain;
 pub mod compensate;
 pub mod complete;

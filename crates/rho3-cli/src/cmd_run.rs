@@ -34,6 +34,16 @@ pub struct OutArgs {
     /// deviation, the path from above and from the side. `.svg` or `.png`.
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     pub plot: Option<PathBuf>,
+    /// The complete model of the calibration (`calibrate --complete-out`; --md must be the
+    /// calibrated machine data written with it): every cycle gets the position the real robot
+    /// reaches and its error against the programmed target (CSV columns real_x..real_err_mm),
+    /// the summary the maximum and RMS, the plot a panel.
+    #[arg(long, value_name = "COMPLETE.toml")]
+    pub accuracy: Option<PathBuf>,
+    /// With --accuracy: the program before compensation (`calibrate compensate`'s input); the
+    /// error is then taken against its targets at the same move and path parameter.
+    #[arg(long, value_name = "ORIGINAL.toml", requires = "accuracy")]
+    pub intended: Option<PathBuf>,
 }
 
 /// `rho3 run`.
@@ -238,6 +248,16 @@ fn execute(program: &Program, o: &OutArgs, quiet: bool) -> Result<bool, CliError
         .map(|p| outputs.add_keeping_extension(p))
         .transpose()?;
     let (md, md_name) = load_md(o.md.as_deref())?;
+    let accuracy = o
+        .accuracy
+        .as_deref()
+        .map(|p| {
+            let name = p.display().to_string();
+            let cf = rho3_calib::complete::CompleteFile::load(p)?;
+            let c = rho3_calib::compensate::Compensator::new(&md, &md_name, &cf, &name)?;
+            Ok::<_, CliError>((c, name))
+        })
+        .transpose()?;
     let pb = progress_bar(program.moves.len(), quiet);
     let mut last_no = 0;
     let run = rho3_motion::run(program, &md, &mut |p| {
@@ -256,25 +276,57 @@ fn execute(program: &Program, o: &OutArgs, quiet: bool) -> Result<bool, CliError
         eprintln!("rho3: {stop} (no cycle ran, nothing written)");
         return Ok(false);
     }
+    let intended = match &o.intended {
+        Some(p) => {
+            let prog = rho3_motion::load_program(p).map_err(program_error)?;
+            if prog.moves.len() != program.moves.len() {
+                return Err(CliError::Usage(format!(
+                    "--intended {}: {} moves, the program has {}",
+                    p.display(),
+                    prog.moves.len(),
+                    program.moves.len()
+                )));
+            }
+            Some(rho3_motion::run(&prog, &md, &mut |_| {})?)
+        }
+        None => None,
+    };
+    let against = match &o.intended {
+        Some(p) => format!("the intended target of {}", p.display()),
+        None => "the programmed target".to_string(),
+    };
+    let acc = accuracy
+        .as_ref()
+        .map(|(c, name)| (rho3_calib::along::of_run(&run, c, intended.as_ref()), name));
     if !quiet {
         let prog_name = if program.file == PRESS_TENDING_NAME {
             PRESS_TENDING_NAME
         } else {
             &program.file
         };
-        crate::print(&rho3_motion::summary(
-            &run,
-            prog_name,
-            &md_name,
-            program.profile,
-        ))?;
+        let mut s = rho3_motion::summary(&run, prog_name, &md_name, program.profile);
+        if let Some((a, name)) = &acc {
+            s.push_str(&a.summary(name, &against));
+        }
+        crate::print(&s)?;
     }
     if let Some(i) = csv {
-        outputs.write(i, rho3_motion::csv_text(&run).as_bytes())?;
+        let text = rho3_motion::csv_text(&run);
+        let text = match &acc {
+            Some((a, _)) => a.csv(&text),
+            None => text,
+        };
+        outputs.write(i, text.as_bytes())?;
     }
     if let (Some(i), Some(f)) = (plot, format) {
         let path = outputs.get(i).temp_path().to_path_buf();
-        rho3_plot::render(&run, f, &path).map_err(|e| CliError::Usage(format!("--plot: {e}")))?;
+        match &acc {
+            Some((a, name)) => {
+                rho3_plot::render_with(&run, &a.panel(&run, name, &against), f, &path)
+            }
+            None => rho3_plot::render(&run, f, &path),
+        }
+        .map_err(|e| CliError::Usage(format!("--plot: {e}")))?;
     }
     outputs.commit()?;
     if let Some(s) = &run.stop {

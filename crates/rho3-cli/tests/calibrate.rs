@@ -581,3 +581,96 @@ fn complete_model_file_check_show_and_compensate() {
         stderr(&o)
     );
 }
+
+/// `rho3 run --accuracy`: every cycle gets the real robot's position and error (CSV), the
+/// summary max and RMS; the compensated press-tending program, measured against the intended
+/// targets of the original, is far more accurate on its LIN and CIRC cycles.
+#[test]
+fn run_accuracy_compares_compensated_and_uncompensated_programs() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    run_ok(&[
+        "calibrate",
+        "-q",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal.toml"),
+        "--complete-out",
+        &d("complete.toml"),
+    ]);
+    let cp = |out: &str| -> (f64, f64) {
+        let l = out
+            .lines()
+            .find(|l| l.starts_with("  LIN and CIRC cycles: max "))
+            .unwrap_or_else(|| panic!("no accuracy line in\n{out}"));
+        let n: Vec<f64> = l
+            .split_whitespace()
+            .filter_map(|w| w.trim_end_matches(',').parse().ok())
+            .collect();
+        (n[0], n[1])
+    };
+    let unc = run_ok(&[
+        "run",
+        "--md",
+        &d("cal.toml"),
+        "--accuracy",
+        &d("complete.toml"),
+        "--csv",
+        &d("unc.csv"),
+    ]);
+    assert!(
+        unc.contains("the real robot against the programmed target over "),
+        "{unc}"
+    );
+    let csv = std::fs::read_to_string(d("unc.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(
+        lines[0].ends_with(",tcp_mm_s,real_x,real_y,real_z,real_err_mm"),
+        "{}",
+        lines[0]
+    );
+    let cols = lines[0].split(',').count();
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == cols));
+    run_ok(&[
+        "calibrate",
+        "compensate",
+        "--md",
+        &d("cal.toml"),
+        "--complete",
+        &d("complete.toml"),
+        "fixtures/programs/press_tending.toml",
+        "-o",
+        &d("comp.toml"),
+    ]);
+    let comp = run_ok(&[
+        "run",
+        &d("comp.toml"),
+        "--md",
+        &d("cal.toml"),
+        "--accuracy",
+        &d("complete.toml"),
+        "--intended",
+        "fixtures/programs/press_tending.toml",
+        "--plot",
+        &d("comp.png"),
+    ]);
+    let (u, c) = (cp(&unc), cp(&comp));
+    println!(
+        "LIN and CIRC cycles: uncompensated max {} RMS {}, compensated max {} RMS {}",
+        u.0, u.1, c.0, c.1
+    );
+    assert!(
+        u.1 > 0.1 && c.1 < u.1 / 5.0 && c.0 < u.0 / 2.0,
+        "{u:?} vs {c:?}"
+    );
+    assert_eq!(&std::fs::read(d("comp.png")).unwrap()[..4], b"\x89PNG");
+    // --intended needs --accuracy.
+    let o = rho3()
+        .args(["run", "--intended", "fixtures/programs/press_tending.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -29,7 +29,7 @@ pub mod panels;
 pub mod run;
 pub mod style;
 
-pub use run::{plot, render, Format, SIZE};
+pub use run::{plot, render, render_with, Format, TimePanel, SIZE};
 
 /// A figure that could not be made.
 #[derive(Debug, thiserror::Error)]

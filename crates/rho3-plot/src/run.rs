@@ -66,6 +66,102 @@ pub fn render(run: &Run, format: Format, file: &Path) -> Result<(), PlotError> {
     Ok(())
 }
 
+/// Height of the extra panel of [`render_with`] (pixels).
+pub const EXTRA_HEIGHT: u32 = 560;
+
+/// A panel below the run figure on its time axis (e.g. `rho3 run --accuracy`): a title, the
+/// y label and curves of (time in s, value) with a legend label each.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimePanel {
+    /// Title.
+    pub title: String,
+    /// y axis label.
+    pub y_label: String,
+    /// (legend label, points (t, y)).
+    pub curves: Vec<(String, Vec<(f64, f64)>)>,
+}
+
+/// As [`render`], with `extra` as a full-width panel below the six (the figure
+/// [`EXTRA_HEIGHT`] pixels taller), on the same time axis with the move boundaries.
+pub fn render_with(
+    run: &Run,
+    extra: &TimePanel,
+    format: Format,
+    file: &Path,
+) -> Result<(), PlotError> {
+    if run.records.len() < 2 {
+        return Err(PlotError::Empty);
+    }
+    register_fonts();
+    let size = (SIZE.0, SIZE.1 + EXTRA_HEIGHT);
+    match format {
+        Format::Svg => {
+            let root = SVGBackend::new(file, size).into_drawing_area();
+            draw_with(run, extra, &root).map_err(PlotError::draw)?;
+            root.present().map_err(PlotError::draw)?;
+        }
+        Format::Png => {
+            let root = BitMapBackend::new(file, size).into_drawing_area();
+            draw_with(run, extra, &root).map_err(PlotError::draw)?;
+            root.present().map_err(PlotError::draw)?;
+        }
+    }
+    Ok(())
+}
+
+fn draw_with<DB: DrawingBackend>(run: &Run, extra: &TimePanel, root: &DrawingArea<DB, Shift>) -> Res
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (top, bottom) = root.split_vertically(SIZE.1);
+    draw(run, &top)?;
+    let t_end = run.duration_s().max(run.ipo_s);
+    let starts: Vec<(usize, f64)> = run
+        .moves
+        .iter()
+        .filter_map(|m| {
+            run.records
+                .get(m.first)
+                .map(|r| (m.no, r.time_s - run.ipo_s))
+        })
+        .collect();
+    let stop_t = run
+        .stop
+        .as_ref()
+        .and_then(|s| run.records.iter().find(|r| r.cycle == s.cycle))
+        .map(|r| r.time_s);
+    let top_y = extra
+        .curves
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .filter(|y| y.is_finite())
+        .fold(0.0f64, f64::max)
+        .max(1e-6)
+        * 1.35;
+    let bottom = bottom.margin(0, 10, 0, 0);
+    let mut c = chart(&bottom, &extra.title, 0.0..t_end, 0.0..top_y)?;
+    c.configure_mesh()
+        .x_desc("time (s)")
+        .y_desc(extra.y_label.as_str())
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| format!("{v:.3}"))
+        .label_style((FONT, 20))
+        .axis_desc_style((FONT, 22))
+        .light_line_style(WHITE.mix(0.0))
+        .bold_line_style(BLACK.mix(0.08))
+        .draw()?;
+    for (k, (label, pts)) in extra.curves.iter().enumerate() {
+        let col = colour(k);
+        c.draw_series(LineSeries::new(pts.iter().copied(), col.stroke_width(2)))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], col.stroke_width(3)));
+    }
+    boundaries(&mut c, &starts, stop_t, 0.0..top_y)?;
+    legend(&mut c)?;
+    Ok(())
+}
+
 /// Writes the figure of `run` to `path` (`.svg` or `.png`), all or nothing.
 pub fn plot(run: &Run, path: &Path) -> Result<(), PlotError> {
     let format = Format::of(path)?;
