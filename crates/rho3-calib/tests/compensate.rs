@@ -271,3 +271,30 @@ fn full_pose_models_compensate_the_orientation_too() {
         "uncompensated orientation error {worst_before} deg"
     );
 }
+
+/// The frames: a complete model that is exactly the calibrated T35 data (staged from it, the
+/// same registration) reaches what VTRANP35 says, with a `[base]` that is not the identity,
+/// so every target compensates to itself.
+#[test]
+fn a_complete_model_equal_to_the_t35_data_reaches_what_vtran_says_in_any_base() {
+    let s = setup();
+    let mut cal = s.cal.clone();
+    cal.base.xyz_mm = [250.0, -400.0, 120.0];
+    cal.base.oat_deg = [30.0, -5.0, 10.0];
+    let mut f = s.complete.clone();
+    let mut t35 = rho3_calib::model::Model::new(
+        rho3_calib::model::ModelOpts::new(ModelKind::T35),
+        &Nominal::from_md(&cal),
+    );
+    t35.reg0 = f.t35.registration;
+    f.model = f.model.complete_from_t35(&t35);
+    let mut c = Compensator::new(&cal, "cal.toml", &f, "complete.toml").unwrap();
+    for mk in s.val_poses.iter().take(40) {
+        let x = c.vtran(mk, [0.0; 3]).unwrap();
+        let (dp, dr) = c.error(mk, &x);
+        assert!(dp < 1e-9 && dr < 1e-9, "{mk:?}: {dp} mm, {dr} deg");
+        let k = c.compensate(&x, mk).unwrap();
+        assert_eq!(k.iterations, 1, "{mk:?}");
+        assert_eq!(k.rk, x);
+    }
+}
