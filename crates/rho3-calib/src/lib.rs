@@ -23,6 +23,11 @@
 //! - [`sim`]: measurements of a perturbed robot with noise, for planning and tests.
 //! - [`output`]: the calibrated machine data (comments and other keys kept), the
 //!   registration file, the report; [`plot`] the SVG figure (in `rho3-plot`'s style).
+//! - [`complete`]: the complete model as a file (`--complete-out`); [`compensate`] the
+//!   correction of targets with it, [`filter`] of point files and programs.
+//! - [`along`]: accuracy along a motion run (`rho3 run --accuracy`).
+//! - [`iso`]: ISO 9283 pose accuracy AP and repeatability RP for the report.
+//! - [`spanned`]: this crate's TOML files read the way machine data is.
 //! - [`workflow`]: `rho3 calibrate`, `calibrate poses` and `calibrate simulate` as one call
 //!   each ([`workflow::calibrate`] fits both models, chooses one and returns every output).
 //!
@@ -59,16 +64,22 @@
 //! assert!(r.after.rms < 1e-6);
 //! ```
 
+pub mod along;
 pub mod chain;
+pub mod compensate;
+pub mod complete;
 pub mod error;
+pub mod filter;
 pub mod fit;
 pub mod ident;
+pub mod iso;
 pub mod meas;
 pub mod model;
 pub mod output;
 pub mod plot;
 pub mod poses;
 pub mod sim;
+pub mod spanned;
 pub mod workflow;
 
 pub use error::CalibError;

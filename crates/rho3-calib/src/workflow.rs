@@ -4,10 +4,13 @@
 
 use std::fmt::Write as _;
 
+use crate::compensate::Compensator;
+use crate::complete::{CompleteFile, T35Record};
 use crate::error::CalibError;
 use crate::fit::{self, Stats};
+use crate::iso::Accuracy;
 use crate::meas::{self, Measurement, PoseRow};
-use crate::model::{Model, ModelKind, ModelOpts, Nominal};
+use crate::model::{MdUpdate, Model, ModelKind, ModelOpts, Nominal};
 use crate::output::{self, SummaryRow};
 use crate::poses::{self, CandidateOpts};
 use crate::{plot, sim};
@@ -33,8 +36,12 @@ pub struct CalibrateInput<'a> {
     pub couplings: bool,
     /// Make the Markdown report.
     pub report: bool,
-    /// Make the SVG figure.
+    /// Make the figure.
     pub plot: bool,
+    /// Make the complete-model file ([`crate::complete`]).
+    pub complete_out: bool,
+    /// The figure's file name, for the report's link to it.
+    pub plot_name: Option<&'a str>,
 }
 
 /// Everything [`calibrate`] made.
@@ -46,8 +53,10 @@ pub struct Outcome {
     pub registration: String,
     /// The report (Markdown), when asked for.
     pub report: Option<String>,
-    /// The figure (SVG), when asked for.
-    pub plot_svg: Option<String>,
+    /// The figure, when asked for (drawn as SVG or PNG by the caller).
+    pub figure: Option<plot::Figure>,
+    /// The complete-model file (TOML), when asked for.
+    pub complete: Option<String>,
     /// The summary `rho3 calibrate` prints.
     pub summary: String,
 }
@@ -78,9 +87,7 @@ pub fn calibrate(
     let t35 = fit::calibrate(&t35_model, fitset, &mut |it, rms| {
         progress("T35 model", it, rms)
     })?;
-    let complete = fit::calibrate(&complete_model, fitset, &mut |it, rms| {
-        progress("complete model", it, rms)
-    })?;
+    let complete = complete_fit(&complete_model, &t35, fitset, progress)?.best;
 
     let vstats = |m: &Model| val.map(|(v, _)| Stats::model(m, v));
     let (chosen, chosen_label) = match o.model {
@@ -137,6 +144,56 @@ pub fn calibrate(
         ),
     ];
     let calibrated = output::calibrated_toml(text, &md_name, &update, &header)?;
+    let cal = rho3_md::parse_str(&calibrated, o.output_name)?;
+    let complete_file = {
+        let n = Nominal::from_md(&cal);
+        let rec = T35Record {
+            file: o.output_name.to_string(),
+            update: MdUpdate {
+                l: n.l,
+                z_deg: n.z_deg,
+                f: Some(n.f),
+                tool_xyz: n.tool_xyz,
+                tool_oat: Some(cal.tool_oat_deg()),
+            },
+            registration: chosen.model.registration(),
+        };
+        CompleteFile::of_fit(&complete, &md_name, rec)?
+    };
+    let complete_text = o.complete_out.then(|| {
+        let mut h = vec![format!(
+            "complete model of rho3 calibrate from {} ({} poses{}) and {md_name}, for {}",
+            o.meas_name,
+            fitset.len(),
+            if full { ", full poses" } else { "" },
+            o.output_name
+        )];
+        h.push(format!(
+            "fit RMS {:.4} mm{}",
+            complete.after.rms,
+            match (val, vstats(&complete.model)) {
+                (Some((_, name)), Some(v)) => format!(", validation ({name}) RMS {:.4} mm", v.rms),
+                _ => String::new(),
+            }
+        ));
+        complete_file.to_toml(&h)
+    });
+    // ISO 9283 accuracy of the validation set (the fit set without one), for the report and
+    // the figure.
+    let accuracy = (o.report || o.plot)
+        .then(|| {
+            let (set, set_name) = val.unwrap_or((fitset, o.meas_name));
+            accuracy(
+                &cal,
+                o.output_name,
+                &complete_file,
+                &[&t35.start, &t35.model, &complete.model],
+                &written,
+                set,
+                set_name,
+            )
+        })
+        .transpose()?;
     let reg = output::registration_toml(
         &chosen.model.registration(),
         &[format!(
@@ -188,9 +245,12 @@ pub fn calibrate(
             chosen,
             others: vec![(other_label, other)],
             observability: Some(ob),
-        })
+        }) + &accuracy
+            .as_ref()
+            .map(|a| output::accuracy_section(a, o.plot_name))
+            .unwrap_or_default()
     });
-    let plot_svg = match o.plot {
+    let figure = match o.plot {
         true => {
             let series: Vec<plot::ErrorSeries> = rows
                 .iter()
@@ -203,7 +263,11 @@ pub fn calibrate(
                     )
                 })
                 .collect();
-            Some(plot::calibration_figure(&series)?)
+            let mut f = plot::calibration_figure(&series);
+            if let Some(a) = &accuracy {
+                f.panels.push(plot::accuracy_panel(a));
+            }
+            Some(f)
         }
         false => None,
     };
@@ -296,8 +360,113 @@ pub fn calibrate(
         calibrated,
         registration: reg,
         report,
-        plot_svg,
+        figure,
+        complete: complete_text,
         summary: s,
+    })
+}
+
+/// [`Accuracy`] of `set`: AP of `models` (nominal, T35, complete: commanded = the model's
+/// prediction at the pose's axes), and after compensation (the controller runs `cal`, whose
+/// device-frame model is `written`; see [`crate::iso`]).
+fn accuracy(
+    cal: &rho3_md::MachineData,
+    cal_name: &str,
+    complete: &CompleteFile,
+    models: &[&Model; 3],
+    written: &Model,
+    set: &[Measurement],
+    set_name: &str,
+) -> Result<Accuracy, CalibError> {
+    let groups = crate::iso::poses(set);
+    let mut ap = Vec::new();
+    for (label, m) in [
+        "before calibration (nominal machine data)",
+        "T35 model (calibrated machine data)",
+        "complete model",
+    ]
+    .iter()
+    .zip(models)
+    {
+        ap.push((
+            label.to_string(),
+            crate::iso::ap(set, &groups, &mut |x| Some(m.predict(&x.mk).p)),
+        ));
+    }
+    let mut comp = Compensator::new(cal, cal_name, complete, "the complete model")?;
+    let c = &complete.model;
+    let mut refused = 0;
+    let mut after = Vec::new();
+    for g in &groups {
+        let mk = set[g[0]].mk;
+        let Ok(x) = comp.vtran(&mk, [0.0; 3]) else {
+            refused += 1;
+            continue;
+        };
+        let Ok(k) = comp.compensate(&x, &mk) else {
+            refused += 1;
+            continue;
+        };
+        let attained = crate::iso::barycentre(set, g) + c.predict(&k.mk).p - c.predict(&mk).p;
+        after.push((attained - written.predict(&mk).p).norm());
+    }
+    ap.push(("compensated (calibrate compensate)".into(), after));
+    Ok(Accuracy {
+        set: set_name.to_string(),
+        poses: groups.len(),
+        rows: set.len(),
+        ap,
+        rp: crate::iso::rp(set, &groups),
+        refused,
+    })
+}
+
+/// The direct fit of the complete model replaces the staged one only when its sum of squared
+/// residuals is lower by more than this share (dimensionless): less is a tie, numerical noise
+/// of two minimisations of one minimum.
+pub const SSE_TIE_REL: f64 = 1e-6;
+
+/// The two fits of the complete model: one started from the T35 solution, one direct.
+#[derive(Clone, Debug)]
+pub struct CompleteFits {
+    /// The one with the smaller sum of squared residuals on the fit set (the staged one on a
+    /// tie, [`SSE_TIE_REL`]).
+    pub best: fit::FitResult,
+    /// `true` when `best` is the staged one.
+    pub staged_won: bool,
+    /// SSE (mm²) of the staged fit.
+    pub staged_sse: f64,
+    /// SSE (mm²) of the direct fit.
+    pub direct_sse: f64,
+}
+
+/// The complete model fitted twice, staged (Levenberg–Marquardt from the T35 solution `t35`
+/// through [`Model::complete_from_t35`]) and direct (from the nominal arm at the [`fit::start`]),
+/// the better kept: so that the answer does not depend on the start (issue 18: from a tool
+/// guess 20 mm off, the direct start alone stopped in a minimum twice the noise floor).
+pub fn complete_fit(
+    complete_model: &Model,
+    t35: &fit::FitResult,
+    fitset: &[Measurement],
+    progress: &mut dyn FnMut(&str, usize, f64),
+) -> Result<CompleteFits, CalibError> {
+    let init = complete_model.complete_from_t35(&t35.model);
+    let staged = fit::calibrate_from(complete_model, Some(&init), fitset, &mut |it, rms| {
+        progress("complete model (from T35)", it, rms)
+    })?;
+    let direct = fit::calibrate(complete_model, fitset, &mut |it, rms| {
+        progress("complete model (direct)", it, rms)
+    })?;
+    let (staged_sse, direct_sse) = (staged.sse, direct.sse);
+    // A tie (within SSE_TIE_REL) goes to the staged fit: on a degenerate family of equally
+    // good answers (a reflector on axis 6 leaves the direction of axis 6 free) it is the one
+    // next to the T35 solution, not one with the wrist twisted by tens of degrees.
+    let staged_won = direct_sse >= staged_sse * (1.0 - SSE_TIE_REL) || direct_sse.is_nan();
+    Ok(CompleteFits {
+        best: if staged_won { staged } else { direct },
+        staged_won,
+        staged_sse,
+        direct_sse,
     })
 }
 
@@ -327,6 +496,16 @@ pub fn choose_poses(
     o: &PosesInput,
     output: &str,
 ) -> Result<(String, String), CalibError> {
+    if o.n == 0 || o.candidates == 0 {
+        return Err(CalibError::Usage(format!(
+            "{} must be at least 1",
+            if o.n == 0 {
+                "-n/--poses"
+            } else {
+                "--candidates"
+            }
+        )));
+    }
     let mut c = CandidateOpts::for_md(md);
     c.count = o.candidates;
     c.seed = o.seed;
@@ -464,13 +643,54 @@ pub fn simulate(
         output,
         match start {
             Ok(s) => format!(
-                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration",
+                "; the nominal robot is off by {:.3} mm RMS, {:.3} mm max after the best registration and reflector",
                 s.rms, s.max
             ),
             Err(_) => String::new(),
         }
     );
     Ok((meas::measurements_csv(&m), summary))
+}
+
+/// What [`compensate`] works on.
+#[derive(Clone, Copy, Debug)]
+pub struct CompensateInput<'a> {
+    /// The calibrated machine data's TOML text and its name.
+    pub md: (&'a str, &'a str),
+    /// The complete-model file's text and its name.
+    pub complete: (&'a str, &'a str),
+    /// The point file (`.csv`) or motion program (`.toml`): its text and its name, whose
+    /// extension tells which.
+    pub input: (&'a str, &'a str),
+    /// The output's name, for the summary.
+    pub output: &'a str,
+}
+
+/// `rho3 calibrate compensate`: the compensated point file or program and the summary.
+pub fn compensate(o: &CompensateInput<'_>) -> Result<(String, String), CalibError> {
+    let ext = std::path::Path::new(o.input.1)
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let is_csv = match ext.as_deref() {
+        Some("csv") => true,
+        Some("toml") => false,
+        _ => {
+            return Err(CalibError::Usage(format!(
+                "{}: compensate reads a point file (.csv) or a motion program (.toml)",
+                o.input.1
+            )))
+        }
+    };
+    let md = rho3_md::parse_str(o.md.0, o.md.1)?;
+    let complete = CompleteFile::parse(o.complete.0, o.complete.1)?;
+    let mut c = Compensator::new(&md, o.md.1, &complete, o.complete.1)?;
+    let (text, st) = if is_csv {
+        crate::filter::points(o.input.0, o.input.1, &mut c)?
+    } else {
+        crate::filter::program(o.input.0, o.input.1, &mut c)?
+    };
+    Ok((text, st.summary(o.input.1, o.output)))
 }
 
 #[cfg(test)]
@@ -509,6 +729,23 @@ mod tests {
             "{s}"
         );
         let m = meas::parse_measurements(&meas_csv, "m.csv").unwrap();
+        // A validation set visiting every pose twice, with noise: RP exists.
+        let si2 = SimulateInput {
+            noise_mm: 0.015,
+            seed: 2,
+            ..si
+        };
+        let (v1, _) = simulate(&md, &e, &rows, &si2, "v.csv").unwrap();
+        let mut val = meas::parse_measurements(&v1, "v.csv").unwrap();
+        let again: Vec<Measurement> = val
+            .iter()
+            .map(|x| Measurement {
+                id: format!("{}b", x.id),
+                p: x.p + nalgebra::Vector3::new(0.01, -0.02, 0.005),
+                ..x.clone()
+            })
+            .collect();
+        val.extend(again);
         let text = rho3_md::PIAP120_TOML;
         let out = calibrate(
             &CalibrateInput {
@@ -516,12 +753,14 @@ mod tests {
                 md_name: "piap120.toml",
                 meas: &m,
                 meas_name: "m.csv",
-                validate: None,
+                validate: Some((&val, "v.csv")),
                 output_name: "c.toml",
                 model: ModelKind::T35,
                 couplings: false,
                 report: true,
                 plot: true,
+                complete_out: false,
+                plot_name: Some("c.svg"),
             },
             &mut |_, _, _| {},
         )
@@ -533,7 +772,26 @@ mod tests {
         );
         let c = rho3_md::parse_str(&out.calibrated, "c.toml").unwrap();
         assert!((c.arm.l2 - md.arm.l2 - 0.8).abs() < 1e-6, "{}", c.arm.l2);
-        assert!(out.report.unwrap().contains("T35 model"));
-        assert!(out.plot_svg.unwrap().starts_with("<svg"));
+        let report = out.report.unwrap();
+        assert!(report.contains("T35 model"));
+        assert!(
+            report.contains("of the 30 commanded poses of `v.csv` (60 rows;"),
+            "{report}"
+        );
+        assert!(
+            report.contains("| compensated (calibrate compensate) | "),
+            "{report}"
+        );
+        // Each pose's two visits are 0.0229 mm apart: l = 0.01146 mm both, S_l = 0.
+        let d = nalgebra::Vector3::new(0.01, -0.02, 0.005).norm() / 2.0;
+        assert!(
+            report.contains(&format!(
+                "of the 30 poses measured more than once: mean {d:.4} mm, max {d:.4} mm"
+            )),
+            "{report}"
+        );
+        assert!(report
+            .contains("![calibration figure: errors per pose, their distribution, AP](c.svg)"));
+        assert!(out.figure.unwrap().svg().unwrap().starts_with("<svg"));
     }
 }

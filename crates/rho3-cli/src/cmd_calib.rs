@@ -71,9 +71,14 @@ pub struct CalibrateArgs {
     /// correlations, condition number.
     #[arg(long, value_name = "REPORT.md")]
     report: Option<PathBuf>,
-    /// Write an SVG plot: error per pose before and after, CDF of the validation errors.
-    #[arg(long, value_name = "FILE.svg")]
+    /// Write the figure: error per pose before and after, CDF of the validation errors; SVG
+    /// or PNG as the name ends (.svg, .png).
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
     plot: Option<PathBuf>,
+    /// Also write the complete model: every parameter with its standard deviation, the
+    /// registration, and the T35 machine data written with it (for `calibrate compensate`).
+    #[arg(long, value_name = "COMPLETE.toml")]
+    complete_out: Option<PathBuf>,
 }
 
 /// The subcommands.
@@ -84,6 +89,46 @@ enum CalibSub {
     Poses(PosesArgs),
     /// Measurements of a perturbed robot with Gaussian noise, for planning and tests.
     Simulate(SimulateArgs),
+    /// Compensate the Cartesian targets of a point file (.csv, as rtran reads) or a motion
+    /// program (.toml) so that the robot, as the complete model describes it, reaches them.
+    Compensate(CompensateArgs),
+    /// Validate complete-model files: `FILE: ok (...)` per file; exit 0 when all are valid.
+    Check(CheckArgs),
+    /// Print a complete-model file: every parameter with nominal, estimate, change, sigma.
+    Show(ShowArgs),
+}
+
+/// `rho3 calibrate compensate`.
+#[derive(Args, Debug)]
+pub struct CompensateArgs {
+    /// The calibrated machine data the controller runs (written with COMPLETE.toml).
+    #[arg(long, value_name = "CALIBRATED.toml")]
+    md: PathBuf,
+    /// The complete model (calibrate --complete-out).
+    #[arg(long, value_name = "COMPLETE.toml")]
+    complete: PathBuf,
+    /// A point file id,kin,rk1..rk6,mk1..mk6 (.csv) or a motion program (.toml).
+    #[arg(value_name = "IN")]
+    input: PathBuf,
+    /// The compensated file (same format).
+    #[arg(short, long, value_name = "OUT")]
+    output: PathBuf,
+}
+
+/// `rho3 calibrate check`.
+#[derive(Args, Debug)]
+pub struct CheckArgs {
+    /// Complete-model files.
+    #[arg(value_name = "COMPLETE.toml", required = true)]
+    files: Vec<PathBuf>,
+}
+
+/// `rho3 calibrate show`.
+#[derive(Args, Debug)]
+pub struct ShowArgs {
+    /// A complete-model file.
+    #[arg(value_name = "COMPLETE.toml")]
+    file: PathBuf,
 }
 
 /// `rho3 calibrate poses`.
@@ -188,6 +233,9 @@ pub fn run(c: &CalibrateCmd, quiet: bool) -> Result<String, CliError> {
         None => calibrate(&c.run, quiet)?,
         Some(CalibSub::Poses(a)) => poses(a)?,
         Some(CalibSub::Simulate(a)) => simulate(a)?,
+        Some(CalibSub::Compensate(a)) => compensate(a)?,
+        Some(CalibSub::Check(a)) => check(a, quiet)?,
+        Some(CalibSub::Show(a)) => rho3_calib::complete::CompleteFile::load(&a.file)?.show(),
     };
     Ok(if quiet { String::new() } else { s })
 }
@@ -206,7 +254,19 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         .map(|p| outputs.add(p))
         .transpose()?;
     let report_i = a.report.as_deref().map(|p| outputs.add(p)).transpose()?;
-    let plot_i = a.plot.as_deref().map(|p| outputs.add(p)).transpose()?;
+    let complete_i = a
+        .complete_out
+        .as_deref()
+        .map(|p| outputs.add(p))
+        .transpose()?;
+    let plot_i = a
+        .plot
+        .as_deref()
+        .map(|p| {
+            let format = rho3_calib::plot::Format::of(p)?;
+            Ok::<_, CliError>((outputs.add_keeping_extension(p)?, format))
+        })
+        .transpose()?;
     let (text, _) = read_md(md)?;
     let md_name = md.display().to_string();
     let fitset = meas::read_measurements(meas_path)?;
@@ -218,6 +278,18 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     let val_name = a.validate.as_ref().map(|p| p.display().to_string());
     let meas_name = meas_path.display().to_string();
     let output_name = output.display().to_string();
+    // The report links the figure by its path relative to the report's folder when both are
+    // in one folder, else by the path as given.
+    let plot_link = a.plot.as_ref().map(|p| {
+        let same = a
+            .report
+            .as_ref()
+            .is_some_and(|r| rho3_io::output::parent_dir(r) == rho3_io::output::parent_dir(p));
+        match (same, p.file_name()) {
+            (true, Some(f)) => f.to_string_lossy().into_owned(),
+            _ => p.display().to_string(),
+        }
+    });
     let pb = spinner(quiet);
     let r = workflow::calibrate(
         &CalibrateInput {
@@ -231,6 +303,8 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
             couplings: a.couplings,
             report: a.report.is_some(),
             plot: a.plot.is_some(),
+            complete_out: a.complete_out.is_some(),
+            plot_name: plot_link.as_deref(),
         },
         &mut |label, it, rms| {
             if let Some(pb) = &pb {
@@ -252,8 +326,19 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
     if let (Some(i), Some(t)) = (report_i, &r.report) {
         outputs.write(i, t.as_bytes())?;
     }
-    if let (Some(i), Some(t)) = (plot_i, &r.plot_svg) {
+    if let (Some(i), Some(t)) = (complete_i, &r.complete) {
         outputs.write(i, t.as_bytes())?;
+    }
+    if let (Some((i, format)), Some(f)) = (plot_i, &r.figure) {
+        match format {
+            rho3_calib::plot::Format::Svg => {
+                let svg = f.svg().map_err(rho3_calib::CalibError::from)?;
+                outputs.write(i, svg.as_bytes())?;
+            }
+            rho3_calib::plot::Format::Png => f
+                .png(outputs.get(i).temp_path())
+                .map_err(rho3_calib::CalibError::from)?,
+        }
     }
     outputs.commit()?;
     let mut s = r.summary;
@@ -261,6 +346,7 @@ fn calibrate(a: &CalibrateArgs, quiet: bool) -> Result<String, CliError> {
         ("registration", &a.registration),
         ("report", &a.report),
         ("plot", &a.plot),
+        ("complete model", &a.complete_out),
     ] {
         if let Some(p) = p {
             s.push_str(&format!("{what}: {}\n", p.display()));
@@ -311,5 +397,59 @@ fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
     )?;
     outputs.write(i, csv.as_bytes())?;
     outputs.commit()?;
+    Ok(s)
+}
+
+fn read(path: &Path) -> Result<String, CliError> {
+    std::fs::read_to_string(path).map_err(|source| {
+        CliError::Calib(rho3_calib::CalibError::Io {
+            file: path.display().to_string(),
+            source,
+        })
+    })
+}
+
+fn compensate(a: &CompensateArgs) -> Result<String, CliError> {
+    let mut outputs = Outputs::new();
+    let i = outputs.add(&a.output)?;
+    let names = [&a.md, &a.complete, &a.input].map(|p| p.display().to_string());
+    let texts = [read(&a.md)?, read(&a.complete)?, read(&a.input)?];
+    let out_name = a.output.display().to_string();
+    let (text, s) = workflow::compensate(&workflow::CompensateInput {
+        md: (&texts[0], &names[0]),
+        complete: (&texts[1], &names[1]),
+        input: (&texts[2], &names[2]),
+        output: &out_name,
+    })?;
+    outputs.write(i, text.as_bytes())?;
+    outputs.commit()?;
+    Ok(s)
+}
+
+/// `rho3 calibrate check`: `FILE: ok (...)` per valid file on stdout, the error of a bad one
+/// on stderr; a usage error (exit 2) when any is bad.
+fn check(a: &CheckArgs, quiet: bool) -> Result<String, CliError> {
+    let mut s = String::new();
+    let mut bad = 0;
+    for f in &a.files {
+        match rho3_calib::complete::CompleteFile::load(f) {
+            Ok(c) => {
+                if !quiet {
+                    s.push_str(&format!("{}: ok ({})\n", f.display(), c.check_line()));
+                }
+            }
+            Err(e) => {
+                eprintln!("{e}");
+                bad += 1;
+            }
+        }
+    }
+    if bad > 0 {
+        print!("{s}");
+        return Err(CliError::Usage(format!(
+            "{bad} of {} complete-model files invalid",
+            a.files.len()
+        )));
+    }
     Ok(s)
 }

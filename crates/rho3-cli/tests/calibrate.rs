@@ -160,11 +160,15 @@ fn calibrate_workflow_writes_machine_data_the_core_accepts() {
         "Strongest correlations",
         "O1 = ",
         "| L2 | mm |",
+        "## Accuracy (ISO 9283)",
+        "| compensated (calibrate compensate) | ",
+        "![calibration figure: errors per pose, their distribution, AP](plot.svg)",
     ] {
         assert!(report.contains(s), "report lacks `{s}`");
     }
     let svg = std::fs::read_to_string(d("plot.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("Validation errors"));
+    assert!(svg.contains("Pose accuracy AP (ISO 9283)"));
     // The complete model writes only its T35 part, and says so.
     let out = run_ok(&[
         "calibrate",
@@ -177,8 +181,13 @@ fn calibrate_workflow_writes_machine_data_the_core_accepts() {
         "complete",
         "--validate",
         &d("val.csv"),
+        "--plot",
+        &d("c.png"),
     ]);
     assert!(out.contains("complete -> T35 data"), "{out}");
+    // --plot c.png is a real PNG (issue 18: it was SVG text in a .png).
+    let png = std::fs::read(d("c.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "c.png is not a PNG");
     run_ok(&["md", "check", &d("cal2.toml")]);
 }
 
@@ -314,7 +323,11 @@ fn simulate_and_poses_reject_bad_input() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown field `dl`"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("e.toml:2:1: arm.dl: unknown key (allowed: dl_mm)"),
+        "{}",
+        stderr(&o)
+    );
     assert!(!dir.path().join("m.csv").exists());
     let o = rho3()
         .args([
@@ -349,4 +362,315 @@ fn md_show_prints_the_zero_offsets() {
         .find(|l| l.contains("ZERO_OFS 4..6 (rad)"))
         .unwrap();
     assert!(z.contains(" -0.04363323129985824"), "{out}");
+}
+
+/// Issue 18's defects: zero poses or candidates are usage errors (exit 2, no panic), a figure
+/// name that is neither .svg nor .png is refused before any work, and a bad errors file is
+/// reported as FILE:LINE:COL: KEY: RULE.
+#[test]
+fn zero_counts_bad_figure_names_and_bad_errors_files_are_usage_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    let fails = |args: &[&str], want: &str| {
+        let o = rho3().args(args).output().unwrap();
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains(want),
+            "{args:?}: expected `{want}` in {}",
+            stderr(&o)
+        );
+    };
+    let md = "fixtures/md/piap150.toml";
+    let p = d("p.csv");
+    fails(
+        &["calibrate", "poses", "--md", md, "-n", "0", "-o", &p],
+        "rho3: -n/--poses must be at least 1",
+    );
+    fails(
+        &[
+            "calibrate",
+            "poses",
+            "--md",
+            md,
+            "--candidates",
+            "0",
+            "-o",
+            &p,
+        ],
+        "rho3: --candidates must be at least 1",
+    );
+    fails(
+        &[
+            "calibrate",
+            "--md",
+            md,
+            "fixtures/cli/poses.csv",
+            "-o",
+            &d("c.toml"),
+            "--plot",
+            &d("c.jpg"),
+        ],
+        "c.jpg: the file must end in .svg or .png",
+    );
+    let e = d("e.toml");
+    std::fs::write(&e, "# errors\n[arm]\ndl_mm = [0, 1]\n").unwrap();
+    fails(
+        &[
+            "calibrate",
+            "simulate",
+            "--md",
+            md,
+            "--errors",
+            &e,
+            "fixtures/cli/poses.csv",
+            "-o",
+            &d("m.csv"),
+        ],
+        &format!(
+            "rho3: {e}:3:9: arm.dl_mm: must be an array of 7 numbers, got an array of 2 elements"
+        ),
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "only e.toml"
+    );
+}
+
+/// The complete model as a file, checked and shown, and a point file and a program
+/// compensated with it: ids, old axes, comments and PTP axes kept, every target within 1 µm
+/// of the complete model; a target out of reach refused with its id, nothing written.
+#[test]
+fn complete_model_file_check_show_and_compensate() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    let out = run_ok(&[
+        "calibrate",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal.toml"),
+        "--validate",
+        &d("val.csv"),
+        "--complete-out",
+        &d("complete.toml"),
+    ]);
+    assert!(
+        out.contains(&format!("complete model: {}", d("complete.toml"))),
+        "{out}"
+    );
+    let check = run_ok(&["calibrate", "check", &d("complete.toml")]);
+    assert!(
+        check.starts_with(&format!(
+            "{}: ok (complete model, positions, ",
+            d("complete.toml")
+        )),
+        "{check}"
+    );
+    let show = run_ok(&["calibrate", "show", &d("complete.toml")]);
+    for s in [
+        "beta2",
+        "alpha5",
+        "fixed",
+        "T35 machine data written with it: ",
+    ] {
+        assert!(show.contains(s), "show lacks `{s}`:\n{show}");
+    }
+    // A bad complete file: FILE:LINE:COL: KEY, exit 2.
+    let text = std::fs::read_to_string(d("complete.toml")).unwrap();
+    std::fs::write(d("bad.toml"), text.replace("pm_1 = 1", "pm_1 = 3")).unwrap();
+    let o = rho3()
+        .args(["calibrate", "check", &d("complete.toml"), &d("bad.toml")])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).contains(": ok ("), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains(&format!("{}:", d("bad.toml")))
+            && stderr(&o).contains(": nominal.pm_1: must be 1 or -1, got 3"),
+        "{}",
+        stderr(&o)
+    );
+    // The CLI's point file (rtran's input) compensated.
+    let pts = "id,kin,rk1,rk2,rk3,rk4,rk5,rk6,mk1,mk2,mk3,mk4,mk5,mk6\n\
+               a,1,1800,200,1500,0,90,0,0,0,0,0,45,0\n\
+               b,1,1500,-400,1200,10,80,5,0,0,0,0,45,0\n";
+    std::fs::write(d("pts.csv"), pts).unwrap();
+    let s = run_ok(&[
+        "calibrate",
+        "compensate",
+        "--md",
+        &d("cal.toml"),
+        "--complete",
+        &d("complete.toml"),
+        &d("pts.csv"),
+        "-o",
+        &d("comp.csv"),
+    ]);
+    assert!(
+        s.starts_with(&format!(
+            "rho3 calibrate compensate: 2 targets of {}",
+            d("pts.csv")
+        )),
+        "{s}"
+    );
+    let comp = std::fs::read_to_string(d("comp.csv")).unwrap();
+    let rows: Vec<&str> = comp.lines().collect();
+    assert_eq!(rows[0], pts.lines().next().unwrap());
+    assert!(
+        rows[1].starts_with("a,1,") && rows[1].ends_with(",0,0,0,0,45,0"),
+        "{comp}"
+    );
+    assert!(rows[2].starts_with("b,1,"), "{comp}");
+    // rtran runs the compensated file.
+    run_ok(&[
+        "rtran",
+        "--md",
+        &d("cal.toml"),
+        &d("comp.csv"),
+        "-o",
+        &d("axes.csv"),
+    ]);
+    // A target out of reach: refused with its file, line and id, nothing written.
+    std::fs::write(d("far.csv"), pts.replace("\nb,1,1500", "\nb,1,9500")).unwrap();
+    let o = rho3()
+        .args([
+            "calibrate",
+            "compensate",
+            "--md",
+            &d("cal.toml"),
+            "--complete",
+            &d("complete.toml"),
+            &d("far.csv"),
+            "-o",
+            &d("far_out.csv"),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(&format!(
+            "{}:3: b: cannot compensate: RTRANP35 cannot solve it",
+            d("far.csv")
+        )),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("far_out.csv").exists());
+    // Other machine data than those the model was written with: refused.
+    let o = rho3()
+        .args([
+            "calibrate",
+            "compensate",
+            "--md",
+            "fixtures/md/piap150.toml",
+            "--complete",
+            &d("complete.toml"),
+            &d("pts.csv"),
+            "-o",
+            &d("x.csv"),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("fixtures/md/piap150.toml is not the machine data"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// `rho3 run --accuracy`: every cycle gets the real robot's position and error (CSV), the
+/// summary max and RMS; the compensated press-tending program, measured against the intended
+/// targets of the original, is far more accurate on its LIN and CIRC cycles.
+#[test]
+fn run_accuracy_compares_compensated_and_uncompensated_programs() {
+    let dir = tempfile::tempdir().unwrap();
+    simulate(dir.path());
+    let d = |f: &str| dir.path().join(f).display().to_string();
+    run_ok(&[
+        "calibrate",
+        "-q",
+        "--md",
+        "fixtures/md/piap150.toml",
+        &d("meas.csv"),
+        "-o",
+        &d("cal.toml"),
+        "--complete-out",
+        &d("complete.toml"),
+    ]);
+    let cp = |out: &str| -> (f64, f64) {
+        let l = out
+            .lines()
+            .find(|l| l.starts_with("  LIN and CIRC cycles: max "))
+            .unwrap_or_else(|| panic!("no accuracy line in\n{out}"));
+        let n: Vec<f64> = l
+            .split_whitespace()
+            .filter_map(|w| w.trim_end_matches(',').parse().ok())
+            .collect();
+        (n[0], n[1])
+    };
+    let unc = run_ok(&[
+        "run",
+        "--md",
+        &d("cal.toml"),
+        "--accuracy",
+        &d("complete.toml"),
+        "--csv",
+        &d("unc.csv"),
+    ]);
+    assert!(
+        unc.contains("the real robot against the programmed target over "),
+        "{unc}"
+    );
+    let csv = std::fs::read_to_string(d("unc.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(
+        lines[0].ends_with(",tcp_mm_s,real_x,real_y,real_z,real_err_mm"),
+        "{}",
+        lines[0]
+    );
+    let cols = lines[0].split(',').count();
+    assert!(lines[1..].iter().all(|l| l.split(',').count() == cols));
+    run_ok(&[
+        "calibrate",
+        "compensate",
+        "--md",
+        &d("cal.toml"),
+        "--complete",
+        &d("complete.toml"),
+        "fixtures/programs/press_tending.toml",
+        "-o",
+        &d("comp.toml"),
+    ]);
+    let comp = run_ok(&[
+        "run",
+        &d("comp.toml"),
+        "--md",
+        &d("cal.toml"),
+        "--accuracy",
+        &d("complete.toml"),
+        "--intended",
+        "fixtures/programs/press_tending.toml",
+        "--plot",
+        &d("comp.png"),
+    ]);
+    let (u, c) = (cp(&unc), cp(&comp));
+    println!(
+        "LIN and CIRC cycles: uncompensated max {} RMS {}, compensated max {} RMS {}",
+        u.0, u.1, c.0, c.1
+    );
+    assert!(
+        u.1 > 0.1 && c.1 < u.1 / 5.0 && c.0 < u.0 / 2.0,
+        "{u:?} vs {c:?}"
+    );
+    assert_eq!(&std::fs::read(d("comp.png")).unwrap()[..4], b"\x89PNG");
+    // --intended needs --accuracy.
+    let o = rho3()
+        .args(["run", "--intended", "fixtures/programs/press_tending.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
