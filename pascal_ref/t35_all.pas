@@ -446,18 +446,24 @@ END;
 (* Solutions::insert: S unless one already there has the same G1..G3 and   *)
 (* G5 within MERGE_TOL_RAD (then the one with the smaller residual stays).  *)
 (* Those fix G4 and G6 through the orientation, which near G5 = 0 fixes     *)
-(* them only to about 1E-9/ABS(SIN G5) each: they are not compared.         *)
+(* them only to about 1E-9/ABS(SIN G5) each: they are not compared. The    *)
+(* wrist-flip pair (G4 + PI, -G5, G6 + PI) just beside G5 = 0 passes that  *)
+(* test too but is two solutions: G5 of opposite signs merge only where a   *)
+(* side is flagged CONT_WRIST (one member of one continuum).                *)
 PROCEDURE EINFUEGEN (VAR L :TLOESUNGEN; CONST S :TLOESUNG);
 CONST VERGLICHEN :ARRAY [1..4] OF INTEGER = (1, 2, 3, 5);
 VAR K, I, FREI :INTEGER;
     D :REAL;
+    FLIP_PAAR :BOOLEAN;
 BEGIN
   FOR K := 1 TO L.LEN DO
   BEGIN
     D := 0.0;
     FOR I := 1 TO 4 DO
       D := FMAX_R (D, ANG_DIST (L.LISTE[K].THETA[VERGLICHEN[I]], S.THETA[VERGLICHEN[I]]));
-    IF D <= MERGE_TOL_RAD THEN
+    FLIP_PAAR := (L.LISTE[K].THETA[5] * S.THETA[5] < 0.0)
+                 AND (((L.LISTE[K].FREI OR S.FREI) AND CONT_WRIST) = 0);
+    IF (D <= MERGE_TOL_RAD) AND NOT FLIP_PAAR THEN
       BEGIN
         (* THE MERGED ONE KEEPS EVERY CONTINUUM FLAG *)
         FREI := L.LISTE[K].FREI OR S.FREI;

@@ -412,7 +412,14 @@ fn all_rows(
                 row(&mut s, 0, 0, 0, None, old);
             }
             for (rank, &i) in order.iter().enumerate() {
-                row(&mut s, rank, 0, v.len(), Some((&v[i].1 .0, v[i].1 .1)), &v[i].0);
+                row(
+                    &mut s,
+                    rank,
+                    0,
+                    v.len(),
+                    Some((&v[i].1 .0, v[i].1 .1)),
+                    &v[i].0,
+                );
             }
             (0, s)
         }

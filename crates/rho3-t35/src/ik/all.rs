@@ -135,13 +135,18 @@ impl Solutions {
     /// Adds `s` unless one already there has the same arm angles θ1..θ3 and θ5 within
     /// [`MERGE_TOL_RAD`] (then the one with the smaller residual stays). Those determine θ4
     /// and θ6 through the orientation, which near θ5 = 0 fixes them only to about
-    /// 1e-9/|sin θ5| rad each (their sum better), so they are not compared.
+    /// 1e-9/|sin θ5| rad each (their sum better), so they are not compared. The wrist-flip
+    /// pair (θ4 + π, −θ5, θ6 + π) just beside θ5 = 0 passes that test too, but is two
+    /// solutions: θ5 of opposite signs are merged only where a side lies on the θ5 = 0 set
+    /// ([`CONT_WRIST`](super::continuum::CONT_WRIST), one member of one continuum).
     pub(super) fn insert(&mut self, s: Solution) {
         for have in &mut self.list[..self.len] {
             let d = [0, 1, 2, 4]
                 .iter()
                 .fold(0.0f64, |m, &i| m.max(ang_dist(have.theta[i], s.theta[i])));
-            if d <= MERGE_TOL_RAD {
+            let flip_pair = have.theta[4] * s.theta[4] < 0.0
+                && (have.free | s.free) & super::continuum::CONT_WRIST == 0;
+            if d <= MERGE_TOL_RAD && !flip_pair {
                 let free = have.free | s.free;
                 if s.residual < have.residual {
                     *have = s;
@@ -528,6 +533,40 @@ mod tests {
 
     fn par() -> Limits {
         Limits::default()
+    }
+
+    /// The wrist-flip pair just beside θ5 = 0 agrees in θ1..θ3 and θ5 within
+    /// `MERGE_TOL_RAD` but is two solutions; on the set (flagged) it is one member.
+    #[test]
+    fn insert_keeps_the_flip_pair_beside_theta5_zero_and_merges_it_on_the_set() {
+        let sol = |t4: f64, t5: f64, t6: f64, free: u8| Solution {
+            theta: [0.3, -0.4, 0.5, t4, t5, t6],
+            free,
+            ..Solutions::EMPTY
+        };
+        let wrist = crate::ik::continuum::CONT_WRIST;
+        let mut beside = Solutions::new();
+        beside.insert(sol(0.2, 2e-8, 0.1, 0));
+        beside.insert(sol(
+            0.2 - core::f64::consts::PI,
+            -2e-8,
+            0.1 - core::f64::consts::PI,
+            0,
+        ));
+        assert_eq!(beside.len(), 2, "{:?}", beside.as_slice());
+        // The same solution seen twice (same sign of θ5) is still merged.
+        beside.insert(sol(0.2 + 1e-3, 2e-8 + 1e-9, 0.1 - 1e-3, 0));
+        assert_eq!(beside.len(), 2, "{:?}", beside.as_slice());
+        let mut on = Solutions::new();
+        on.insert(sol(0.2, 1e-11, 0.1, wrist));
+        on.insert(sol(
+            0.2 - core::f64::consts::PI,
+            -1e-11,
+            0.1 - core::f64::consts::PI,
+            wrist,
+        ));
+        assert_eq!(on.len(), 1, "{:?}", on.as_slice());
+        assert_eq!(on.as_slice()[0].free, wrist);
     }
 
     #[test]
