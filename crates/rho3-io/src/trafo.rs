@@ -386,7 +386,9 @@ fn all_rows(
         }
         (Ok(count), Some(j)) => {
             let kin = kin.unwrap_or(1);
-            let mut v: Vec<(REALFELD, (ik::Config, u8), (f64, f64))> = Vec::new();
+            // (axes, (configuration, free axes), (L∞, L2) from the old axes) per target.
+            type Target = (REALFELD, (ik::Config, u8), (f64, f64));
+            let mut v: Vec<Target> = Vec::new();
             for k in 0..count.min(ik::MAX_SOLUTIONS) {
                 for m in turned_in_limits(t35, kin, &sols[k], j) {
                     let rad = |x: &REALFELD| -> [f64; 6] {
