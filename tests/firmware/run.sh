@@ -26,11 +26,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cd "$root"
 
-# Budgets (bytes). The images measured 105,363 and 111,059 bytes of text with --gc-sections
-# (rustc 1.95, gcc 12.2, x86-64); a budget leaves about 10 % for growth, so a change that adds
-# a lot shows here and is either justified (raise the budget in the same commit) or removed.
-TEXT_BUDGET_VR=116000  # TRAFO_INIT35, VTRANP35, RTRANP35
-TEXT_BUDGET_ALL=122000 # ... and rho3_rtran_all
+# Budgets (bytes). The images measured 129,423 and 137,287 bytes of text with --gc-sections
+# (rustc 1.95, gcc 12.2, x86-64; issue 16's singular sets added 19 KB, docs/ffi.md section 7);
+# a budget leaves about 10 % for growth, so a change that adds a lot shows here and is either
+# justified (raise the budget in the same commit) or removed.
+TEXT_BUDGET_VR=142000  # TRAFO_INIT35, VTRANP35, RTRANP35
+TEXT_BUDGET_ALL=151000 # ... and rho3_rtran_all
 DATA_BUDGET=16384      # data + bss of either image less the platform's stack (FW_STACK_BYTES):
                        # the 10 slots of 1,120 bytes and the rest
 STACK_BUDGET=65536     # the stack docs/ffi.md tells a task to reserve; the bound must fit
