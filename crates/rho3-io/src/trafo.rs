@@ -18,6 +18,10 @@ use rho3_t35::{ik, TransErr, REALFELD, T35};
 use crate::number::write_f64;
 use crate::points::{numbered, point_header_axes, CsvError, CsvReader};
 
+/// A solution inside `[joints]`: its axes, its configuration and free-axis flags, and its
+/// distance from the old axes by RTRAN's metric (L∞, L2; rad).
+type InLimits = (REALFELD, (ik::Config, u8), (f64, f64));
+
 /// Which transformation a point file runs through.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Direction {
@@ -386,7 +390,7 @@ fn all_rows(
         }
         (Ok(count), Some(j)) => {
             let kin = kin.unwrap_or(1);
-            let mut v: Vec<(REALFELD, (ik::Config, u8), (f64, f64))> = Vec::new();
+            let mut v: Vec<InLimits> = Vec::new();
             for k in 0..count.min(ik::MAX_SOLUTIONS) {
                 for m in turned_in_limits(t35, kin, &sols[k], j) {
                     let rad = |x: &REALFELD| -> [f64; 6] {
@@ -412,7 +416,14 @@ fn all_rows(
                 row(&mut s, 0, 0, 0, None, old);
             }
             for (rank, &i) in order.iter().enumerate() {
-                row(&mut s, rank, 0, v.len(), Some((&v[i].1 .0, v[i].1 .1)), &v[i].0);
+                row(
+                    &mut s,
+                    rank,
+                    0,
+                    v.len(),
+                    Some((&v[i].1 .0, v[i].1 .1)),
+                    &v[i].0,
+                );
             }
             (0, s)
         }
