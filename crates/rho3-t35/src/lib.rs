@@ -41,7 +41,7 @@
 //! eqs. 46–68 rederived), [`df_circ`] (the circle through an auxiliary point), [`timelaw`]
 //! (trapezoid and S-curve on the path parameter) and [`cp`] (one IPO cycle: `T_POS(r)` →
 //! `RTRANP35` seeded with the previous cycle's axes, and the axis speed and acceleration
-//! checks). All of it allocation-free and bounded; `docs/cp-motion.md` has the method.
+//! checks, jerk too under the S-curve). All of it allocation-free and bounded; `docs/cp-motion.md` has the method.
 //!
 //! ## Example
 //! ```

@@ -76,7 +76,7 @@ pub fn cp_blend_step(
     rk[AX_EXT..].copy_from_slice(&st.mk[AX_EXT..]);
     let mut mk = st.mk;
     match g.rtran(&rk, &mut mk) {
-        Ok(iter) => finish(st, r, target, mk, iter, out.law.ipo, lim),
+        Ok(iter) => finish(st, r, target, mk, iter, &out.law, lim),
         Err(e) => failed(st, r, target, e),
     }
 }
@@ -113,7 +113,7 @@ pub fn ptp_blend_step(
             [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
             mk,
             0,
-            out.law.ipo,
+            &out.law,
             lim,
         ),
         Err(e) => failed(st, r, [0.0; 6], e),
@@ -177,7 +177,7 @@ pub fn mixed_blend_step(
             [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
             mk,
             iter,
-            ptp.law.ipo,
+            &ptp.law,
             lim,
         ),
         Err(e) => failed(st, r, [0.0; 6], e),

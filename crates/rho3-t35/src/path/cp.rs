@@ -7,8 +7,9 @@
 //! 1. `r = r(k)` from the [`TimeLaw`], `T_POS(r) = T_POS1 · DF(r)` (DF_LIN or DF_CIRC);
 //! 2. the pose as RK (X, Y, Z, O, A, T; O, A, T unwrapped near the previous target's);
 //! 3. `RTRANP35` seeded with the previous cycle's MK;
-//! 4. per-axis speed and acceleration by backward differences over the cycle, checked
-//!    against [`AxisLimits`]; the first axis over its limit stops the move, naming it.
+//! 4. per-axis speed and acceleration by backward differences over the cycle, and under
+//!    [`Profile::SCurve`] the jerk by the same difference of accelerations, checked against
+//!    [`AxisLimits`]; the first axis over its limit stops the move, naming it.
 //!
 //! A [`Ori::Joint`] move does not call RTRANP35: axes 4–6 are given by the time law, and
 //! axes 1–3 are solved for the TCP position alone by a bounded Newton iteration on VTRANP35
@@ -16,7 +17,8 @@
 //!
 //! Work per step (no allocation, no loop without a bound): one drive-function evaluation
 //! (≤ 12 `sin`/`cos`), one rotation-to-O-A-T conversion, one RTRANP35 (bounded by its own
-//! `MAX_ITER`, see `docs/kinematics.md`), 6 speed and 6 acceleration checks.
+//! `MAX_ITER`, see `docs/kinematics.md`), 6 speed and 6 acceleration checks (and 6 jerk
+//! checks under the S-curve).
 //! [`cp_deviation`] (the simulation's check, not part of the controller step) is one VTRAN.
 
 // Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
@@ -272,7 +274,7 @@ pub fn cp_step(
     rk[AX_EXT..].copy_from_slice(&st.mk[AX_EXT..]);
     let mut mk = st.mk;
     match g.rtran(&rk, &mut mk) {
-        Ok(iter) => finish(st, r, target, mk, iter, mv.law.ipo, lim),
+        Ok(iter) => finish(st, r, target, mk, iter, &mv.law, lim),
         Err(e) => failed(st, r, target, e),
     }
 }
@@ -337,7 +339,7 @@ fn joint_step(
         }
     }
     let target = [p[0], p[1], p[2], oat[0], oat[1], oat[2]];
-    finish(st, r, target, mk, iter, mv.law.ipo, lim)
+    finish(st, r, target, mk, iter, &mv.law, lim)
 }
 
 /// `x` with `m·x = b` by Cramer's rule, or `None` when |det| < [`JOINT_EPS_DET`].
@@ -502,7 +504,9 @@ mod tests {
         let (cycles, stop) = run(&mut g, &var, &mk1, oat1, &AXES);
         let (k, s) = stop.expect("var must stop at the wrist singularity");
         match s {
-            Stop::AxisSpeed { axis, value, limit } | Stop::AxisAccel { axis, value, limit } => {
+            Stop::AxisSpeed { axis, value, limit }
+            | Stop::AxisAccel { axis, value, limit }
+            | Stop::AxisJerk { axis, value, limit } => {
                 assert!(axis == 3 || axis == 5, "{s}");
                 assert!(value > limit);
                 let msg = std::format!("{s}");
@@ -592,6 +596,76 @@ mod tests {
         }
         // Every completed cycle was within the limit.
         assert!(k > 1);
+    }
+
+    #[test]
+    fn a_scurve_lin_over_a_small_jerk_limit_stops_naming_the_axis_and_trapezoid_does_not_check_it()
+    {
+        let mut g = slot();
+        let mk1 = axes([10.0, 5.0, -10.0, 20.0, 40.0, -30.0]);
+        let mk2 = axes([-35.0, 25.0, 10.0, -30.0, 60.0, 40.0]);
+        let (t1, oat1) = pose(&mut g, &mk1);
+        let (t2, _) = pose(&mut g, &mk2);
+        // A1 turns by 45° on this LIN: its jerk limit 100 deg/s³ instead of 4000.
+        let mut soft = AXES;
+        soft.jerk[0] = 100.0;
+        let plan = |g: &mut TTRAFO_GLOBAL, profile| {
+            CpMove::plan(
+                g,
+                &mk1,
+                &t1,
+                None,
+                &t2,
+                Ori::Var,
+                &cart(1000.0),
+                &AXES,
+                profile,
+                100.0,
+                0.012,
+            )
+            .unwrap()
+        };
+        // Within the machine's own jerk limits the S-curve LIN runs through.
+        let scurve = plan(&mut g, Profile::SCurve);
+        let (_, stop) = run(&mut g, &scurve, &mk1, oat1, &AXES);
+        assert!(stop.is_none(), "{stop:?}");
+        // Over the small one it stops, and the stopping cycle's jerk is the finite difference
+        // of its acceleration: every cycle before it was within the limit.
+        let (cycles, stop) = run(&mut g, &scurve, &mk1, oat1, &soft);
+        let (k, s) = stop.expect("the S-curve LIN must stop at A1's jerk limit");
+        let Stop::AxisJerk { axis, value, limit } = s else {
+            panic!("expected an axis jerk stop, got {s}")
+        };
+        assert_eq!((axis, limit), (0, 100.0));
+        assert!(value > 100.0 * (1.0 + LIMIT_TOL_REL));
+        let dt = scurve.law.ipo;
+        let jerk = |i: usize, a: usize| {
+            let before = if i == 0 { 0.0 } else { cycles[i - 1].acc[a] };
+            (cycles[i].acc[a] - before) / dt
+        };
+        assert_eq!(cycles.len() as u32, k);
+        assert!((jerk(cycles.len() - 1, 0).abs() - value).abs() <= 1e-9 * value);
+        for i in 0..cycles.len() - 1 {
+            assert!(
+                jerk(i, 0).abs() <= 100.0 * (1.0 + LIMIT_TOL_REL),
+                "cycle {}",
+                i + 1
+            );
+        }
+        let msg = std::format!("{s}");
+        assert!(msg.starts_with("axis jerk exceeded A1: "), "{msg}");
+        assert!(msg.ends_with(" deg/s³ > 100 deg/s³"), "{msg}");
+        // The trapezoid's jerk is unbounded by design: not checked, the same limits pass.
+        let trap = plan(&mut g, Profile::Trapezoid);
+        let (cycles, stop) = run(&mut g, &trap, &mk1, oat1, &soft);
+        assert!(stop.is_none(), "{stop:?}");
+        let peak = (1..cycles.len())
+            .map(|i| ((cycles[i].acc[0] - cycles[i - 1].acc[0]) / dt).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            peak > 100.0,
+            "the trapezoid LIN's A1 jerk peaks at {peak} deg/s³"
+        );
     }
 
     #[test]
@@ -750,6 +824,15 @@ mod tests {
         assert_eq!(
             e.to_string(),
             "axis acceleration exceeded A1: 410.0 deg/s² > 400 deg/s²"
+        );
+        let e = Stop::AxisJerk {
+            axis: 5,
+            value: 12345.67,
+            limit: 12000.0,
+        };
+        assert_eq!(
+            e.to_string(),
+            "axis jerk exceeded A6: 12345.7 deg/s³ > 12000 deg/s³"
         );
     }
 }

@@ -1,6 +1,6 @@
 //! What every IPO cycle of a move shares, CP or PTP: the axis state carried from cycle to
-//! cycle, the cycle's record, the axis speed and acceleration checks against the machine's
-//! limits, and why a move stops.
+//! cycle, the cycle's record, the axis speed, acceleration and (S-curve) jerk checks against
+//! the machine's limits, and why a move stops.
 
 // Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
 #![allow(clippy::needless_range_loop)]
@@ -9,8 +9,9 @@ use crate::consts::{RK_O, RK_T};
 use crate::error::TransErr;
 use crate::frame::Vec3;
 use crate::layout::{REALFELD, TTRAFO_GLOBAL};
+use crate::timelaw::{Profile, TimeLaw};
 
-/// Relative slack of the axis checks (dimensionless): a speed or acceleration is over its
+/// Relative slack of the axis checks (dimensionless): a speed, acceleration or jerk is over its
 /// limit when it exceeds `limit·(1 + LIMIT_TOL_REL)`. It absorbs the rounding of the
 /// backward differences (about 1e-12 relative at 12 ms), so that a move planned exactly at
 /// a limit passes.
@@ -23,27 +24,34 @@ pub struct AxisLimits {
     pub vel: [f64; 6],
     /// Acceleration (deg/s²), each > 0.
     pub acc: [f64; 6],
-    /// Jerk (deg/s³), each > 0; used by S-curve PTP and `joint` moves only.
+    /// Jerk (deg/s³), each > 0: planned by S-curve PTP and `joint` moves, checked every
+    /// cycle of every S-curve move (not under the trapezoid, whose jerk is unbounded).
     pub jerk: [f64; 6],
 }
 
-/// The state the next cycle starts from: the previous cycle's axes and speeds.
+/// The state the next cycle starts from: the previous cycle's axes, speeds and accelerations.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AxisState {
     /// MK of the previous cycle (deg): RTRANP35's old values.
     pub mk: REALFELD,
     /// Axis speeds of the previous cycle (deg/s).
     pub vel: [f64; 6],
+    /// Axis accelerations of the previous cycle (deg/s²): the S-curve jerk check's
+    /// previous value.
+    pub acc: [f64; 6],
     /// O, A, T of the previous target (deg): the old values of the next target's angles.
     pub oat: [f64; 3],
 }
 
 impl AxisState {
-    /// At rest at `mk`, with `oat` the O, A, T of its TCP (deg).
+    /// At rest at `mk`, with `oat` the O, A, T of its TCP (deg): speeds and accelerations 0,
+    /// as if the axes had stood there for ever (so the first cycle's acceleration and jerk
+    /// are differences against 0, as a user's would be from the recorded start).
     pub fn at_rest(mk: REALFELD, oat: [f64; 3]) -> AxisState {
         AxisState {
             mk,
             vel: [0.0; 6],
+            acc: [0.0; 6],
             oat,
         }
     }
@@ -113,13 +121,26 @@ pub enum Stop {
         /// Its limit.
         limit: f64,
     },
+    /// An axis (0-based) would exceed its jerk limit (deg/s³); S-curve moves only.
+    #[error("axis jerk exceeded A{}: {value:.1} deg/s³ > {limit} deg/s³", .axis + 1)]
+    AxisJerk {
+        /// Axis index, 0 for A1.
+        axis: usize,
+        /// The jerk it would reach (absolute value).
+        value: f64,
+        /// Its limit.
+        limit: f64,
+    },
 }
 
-/// Speeds and accelerations of `mk` after `prev` over one cycle, and the first limit broken.
+/// Speeds and accelerations of `mk` after `prev` over one cycle, and the first limit broken:
+/// every speed, then every acceleration, then (when `jerk` is set: S-curve moves) every jerk
+/// `(acc − prev.acc)/dt`, each against its limit with the slack [`LIMIT_TOL_REL`].
 pub(crate) fn axis_check(
     prev: &AxisState,
     mk: &REALFELD,
     dt: f64,
+    jerk: bool,
     lim: &AxisLimits,
 ) -> ([f64; 6], [f64; 6], Option<Stop>) {
     let mut vel = [0.0; 6];
@@ -148,20 +169,35 @@ pub(crate) fn axis_check(
             return (vel, acc, Some(s));
         }
     }
+    if jerk {
+        for i in 0..6 {
+            let j = libm::fabs((acc[i] - prev.acc[i]) / dt);
+            if j > lim.jerk[i] * (1.0 + LIMIT_TOL_REL) {
+                let s = Stop::AxisJerk {
+                    axis: i,
+                    value: j,
+                    limit: lim.jerk[i],
+                };
+                return (vel, acc, Some(s));
+            }
+        }
+    }
     (vel, acc, None)
 }
 
-/// Finishes a cycle: the axis checks, then the state moves on unless a limit is broken.
+/// Finishes a cycle of a move on `law`: the axis checks (jerk under [`Profile::SCurve`]
+/// only), then the state moves on unless a limit is broken.
 pub(crate) fn finish(
     st: &mut AxisState,
     r: f64,
     target: [f64; 6],
     mk: REALFELD,
     iter: i16,
-    dt: f64,
+    law: &TimeLaw,
     lim: &AxisLimits,
 ) -> Step {
-    let (vel, acc, stop) = axis_check(st, &mk, dt, lim);
+    let jerk = law.profile == Profile::SCurve;
+    let (vel, acc, stop) = axis_check(st, &mk, law.ipo, jerk, lim);
     let cycle = Cycle {
         r,
         target,
@@ -174,6 +210,7 @@ pub(crate) fn finish(
     if stop.is_none() {
         st.mk = mk;
         st.vel = vel;
+        st.acc = acc;
         st.oat = [target[3], target[4], target[5]];
     }
     Step { cycle, stop }
@@ -216,6 +253,18 @@ mod tests {
     use super::*;
     use crate::path::testing::AXES;
 
+    /// A trapezoid time law on the 12 ms IPO cycle.
+    fn law() -> TimeLaw {
+        let ch = crate::timelaw::Channel {
+            extent: 1.0,
+            vel: 1.0,
+            acc: 1.0,
+            dec: 1.0,
+            jerk: 1.0,
+        };
+        TimeLaw::plan(Profile::Trapezoid, &[ch], 100.0, 0.012).unwrap()
+    }
+
     fn state() -> AxisState {
         let mut mk = [0.0; 20];
         mk[..6].copy_from_slice(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0]);
@@ -230,7 +279,7 @@ mod tests {
         let mut mk = st.mk;
         mk[1] += 0.012 * 110.0; // A2 at 110 deg/s of 115: its acceleration 833 of 400 deg/s²
         mk[3] -= 0.012 * 300.0; // A4 at 300 deg/s of 280
-        let (vel, acc, stop) = axis_check(&st, &mk, 0.012, &AXES);
+        let (vel, acc, stop) = axis_check(&st, &mk, 0.012, false, &AXES);
         assert!((vel[3] + 300.0).abs() < 1e-9 && (acc[1] - 833.33).abs() < 0.01);
         let Some(Stop::AxisSpeed { axis, value, limit }) = stop else {
             panic!("{stop:?}")
@@ -245,12 +294,56 @@ mod tests {
     }
 
     #[test]
+    fn the_jerk_is_checked_after_the_accelerations_under_the_scurve_only() {
+        // From rest: A1 at 1.2 deg/s, 100 deg/s², jerk 100/0.012 = 8333 deg/s³ of 4000.
+        let st = AxisState::at_rest(state().mk, [0.0; 3]);
+        let mut mk = st.mk;
+        mk[0] += 0.012 * 1.2;
+        let (_, acc, stop) = axis_check(&st, &mk, 0.012, false, &AXES);
+        assert_eq!(stop, None, "no jerk check without the flag (trapezoid)");
+        let (_, _, stop) = axis_check(&st, &mk, 0.012, true, &AXES);
+        let Some(Stop::AxisJerk { axis, value, limit }) = stop else {
+            panic!("{stop:?}")
+        };
+        assert_eq!((axis, limit), (0, 4000.0));
+        assert!((value - 100.0 / 0.012).abs() < 1e-6, "{value}");
+        // With the previous acceleration carried in the state, the same step is within.
+        let mut moving = st;
+        moving.acc[0] = acc[0] - 0.5 * 4000.0 * 0.012;
+        let (_, _, stop) = axis_check(&moving, &mk, 0.012, true, &AXES);
+        assert_eq!(stop, None);
+        moving.acc[0] = acc[0] - 1.01 * 4000.0 * 0.012;
+        let (_, _, stop) = axis_check(&moving, &mk, 0.012, true, &AXES);
+        assert!(
+            matches!(stop, Some(Stop::AxisJerk { axis: 0, .. })),
+            "{stop:?}"
+        );
+        // A speed or acceleration over its limit is named first.
+        let mut fast = mk;
+        fast[0] += 0.012 * 200.0;
+        let (_, _, stop) = axis_check(&st, &fast, 0.012, true, &AXES);
+        assert!(
+            matches!(stop, Some(Stop::AxisSpeed { axis: 0, .. })),
+            "{stop:?}"
+        );
+        assert_eq!(
+            Stop::AxisJerk {
+                axis: 1,
+                value: 4100.04,
+                limit: 4000.0
+            }
+            .to_string(),
+            "axis jerk exceeded A2: 4100.0 deg/s³ > 4000 deg/s³"
+        );
+    }
+
+    #[test]
     fn a_stop_leaves_the_state_and_a_pass_moves_it_on() {
         let mut st = state();
         let before = st;
         let mut mk = st.mk;
         mk[0] += 0.012 * 1.2; // 1.2 deg/s, 100 deg/s² from rest
-        let step = finish(&mut st, 0.5, [0.0; 6], mk, 3, 0.012, &AXES);
+        let step = finish(&mut st, 0.5, [0.0; 6], mk, 3, &law(), &AXES);
         assert!(step.stop.is_some(), "A2 brakes from 100 deg/s at once");
         assert_eq!(st, before);
         st.vel[1] = 0.0;
@@ -260,7 +353,7 @@ mod tests {
             [1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
             mk,
             3,
-            0.012,
+            &law(),
             &AXES,
         );
         assert_eq!(step.stop, None);

@@ -90,7 +90,7 @@ pub fn ptp_step(
             [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
             mk,
             0,
-            mv.law.ipo,
+            &mv.law,
             lim,
         ),
         Err(e) => failed(st, r, [0.0; 6], e),
