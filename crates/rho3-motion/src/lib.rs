@@ -5,12 +5,14 @@
 //! PTP, LIN and CIRC moves of the PIAP 120/150 kg robot, read from a validated TOML program
 //! ([`program`]) and run IPO cycle by IPO cycle ([`run()`]): every cycle interpolates the
 //! path (`DF_LIN`, `DF_CIRC` of the core), transforms it with `RTRANP35` seeded with the
-//! previous cycle's axes, and checks each axis's speed and acceleration against the
-//! machine data's `[dynamics]`, as the seed's figure 2 draws it, and the commanded axes
+//! previous cycle's axes, and checks each axis's speed and acceleration (and, under the
+//! S-curve, its jerk) against the machine data's `[dynamics]`, as the seed's figure 2 draws
+//! it, and the commanded axes
 //! against the software limit switches of its `[joints]` ([`limits`]). The run stops at the
 //! first cycle over a limit, or whose transformation fails, with a controller-style message
-//! ("axis speed exceeded A4: 412.3 deg/s > 280 deg/s at cycle 117", "software limit switch
-//! A4: -352.1° < -350.0° at cycle 117"), keeping every cycle up to there; a CP target out of
+//! ("axis speed exceeded A4: 412.3 deg/s > 280 deg/s at cycle 117", "axis jerk exceeded A3:
+//! 760.6 deg/s³ > 300 deg/s³ at cycle 200", "software limit switch A4: -352.1° < -350.0° at
+//! cycle 117"), keeping every cycle up to there; a CP target out of
 //! reach or range stops it before the move. Moves blend as the program asks ([`approx`]):
 //! the look-ahead ([`lookahead`]) sizes and dry-runs each blend window so that every limit
 //! holds. [`report`] gives the run's summary table and per-cycle CSV as `rho3 run` prints

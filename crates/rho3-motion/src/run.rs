@@ -743,9 +743,10 @@ impl Runner<'_> {
         });
         if let Some(s) = step.stop {
             let cause = match (planned, s) {
-                (Planned::Cp(_), Stop::AxisSpeed { .. } | Stop::AxisAccel { .. }) => {
-                    near_cause(&self.g, &c.mk)
-                }
+                (
+                    Planned::Cp(_),
+                    Stop::AxisSpeed { .. } | Stop::AxisAccel { .. } | Stop::AxisJerk { .. },
+                ) => near_cause(&self.g, &c.mk),
                 _ => None,
             };
             let msg = match cause {
@@ -763,8 +764,9 @@ impl Runner<'_> {
     }
 
     /// The window of `bl` from the state reached, on copies: every cycle within the axis
-    /// limits, `[joints]` and the window's bounds, and the incoming move's first cycle after
-    /// it within the axis limits. The first bound broken, as a message.
+    /// limits (the jerk too under the S-curve), `[joints]` and the window's bounds, and the
+    /// incoming move's first [`AFTER_WINDOW`] cycles after it within the axis limits. The
+    /// first bound broken, as a message.
     fn dry_run(&self, planned: &Planned, bl: &Blend) -> Result<(), String> {
         let mut g = self.g;
         let mut st = self.st;
@@ -830,10 +832,13 @@ impl Runner<'_> {
             }
             prev = cur;
         }
-        if bl.b < bl.next.cycles() {
+        // The incoming move's first cycles after the window, as long as their differences
+        // reach back into it: the acceleration two, the S-curve jerk three.
+        let after = bl.next.cycles().min(bl.b + AFTER_WINDOW);
+        for k in bl.b + 1..=after {
             let step = match &bl.next {
-                Planned::Cp(c) => cp_step(&mut g, c, bl.b + 1, &mut st, &self.limits),
-                Planned::Ptp(p) => ptp_step(&mut g, p, bl.b + 1, &mut st, &self.limits),
+                Planned::Cp(c) => cp_step(&mut g, c, k, &mut st, &self.limits),
+                Planned::Ptp(p) => ptp_step(&mut g, p, k, &mut st, &self.limits),
             };
             if let Some(s) = step.stop {
                 return Err(format!("after the window: {s}"));
@@ -842,6 +847,10 @@ impl Runner<'_> {
         Ok(())
     }
 }
+
+/// Cycles of the incoming move after a window that the dry run also checks: a cycle's third
+/// backward difference (its S-curve jerk) reaches three cycles back, into the window.
+const AFTER_WINDOW: u32 = 3;
 
 /// Where the CP axes of a PTP–CP window start: the corner's (PTP → CP), or the axes
 /// reached (CP → PTP, whose CP axes run on from there).
@@ -965,6 +974,60 @@ mod tests {
         let p = parse_program(text, "t.toml").unwrap_or_else(|e| panic!("{}", e[0]));
         run(&p, md, &mut |_| {}).unwrap()
     }
+
+    #[test]
+    fn a_cp_move_over_an_axis_jerk_limit_stops_the_scurve_run_and_not_the_trapezoid() {
+        let mut md = rho3_md::piap120();
+        md.dynamics.jerk_deg_s3 = Some([JERK_TEST; 6]);
+        let mut p = crate::press_tending();
+        let trap = run(&p, &md, &mut |_| {}).unwrap();
+        assert!(trap.stop.is_none(), "{:?}", trap.stop);
+        p.profile = rho3_t35::timelaw::Profile::SCurve;
+        let r = run(&p, &md, &mut |_| {}).unwrap();
+        let s = r
+            .stop
+            .as_ref()
+            .expect("the S-curve run must stop at the jerk limit");
+        assert!(
+            s.message.starts_with("axis jerk exceeded A"),
+            "{}",
+            s.message
+        );
+        let tail = format!(" deg/s³ > {JERK_TEST} deg/s³ at cycle {}", s.cycle);
+        assert!(s.message.contains(&tail), "{}", s.message);
+        assert!(
+            !matches!(p.moves[s.move_no - 1].kind, MoveKind::Ptp { .. }),
+            "stopped in a PTP move: {}",
+            s.message
+        );
+        // The value named is the finite difference of the recorded accelerations, and no
+        // cycle before the stopping one was over the limit.
+        let n = r.records.len();
+        assert_eq!(r.records[n - 1].cycle, s.cycle);
+        assert_eq!(r.records[n - 1].blend_into, 0, "{}", s.message);
+        let axis: usize = s.message["axis jerk exceeded A".len()..][..1]
+            .parse()
+            .unwrap();
+        let jerk = |i: usize, a: usize| (r.records[i].acc[a] - r.records[i - 1].acc[a]) / r.ipo_s;
+        let value = jerk(n - 1, axis - 1).abs();
+        assert!(
+            s.message.contains(&format!("A{axis}: {value:.1} deg/s³")),
+            "{} vs {value}",
+            s.message
+        );
+        for i in 1..n - 1 {
+            for a in 0..6 {
+                assert!(
+                    jerk(i, a).abs() <= JERK_TEST * (1.0 + 1e-9),
+                    "cycle {i} A{}",
+                    a + 1
+                );
+            }
+        }
+    }
+
+    /// A deliberately small axis jerk limit (deg/s³): the press-tending CP moves exceed it.
+    const JERK_TEST: f64 = 300.0;
 
     #[test]
     fn the_default_program_runs_cleanly_within_1e_6_mm() {

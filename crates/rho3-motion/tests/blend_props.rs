@@ -1,7 +1,7 @@
 //! Property tests of approximate positioning over random programs of LIN, CIRC and PTP moves
 //! with random approximations under both time laws: every recorded cycle keeps every axis
-//! speed and acceleration within its limit (by finite differences of the commanded axes, as
-//! a user measures them), the TCP stays on the programmed path outside the zones and inside
+//! speed and acceleration within its limit, and under the S-curve every axis jerk (all by
+//! finite differences of the commanded axes, as a user measures them), the TCP stays on the programmed path outside the zones and inside
 //! the sphere of the zone within them, the path speed stays within the programmed one, it
 //! never drops to zero inside a CP zone, and a rerun gives byte-identical CSV.
 
@@ -14,6 +14,10 @@ use rho3_motion::{parse_program, run, MoveKind, Program, Run};
 
 /// Slack of the bounds (dimensionless): the rounding of the differences, as the run's own.
 const TOL: f64 = 1e-9;
+
+/// Slack of the S-curve axis jerk bound (dimensionless, relative to the limit): the run's
+/// own `LIMIT_TOL_REL`; the test's differences are the run's, in the same order.
+const JERK_TOL: f64 = 1e-9;
 
 #[derive(Clone, Debug)]
 enum Spec {
@@ -100,10 +104,14 @@ struct Peaks {
     blended_cycles: usize,
     other_blend_cycles: usize,
     stopped: usize,
+    /// Of those, stopped at an axis jerk limit (S-curve).
+    stopped_jerk: usize,
     /// S-curve programs: axis jerk by finite differences over its limit, in blend windows and
-    /// outside them (measured, not bounded: axis jerk is neither planned nor checked).
+    /// outside them (bounded by 1 + [`JERK_TOL`]: checked every cycle, blends dry-run).
     jerk_blend: f64,
     jerk_plain: f64,
+    /// S-curve cycles whose jerk was measured.
+    jerk_cycles: usize,
     programs: usize,
 }
 
@@ -113,15 +121,34 @@ fn check(p: &Program, r: &Run, peaks: &mut Peaks) -> Result<(), TestCaseError> {
     // A stopping cycle carries what would have been commanded: not held to the bounds.
     let upto = if r.stop.is_some() { n - 1 } else { n };
     if p.profile == rho3_t35::timelaw::Profile::SCurve {
-        for w in r.records[..upto].windows(2).skip(1) {
+        // From the commanded axes alone, the start record at rest (speed and acceleration 0
+        // before it): v = ΔMK/Δt, a = Δv/Δt, j = Δa/Δt, over every cycle that ran.
+        let (mut v0, mut a0) = ([0.0f64; 6], [0.0f64; 6]);
+        for i in 1..upto {
+            let (x, w) = (&r.records[i], &r.records[i - 1]);
             for a in 0..6 {
-                let j = (w[1].acc[a] - w[0].acc[a]).abs() / ipo / r.limits.jerk[a];
-                if w[1].blend_into > 0 {
-                    peaks.jerk_blend = peaks.jerk_blend.max(j);
+                let v = (x.mk[a] - w.mk[a]) / ipo;
+                let acc = (v - v0[a]) / ipo;
+                let j = (acc - a0[a]) / ipo;
+                let rj = j.abs() / r.limits.jerk[a];
+                let window = x.blend_into > 0;
+                if window {
+                    peaks.jerk_blend = peaks.jerk_blend.max(rj);
                 } else {
-                    peaks.jerk_plain = peaks.jerk_plain.max(j);
+                    peaks.jerk_plain = peaks.jerk_plain.max(rj);
                 }
+                prop_assert!(
+                    rj <= 1.0 + JERK_TOL,
+                    "cycle {}{}: A{} jerk {} of {} deg/s³",
+                    x.cycle,
+                    if window { " (blend window)" } else { "" },
+                    a + 1,
+                    j,
+                    r.limits.jerk[a]
+                );
+                (v0[a], a0[a]) = (v, acc);
             }
+            peaks.jerk_cycles += 1;
         }
     }
     for (i, x) in r.records[..upto].iter().enumerate() {
@@ -253,6 +280,10 @@ fn check(p: &Program, r: &Run, peaks: &mut Peaks) -> Result<(), TestCaseError> {
     }
     peaks.programs += 1;
     peaks.stopped += r.stop.is_some() as usize;
+    peaks.stopped_jerk +=
+        r.stop
+            .as_ref()
+            .is_some_and(|s| s.message.starts_with("axis jerk exceeded")) as usize;
     // The look-ahead ran every window on a copy first: no stop inside one.
     if let Some(s) = &r.stop {
         let last = r.records.last().unwrap();
@@ -286,12 +317,12 @@ fn random_blended_programs_keep_every_bound() {
     });
     let pk = peaks.borrow();
     eprintln!(
-        "S-curve axis jerk / limit (measured, not bounded): blend windows {:.3}, elsewhere {:.3}",
-        pk.jerk_blend, pk.jerk_plain
+        "S-curve axis jerk / limit (bounded by 1 + {JERK_TOL:e}) over {} cycles: blend windows {:.6}, elsewhere {:.6}",
+        pk.jerk_cycles, pk.jerk_blend, pk.jerk_plain
     );
     eprintln!(
-        "{} programs ({} stopped at a limit of a plain move), {} blended CP cycles, {} PTP and PTP-CP: peak axis speed/limit {:.6}, accel/limit {:.6}, path speed/programmed {:.6}, distance/zone {:.6}",
-        pk.programs, pk.stopped, pk.blended_cycles, pk.other_blend_cycles, pk.vel, pk.acc, pk.path, pk.zone
+        "{} programs ({} stopped at a limit of a plain move, {} of them at an axis jerk limit), {} blended CP cycles, {} PTP and PTP-CP: peak axis speed/limit {:.6}, accel/limit {:.6}, path speed/programmed {:.6}, distance/zone {:.6}",
+        pk.programs, pk.stopped, pk.stopped_jerk, pk.blended_cycles, pk.other_blend_cycles, pk.vel, pk.acc, pk.path, pk.zone
     );
     if let Err(e) = result {
         panic!("{e}");
@@ -299,6 +330,10 @@ fn random_blended_programs_keep_every_bound() {
     assert!(
         pk.blended_cycles > 100 && pk.other_blend_cycles > 20,
         "too few blends to test: {pk:?}"
+    );
+    assert!(
+        pk.jerk_cycles > 1000,
+        "too few S-curve cycles to test: {pk:?}"
     );
 }
 
