@@ -24,7 +24,8 @@ pub struct DynamicsSection {
     pub speed_deg_s: Option<[f64; 6]>,
     /// `accel_deg_s2`: acceleration limits A1..A6 (deg/s², each finite and > 0).
     pub accel_deg_s2: Option<[f64; 6]>,
-    /// `jerk_deg_s3`: jerk limits A1..A6 (deg/s³, each finite and > 0); S-curve moves only.
+    /// `jerk_deg_s3`: jerk limits A1..A6 (deg/s³, each finite and > 0); S-curve moves only
+    /// (planned by PTP and `joint`, checked every cycle of every S-curve move).
     pub jerk_deg_s3: Option<[f64; 6]>,
 }
 
