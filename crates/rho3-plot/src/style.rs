@@ -6,9 +6,11 @@ use plotters::style::{FontStyle, RGBColor};
 /// The font family every figure names.
 pub const FONT: &str = "sans-serif";
 
-/// The series colours, in order (Tableau 10 without its red, which marks limits and stops:
-/// distinguishable in print and for most colour vision deficiencies).
-pub const PALETTE: [RGBColor; 8] = [
+/// The series colours, in order (Tableau 10 without its red, which marks limits and stops,
+/// and its grey, which marks lines: distinguishable in print and for most colour vision
+/// deficiencies), then a navy and a dark teal, so that a program of up to ten moves gives
+/// each its own colour.
+pub const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -17,6 +19,8 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(227, 119, 194),
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
+    RGBColor(31, 40, 120),
+    RGBColor(0, 95, 95),
 ];
 
 /// Limits, stops: red.
