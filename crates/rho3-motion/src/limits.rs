@@ -11,7 +11,7 @@
 
 use rho3_md::Joints;
 use rho3_t35::consts::{DEG_TO_RAD, RAD_TO_DEG};
-use rho3_t35::frame::{oat_from_rot, Frame};
+use rho3_t35::frame::Frame;
 use rho3_t35::geom::{norm, rot_angle_between, sub};
 use rho3_t35::ik::Config;
 use rho3_t35::reach::{exact_singularity, near_singularity, Singularity};
@@ -288,22 +288,10 @@ fn tcp(g: &mut TTRAFO_GLOBAL, mk: &REALFELD) -> Option<Frame> {
 }
 
 /// A frame as RK X..T (mm, deg), its O, A, T unwrapped near `old` (deg); `None` when the
-/// orientation has no O, A, T (degenerate within the slot's `EPS_CA`).
+/// orientation has no O, A, T (degenerate within the slot's `EPS_CA`): the core's
+/// [`rho3_t35::cp::pose_rk`] with the slot's threshold.
 pub fn pose_rk(g: &TTRAFO_GLOBAL, f: &Frame, old: &[f64; 3]) -> Option<[f64; 6]> {
-    let o = [
-        old[0] * DEG_TO_RAD,
-        old[1] * DEG_TO_RAD,
-        old[2] * DEG_TO_RAD,
-    ];
-    let oat = oat_from_rot(&f.r, o, g.VAR.v34().EPS_CA)?;
-    Some([
-        f.p[0],
-        f.p[1],
-        f.p[2],
-        oat.oat[0] * RAD_TO_DEG,
-        oat.oat[1] * RAD_TO_DEG,
-        oat.oat[2] * RAD_TO_DEG,
-    ])
+    rho3_t35::cp::pose_rk(f, old, g.VAR.v34().EPS_CA).ok()
 }
 
 /// Why a CP move's end pose fails the check before the move.

@@ -230,8 +230,10 @@ impl CpMove {
     }
 }
 
-/// The pose as RK, its O, A, T unwrapped near `old` (deg).
-pub(crate) fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr> {
+/// The pose as RK X..T (mm, deg), its O, A, T unwrapped near `old` (deg); code 1 when the
+/// orientation has no O, A, T within `eps_ca` (the slot's `EPS_CA`). The one conversion of a
+/// frame to RK that the CP cycle, the blends and the motion layer's checks share.
+pub fn pose_rk(t: &Frame, old: &[f64; 3], eps_ca: f64) -> Result<[f64; 6], TransErr> {
     let o = [
         old[0] * DEG_TO_RAD,
         old[1] * DEG_TO_RAD,
