@@ -1,152 +1,21 @@
-//! Motion programs: a start, then a list of PTP, LIN and CIRC moves with their speeds,
-//! orientation mode and override; the TOML form and its validation.
-//!
-//! Messages are those of the machine data (`rho3-md`): `FILE:LINE:COL: KEY: RULE, got VALUE`.
-//! Moves are numbered from 1, as a teach pendant shows them: `move[3].speed_mm_s`.
+//! The TOML form of a program: its keys, their defaults and rules, and the reader that
+//! validates a file into a [`Program`], collecting every error.
 
 use rho3_md::tree::{parse, Entries, Node, Source};
 use rho3_md::{Loc, MdError};
 use rho3_t35::cp::{CpLimits, Dyn};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::ik::Config;
-use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S, IPO_MAX_S, IPO_MIN_S};
+use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S};
 
+use super::reader::{entry, percent, positive, Reader, Table};
+use super::{
+    ipo_ms_ok, ori_from_name, ori_name, Move, MoveKind, Program, PtpTarget, DEFAULT_ACCEL_MM_S2,
+    DEFAULT_JERK_MM_S3, DEFAULT_ORI_DEG_S, DEFAULT_ORI_DEG_S2, DEFAULT_ORI_DEG_S3,
+    DEFAULT_SPEED_MM_S,
+};
 use crate::approx::{abb_zone, Approx, ABB_ZONES};
 use crate::limits::Pin;
-
-/// Default path speed (mm/s): KUKA `$VEL.CP` 2 m/s.
-pub const DEFAULT_SPEED_MM_S: f64 = 2000.0;
-/// Default path acceleration and deceleration (mm/s²): KUKA `$ACC.CP` 2.3 m/s².
-pub const DEFAULT_ACCEL_MM_S2: f64 = 2300.0;
-/// Default path jerk (mm/s³): ten times the acceleration (0.1 s ramps).
-pub const DEFAULT_JERK_MM_S3: f64 = 23000.0;
-/// Default swivel and roll speed (deg/s): KUKA `$VEL.ORI1`, `$VEL.ORI2` 200 deg/s.
-pub const DEFAULT_ORI_DEG_S: f64 = 200.0;
-/// Default swivel and roll acceleration (deg/s²): KUKA `$ACC.ORI1`, `$ACC.ORI2` 100 deg/s².
-pub const DEFAULT_ORI_DEG_S2: f64 = 100.0;
-/// Default swivel and roll jerk (deg/s³): ten times the acceleration.
-pub const DEFAULT_ORI_DEG_S3: f64 = 1000.0;
-
-/// The text of `fixtures/programs/press_tending.toml`, embedded: the default program.
-pub const PRESS_TENDING_TOML: &str = include_str!("../../../fixtures/programs/press_tending.toml");
-/// The file name messages use for [`PRESS_TENDING_TOML`].
-pub const PRESS_TENDING_NAME: &str = "<embedded press_tending.toml>";
-
-/// A motion program.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Program {
-    /// The file name messages use.
-    pub file: String,
-    /// `program.name`.
-    pub name: String,
-    /// `program.ipo_ms`, as seconds (default 12 ms).
-    pub ipo_s: f64,
-    /// `program.profile`: `trapezoid` (default) or `scurve`.
-    pub profile: Profile,
-    /// `start.axes_deg`: MK1..MK6 at the start (deg).
-    pub start: [f64; 6],
-    /// The moves, in order.
-    pub moves: Vec<Move>,
-}
-
-/// One move.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Move {
-    /// `name` (default `ptp 1`, `lin 2`, ...).
-    pub name: String,
-    /// Where the move's `[[move]]` header is.
-    pub loc: Loc,
-    /// What it does.
-    pub kind: MoveKind,
-    /// `override_pct` (0 < ov ≤ 100): scales the speeds.
-    pub override_pct: f64,
-    /// `approx` or `zone` of the move, else of `[defaults]`: the approximation of its end
-    /// point into the next move; `None`: an exact stop.
-    pub approx: Option<Approx>,
-}
-
-/// A PTP target.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum PtpTarget {
-    /// `axes_deg`: MK1..MK6 (deg).
-    Axes([f64; 6]),
-    /// `pose`: X, Y, Z (mm), O, A, T (deg), solved by RTRANP35 from the start axes.
-    Pose([f64; 6]),
-}
-
-/// The kind of a move and its own data.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum MoveKind {
-    /// A synchronised joint move.
-    Ptp {
-        /// Where to.
-        target: PtpTarget,
-        /// `speed_pct`: percent of each axis's speed limit.
-        speed_pct: f64,
-        /// `accel_pct`: percent of each axis's acceleration limit.
-        accel_pct: f64,
-        /// `cfg`, `status`, `turn`: the pinned configuration of a `pose` target.
-        pin: Pin,
-    },
-    /// A straight line.
-    Lin {
-        /// `to`: X, Y, Z (mm), O, A, T (deg).
-        to: [f64; 6],
-        /// `ori`: `var` (default), `constant` or `joint`.
-        ori: Ori,
-        /// Path and orientation limits.
-        lim: CpLimits,
-    },
-    /// A circle through an auxiliary point.
-    Circ {
-        /// `via`: X, Y, Z (mm) of the auxiliary point (an O, A, T given with it is ignored,
-        /// as KUKA's CIRC ignores the auxiliary point's orientation).
-        via: [f64; 3],
-        /// `to`: X, Y, Z (mm), O, A, T (deg).
-        to: [f64; 6],
-        /// `ori`: `path` (default), `var`, `constant` or `joint`.
-        ori: Ori,
-        /// Path and orientation limits.
-        lim: CpLimits,
-    },
-}
-
-impl MoveKind {
-    /// `ptp`, `lin` or `circ`.
-    pub fn type_name(&self) -> &'static str {
-        match self {
-            MoveKind::Ptp { .. } => "ptp",
-            MoveKind::Lin { .. } => "lin",
-            MoveKind::Circ { .. } => "circ",
-        }
-    }
-}
-
-/// The default path and orientation limits of a CP move (KUKA's controller defaults).
-pub fn default_limits() -> CpLimits {
-    Speeds::default().lim
-}
-
-/// The name of an orientation mode in programs and on the command line.
-pub fn ori_name(o: Ori) -> &'static str {
-    match o {
-        Ori::Var => "var",
-        Ori::Constant => "constant",
-        Ori::Joint => "joint",
-        Ori::Path => "path",
-    }
-}
-
-/// An orientation mode from its name.
-pub fn ori_from_name(s: &str) -> Option<Ori> {
-    match s {
-        "var" => Some(Ori::Var),
-        "constant" => Some(Ori::Constant),
-        "joint" => Some(Ori::Joint),
-        "path" => Some(Ori::Path),
-        _ => None,
-    }
-}
 
 const TOP: &[&str] = &["program", "start", "defaults", "move"];
 const PROGRAM_KEYS: &[&str] = &["name", "ipo_ms", "profile"];
@@ -223,194 +92,6 @@ const CIRC_KEYS: &[&str] = &[
 ];
 const MOVE_TYPES: &[&str] = &["ptp", "lin", "circ"];
 
-type Table = [(serde_spanned::Spanned<String>, serde_spanned::Spanned<Node>)];
-
-fn entry<'t>(
-    t: &'t Table,
-    key: &str,
-) -> Option<&'t (serde_spanned::Spanned<String>, serde_spanned::Spanned<Node>)> {
-    t.iter().find(|(k, _)| k.get_ref() == key)
-}
-
-/// Reads the tree, collecting every error.
-struct Reader<'s> {
-    src: &'s Source<'s>,
-    errors: Vec<MdError>,
-}
-
-impl Reader<'_> {
-    fn loc(&self, span: &std::ops::Range<usize>) -> Loc {
-        self.src.loc(Some(span))
-    }
-
-    fn invalid(
-        &mut self,
-        span: &std::ops::Range<usize>,
-        key: &str,
-        rule: &str,
-        got: Option<String>,
-    ) {
-        self.errors.push(MdError::Invalid {
-            loc: self.loc(span),
-            key: key.to_string(),
-            rule: rule.to_string(),
-            got,
-        });
-    }
-
-    fn unknown_keys(&mut self, t: &Table, path: &str, allowed: &'static [&'static str]) {
-        for (k, _) in t {
-            if !allowed.contains(&k.get_ref().as_str()) {
-                self.errors.push(MdError::UnknownKey {
-                    loc: self.loc(&k.span()),
-                    key: format!("{path}.{}", k.get_ref()),
-                    section: false,
-                    allowed,
-                });
-            }
-        }
-    }
-
-    fn table<'t>(
-        &mut self,
-        root: &'t Table,
-        name: &str,
-    ) -> Option<(&'t Table, std::ops::Range<usize>)> {
-        let (k, v) = entry(root, name)?;
-        match v.get_ref() {
-            Node::Table(t) => Some((t, k.span())),
-            other => {
-                self.errors.push(MdError::WrongType {
-                    loc: self.loc(&v.span()),
-                    key: name.to_string(),
-                    expected: "a table",
-                    got: other.describe(),
-                });
-                None
-            }
-        }
-    }
-
-    /// A number; `rule` names the admissible range, `ok` checks it.
-    fn num(
-        &mut self,
-        t: &Table,
-        path: &str,
-        key: &str,
-        expected: &'static str,
-        ok: fn(f64) -> bool,
-        rule: &str,
-    ) -> Option<f64> {
-        let (_, v) = entry(t, key)?;
-        let p = format!("{path}.{key}");
-        let x = match v.get_ref() {
-            Node::Float(x) => *x,
-            Node::Int(i) => *i as f64,
-            other => {
-                self.errors.push(MdError::WrongType {
-                    loc: self.loc(&v.span()),
-                    key: p,
-                    expected,
-                    got: other.describe(),
-                });
-                return None;
-            }
-        };
-        if !ok(x) {
-            self.invalid(&v.span(), &p, rule, Some(rho3_md::tree::fmt_num(x)));
-            return None;
-        }
-        Some(x)
-    }
-
-    fn string(
-        &mut self,
-        t: &Table,
-        path: &str,
-        key: &str,
-    ) -> Option<(String, std::ops::Range<usize>)> {
-        let (_, v) = entry(t, key)?;
-        match v.get_ref() {
-            Node::Str(s) => Some((s.clone(), v.span())),
-            other => {
-                self.errors.push(MdError::WrongType {
-                    loc: self.loc(&v.span()),
-                    key: format!("{path}.{key}"),
-                    expected: "a string",
-                    got: other.describe(),
-                });
-                None
-            }
-        }
-    }
-
-    /// An array of `n` finite numbers (`lens` lists the lengths allowed).
-    fn array(
-        &mut self,
-        t: &Table,
-        path: &str,
-        key: &str,
-        lens: &[usize],
-        expected: &'static str,
-    ) -> Option<Vec<f64>> {
-        let (_, v) = entry(t, key)?;
-        let p = format!("{path}.{key}");
-        let Node::Array(items) = v.get_ref() else {
-            self.errors.push(MdError::WrongType {
-                loc: self.loc(&v.span()),
-                key: p,
-                expected,
-                got: v.get_ref().describe(),
-            });
-            return None;
-        };
-        if !lens.contains(&items.len()) {
-            self.errors.push(MdError::WrongType {
-                loc: self.loc(&v.span()),
-                key: p,
-                expected,
-                got: v.get_ref().describe(),
-            });
-            return None;
-        }
-        let mut out = Vec::with_capacity(items.len());
-        for (i, item) in items.iter().enumerate() {
-            let pi = format!("{p}[{i}]");
-            match item.get_ref() {
-                Node::Float(x) if x.is_finite() => out.push(*x),
-                Node::Int(x) => out.push(*x as f64),
-                Node::Float(x) => {
-                    self.invalid(
-                        &item.span(),
-                        &pi,
-                        "must be a finite number",
-                        Some(rho3_md::tree::fmt_num(*x)),
-                    );
-                    return None;
-                }
-                other => {
-                    self.errors.push(MdError::WrongType {
-                        loc: self.loc(&item.span()),
-                        key: pi,
-                        expected: "a number",
-                        got: other.describe(),
-                    });
-                    return None;
-                }
-            }
-        }
-        Some(out)
-    }
-}
-
-fn positive(x: f64) -> bool {
-    x.is_finite() && x > 0.0
-}
-
-fn percent(x: f64) -> bool {
-    x > 0.0 && x <= 100.0
-}
-
 const POS: &str = "a finite number > 0";
 
 const MM: &str = "a number (mm/s, mm/s², mm/s³)";
@@ -482,6 +163,11 @@ impl Default for Speeds {
     }
 }
 
+/// The default path and orientation limits of a CP move (KUKA's controller defaults).
+pub fn default_limits() -> CpLimits {
+    Speeds::default().lim
+}
+
 impl Reader<'_> {
     /// Reads the speed keys of `t` over `base`. A given `accel_mm_s2` sets the deceleration
     /// too unless `decel_mm_s2` is also given.
@@ -511,14 +197,6 @@ impl Reader<'_> {
             "an array of 6 numbers (X, Y, Z mm, O, A, T deg)",
         )?;
         Some([v[0], v[1], v[2], v[3], v[4], v[5]])
-    }
-
-    fn missing(&mut self, span: &std::ops::Range<usize>, key: String) {
-        self.errors.push(MdError::Missing {
-            loc: self.loc(span),
-            key,
-            section: false,
-        });
     }
 
     fn ori(&mut self, t: &Table, path: &str, allowed: &[Ori], default: Ori) -> Ori {
@@ -619,33 +297,6 @@ impl Reader<'_> {
             return None;
         }
         Some(Some(a))
-    }
-
-    /// An integer in `0..=max`.
-    fn small_int(&mut self, t: &Table, path: &str, key: &str, max: i64) -> Option<u8> {
-        let (_, v) = entry(t, key)?;
-        let p = format!("{path}.{key}");
-        match v.get_ref() {
-            Node::Int(i) if (0..=max).contains(i) => Some(*i as u8),
-            Node::Int(i) => {
-                self.invalid(
-                    &v.span(),
-                    &p,
-                    &format!("must be 0 to {max}"),
-                    Some(i.to_string()),
-                );
-                None
-            }
-            other => {
-                self.errors.push(MdError::WrongType {
-                    loc: self.loc(&v.span()),
-                    key: p,
-                    expected: "an integer",
-                    got: other.describe(),
-                });
-                None
-            }
-        }
     }
 
     /// `cfg = "LABEL"` or `status = S`, and `turn = T` of a PTP move.
@@ -992,207 +643,6 @@ pub fn load_program(path: &std::path::Path) -> Result<Program, Vec<MdError>> {
     parse_program(&text, &name)
 }
 
-/// The embedded default program ([`PRESS_TENDING_TOML`]).
-pub fn press_tending() -> Program {
-    // The embedded file is valid: the unit test `embedded_program_is_valid` proves it.
-    parse_program(PRESS_TENDING_TOML, PRESS_TENDING_NAME).expect("the embedded program is valid")
-}
-
-/// Where a single move starts.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Start {
-    /// Axes MK1..MK6 (deg).
-    Axes([f64; 6]),
-    /// A pose X, Y, Z (mm), O, A, T (deg); the start axes are its RTRANP35 solution nearest
-    /// all-zero axes.
-    Pose([f64; 6]),
-}
-
-/// One LIN or CIRC move given by its values rather than a file (`rho3 lin`, `rho3 circ`):
-/// [`Program::single_move`] checks them as a program file's are checked.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SingleMove {
-    /// The start.
-    pub start: Start,
-    /// The target pose X, Y, Z (mm), O, A, T (deg).
-    pub to: [f64; 6],
-    /// CIRC: the auxiliary point X, Y, Z (mm); `None`: a LIN move.
-    pub via: Option<[f64; 3]>,
-    /// Path speed (mm/s).
-    pub speed_mm_s: f64,
-    /// Path acceleration and deceleration (mm/s²); the jerk is ten times it.
-    pub accel_mm_s2: f64,
-    /// Orientation mode; `None`: `var` for LIN, `path` for CIRC.
-    pub ori: Option<Ori>,
-    /// The IPO cycle (ms).
-    pub ipo_ms: f64,
-    /// The time law.
-    pub profile: Profile,
-    /// Override (percent of the speeds).
-    pub override_pct: f64,
-}
-
-impl SingleMove {
-    /// A move from `start` to `to` with the defaults of a program file's keys (speed 1000
-    /// mm/s as `rho3 lin` has it, acceleration [`DEFAULT_ACCEL_MM_S2`], IPO 12 ms, trapezoid,
-    /// override 100 %).
-    pub fn new(start: Start, to: [f64; 6]) -> SingleMove {
-        SingleMove {
-            start,
-            to,
-            via: None,
-            speed_mm_s: 1000.0,
-            accel_mm_s2: DEFAULT_ACCEL_MM_S2,
-            ori: None,
-            ipo_ms: IPO_DEFAULT_S * 1000.0,
-            profile: Profile::Trapezoid,
-            override_pct: 100.0,
-        }
-    }
-}
-
-/// A value of a [`SingleMove`] that breaks its rule.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SingleKey {
-    /// [`SingleMove::speed_mm_s`].
-    Speed,
-    /// [`SingleMove::accel_mm_s2`].
-    Accel,
-    /// [`SingleMove::override_pct`].
-    Override,
-    /// [`SingleMove::ipo_ms`].
-    IpoMs,
-}
-
-impl SingleKey {
-    /// The program-file key of the value.
-    pub fn key(self) -> &'static str {
-        match self {
-            SingleKey::Speed => "speed_mm_s",
-            SingleKey::Accel => "accel_mm_s2",
-            SingleKey::Override => "override_pct",
-            SingleKey::IpoMs => "ipo_ms",
-        }
-    }
-
-    /// The rule the value must keep.
-    pub fn rule(self) -> String {
-        match self {
-            SingleKey::Speed | SingleKey::Accel => "must be a finite number > 0".into(),
-            SingleKey::Override => "must be in 0 < x <= 100".into(),
-            SingleKey::IpoMs => format!(
-                "must be {} to {}",
-                rho3_md::tree::fmt_num(IPO_MIN_S * 1000.0),
-                rho3_md::tree::fmt_num(IPO_MAX_S * 1000.0)
-            ),
-        }
-    }
-}
-
-/// Why a [`SingleMove`] makes no program.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum SingleMoveError {
-    /// A value out of its range.
-    #[error("{} {}, got {}", .key.key(), .key.rule(), rho3_md::tree::fmt_num(*.got))]
-    Range {
-        /// Which value.
-        key: SingleKey,
-        /// What it is.
-        got: f64,
-    },
-    /// The orientation mode `path` on a LIN move.
-    #[error("orientation `path` is for CIRC moves only")]
-    PathOnLin,
-    /// The start pose has no solution.
-    #[error("the start pose has no solution: {0}")]
-    StartPose(rho3_t35::TransErr),
-    /// The machine data does not install (needed to solve a start pose).
-    #[error(transparent)]
-    Md(#[from] MdError),
-}
-
-/// The range of `program.ipo_ms` and [`SingleMove::ipo_ms`] (ms).
-pub fn ipo_ms_ok(x: f64) -> bool {
-    (IPO_MIN_S * 1000.0..=IPO_MAX_S * 1000.0).contains(&x)
-}
-
-impl Program {
-    /// The program of one LIN or CIRC move, checked as a program file is: the speeds and the
-    /// override in range, the IPO cycle within [`IPO_MIN_S`]..[`IPO_MAX_S`]. A start pose is
-    /// solved on `md` (RTRANP35, the solution nearest all-zero axes). Messages name the move
-    /// `<command line>`.
-    pub fn single_move(
-        m: &SingleMove,
-        md: &rho3_md::MachineData,
-    ) -> Result<Program, SingleMoveError> {
-        let range = |key, got: f64, ok: bool| {
-            if ok {
-                Ok(got)
-            } else {
-                Err(SingleMoveError::Range { key, got })
-            }
-        };
-        let circ = m.via.is_some();
-        let ori = match m.ori {
-            None if circ => Ori::Path,
-            None => Ori::Var,
-            Some(Ori::Path) if !circ => return Err(SingleMoveError::PathOnLin),
-            Some(o) => o,
-        };
-        let speed = range(SingleKey::Speed, m.speed_mm_s, positive(m.speed_mm_s))?;
-        let accel = range(SingleKey::Accel, m.accel_mm_s2, positive(m.accel_mm_s2))?;
-        range(SingleKey::Override, m.override_pct, percent(m.override_pct))?;
-        let ipo_ms = range(SingleKey::IpoMs, m.ipo_ms, ipo_ms_ok(m.ipo_ms))?;
-        let start = match m.start {
-            Start::Axes(a) => a,
-            Start::Pose(p) => {
-                let mut t35 = rho3_t35::T35::default();
-                md.install(&mut t35, 1)?;
-                let mut rk = [0.0; 20];
-                rk[..6].copy_from_slice(&p);
-                let mut mk = [0.0; 20];
-                t35.slot_mut(1)
-                    .and_then(|g| g.rtran(&rk, &mut mk))
-                    .map_err(SingleMoveError::StartPose)?;
-                [mk[0], mk[1], mk[2], mk[3], mk[4], mk[5]]
-            }
-        };
-        let mut lim = default_limits();
-        lim.path.vel = speed;
-        lim.path.acc = accel;
-        lim.path.dec = accel;
-        lim.path.jerk = 10.0 * accel;
-        let kind = match m.via {
-            None => MoveKind::Lin { to: m.to, ori, lim },
-            Some(via) => MoveKind::Circ {
-                via,
-                to: m.to,
-                ori,
-                lim,
-            },
-        };
-        let name = if circ { "circ" } else { "lin" };
-        Ok(Program {
-            file: COMMAND_LINE.into(),
-            name: format!("rho3 {name}"),
-            ipo_s: ipo_ms / 1000.0,
-            profile: m.profile,
-            start,
-            moves: vec![Move {
-                name: name.into(),
-                loc: Loc::file_only(COMMAND_LINE),
-                kind,
-                override_pct: m.override_pct,
-                approx: None,
-            }],
-        })
-    }
-}
-
-/// The file name of a [`Program::single_move`].
-pub const COMMAND_LINE: &str = "<command line>";
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1209,13 +659,6 @@ mod tests {
         [[move]]\ntype = \"ptp\"\naxes_deg = [10, 0, 0, 0, 30, 0]\n\n\
         [[move]]\ntype = \"lin\"\nto = [1000, 0, 1200, 0, 90, 0]\nspeed_mm_s = 500\n\n\
         [[move]]\ntype = \"circ\"\nvia = [1100, 100, 1200]\nto = [1000, 200, 1200, 0, 90, 0]\n";
-
-    #[test]
-    fn embedded_program_is_valid() {
-        let p = press_tending();
-        assert!(p.moves.len() >= 6);
-        assert_eq!(p.ipo_s, 0.012);
-    }
 
     #[test]
     fn reads_moves_with_defaults() {
@@ -1281,60 +724,5 @@ mod tests {
             e[0].contains("move[2].ori: must be one of var, constant, joint"),
             "{e:?}"
         );
-    }
-
-    #[test]
-    fn a_single_move_is_checked_as_a_program_is() {
-        let md = rho3_md::piap120();
-        let m = SingleMove::new(
-            Start::Axes([0.0, 0.0, 0.0, -90.0, 90.0, 0.0]),
-            [1200.0, 600.0, 1000.0, 30.0, 10.0, 180.0],
-        );
-        let p = Program::single_move(&m, &md).unwrap();
-        assert_eq!(
-            (p.file.as_str(), p.ipo_s, p.moves.len()),
-            (COMMAND_LINE, 0.012, 1)
-        );
-        match p.moves[0].kind {
-            MoveKind::Lin { ori, lim, .. } => {
-                assert_eq!(ori, Ori::Var);
-                assert_eq!((lim.path.vel, lim.path.jerk), (1000.0, 23000.0));
-            }
-            _ => panic!(),
-        }
-        let bad = |f: &dyn Fn(&mut SingleMove)| {
-            let mut x = m;
-            f(&mut x);
-            Program::single_move(&x, &md).unwrap_err().to_string()
-        };
-        assert_eq!(
-            bad(&|x| x.speed_mm_s = -5.0),
-            "speed_mm_s must be a finite number > 0, got -5"
-        );
-        assert_eq!(
-            bad(&|x| x.ipo_ms = 0.05),
-            "ipo_ms must be 0.1 to 100, got 0.05"
-        );
-        assert_eq!(
-            bad(&|x| x.override_pct = 0.0),
-            "override_pct must be in 0 < x <= 100, got 0"
-        );
-        assert_eq!(
-            bad(&|x| x.ori = Some(Ori::Path)),
-            "orientation `path` is for CIRC moves only"
-        );
-        let e = bad(&|x| x.start = Start::Pose([5000.0, 0.0, 1000.0, 0.0, 90.0, 0.0]));
-        assert!(
-            e.starts_with("the start pose has no solution: TRANS_ERR 2: "),
-            "{e}"
-        );
-        let mut c = m;
-        c.via = Some([700.0, 1300.0, 1200.0]);
-        c.start = Start::Pose([0.0, 1430.0, 1311.0, 90.0, 0.0, 180.0]);
-        let p = Program::single_move(&c, &md).unwrap();
-        assert!(matches!(
-            p.moves[0].kind,
-            MoveKind::Circ { ori: Ori::Path, .. }
-        ));
     }
 }
