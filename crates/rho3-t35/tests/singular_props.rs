@@ -38,6 +38,9 @@ const TRUE_ROT_RAD: f64 = 1e-8;
 const FARTHER_DEG: f64 = 0.5;
 /// The neighbours' offsets along RKS x (mm).
 const OFFSETS_MM: [f64; 2] = [1e-6, 1e-3];
+/// Plain RTRAN, every solution's rank 0 and RTRAN in that configuration agree to this
+/// (degrees): RTRAN may keep its fast path's Newton result where the others polish the root.
+const SAME_DEG: f64 = 1e-7;
 
 fn arm(i: usize) -> ArmCase {
     if i == 0 {
@@ -73,6 +76,32 @@ fn check_on_set(a: &ArmCase, rk: &[f64; 6], old: &[f64; 20]) -> Result<(), TestC
         "{}: not a solution ({dp} mm, {dr} rad) at rk {rk:?}",
         a.name
     );
+    // One rule for all three (item 3): every solution's rank 0 and RTRAN in that rank's
+    // configuration give plain RTRAN's answer.
+    let mut sols = [[0.0; 20]; rho3_t35::ik::MAX_SOLUTIONS];
+    let mut cfg = [rho3_t35::ik::Config::from_byte(0); rho3_t35::ik::MAX_SOLUTIONS];
+    let mut free = [0u8; rho3_t35::ik::MAX_SOLUTIONS];
+    let n = t.rtranp35_all_free(&r, old, &mut sols, &mut cfg, &mut free, 1);
+    prop_assert!(
+        matches!(n, Ok(k) if k >= 1),
+        "{}: every solution gives {n:?} at rk {rk:?}",
+        a.name
+    );
+    let mut by_cfg = *old;
+    let rc = t.rtranp35_cfg(&r, &mut by_cfg, cfg[0], true, 1);
+    prop_assert!(rc.is_ok(), "{}: --cfg {:?} gives {rc:?}", a.name, cfg[0]);
+    for k in 0..6 {
+        prop_assert!(
+            (sols[0][k] - got[k]).abs() <= SAME_DEG && (by_cfg[k] - got[k]).abs() <= SAME_DEG,
+            "{}: rk {rk:?} old {:?}: A{} rtran {} vs --all rank 0 {} vs --cfg {}",
+            a.name,
+            &old[..6],
+            k + 1,
+            got[k],
+            sols[0][k],
+            by_cfg[k]
+        );
+    }
     for dx in OFFSETS_MM {
         let mut nb = r;
         nb[0] += dx;
