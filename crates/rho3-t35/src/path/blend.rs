@@ -21,10 +21,10 @@
 // Axis loops index several arrays in parallel (MK, speeds, limits): indices read clearer.
 #![allow(clippy::needless_range_loop)]
 
-use super::cp::{pose_rk, CpMove};
-use super::cycle::{failed, finish, tcp, AxisLimits, AxisState, Cycle, Step};
+use super::cp::{solve_pose, CpMove};
+use super::cycle::{axes_cycle, failed, finish, tcp, AxisLimits, AxisState, Cycle, Step};
 use super::ptp::PtpMove;
-use crate::consts::{AX_EXT, DEG_TO_RAD, RAD_TO_DEG};
+use crate::consts::{DEG_TO_RAD, RAD_TO_DEG};
 use crate::error::TransErr;
 use crate::frame::{mat_mul, mat_tmul, rot_oat, Frame};
 use crate::geom::{norm, rot_angle_between, sub};
@@ -66,18 +66,9 @@ pub fn cp_blend_step(
 ) -> Step {
     let r = out.law.r_sample(k_out);
     let t = cp_blend_target(out, r, inn, inn.law.r_sample(k_in), corner);
-    let eps_ca = g.VAR.v34().EPS_CA;
-    let target = match pose_rk(&t, &st.oat, eps_ca) {
-        Ok(x) => x,
-        Err(e) => return failed(st, r, [t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e),
-    };
-    let mut rk: REALFELD = [0.0; 20];
-    rk[..6].copy_from_slice(&target);
-    rk[AX_EXT..].copy_from_slice(&st.mk[AX_EXT..]);
-    let mut mk = st.mk;
-    match g.rtran(&rk, &mut mk) {
-        Ok(iter) => finish(st, r, target, mk, iter, &out.law, lim),
-        Err(e) => failed(st, r, target, e),
+    match solve_pose(g, &t, st, g.VAR.v34().EPS_CA) {
+        Ok((target, mk, iter)) => finish(st, r, target, mk, iter, &out.law, lim),
+        Err((target, e)) => failed(st, r, target, e),
     }
 }
 
@@ -105,19 +96,7 @@ pub fn ptp_blend_step(
 ) -> Step {
     let r = out.law.r_sample(k_out);
     let mk = ptp_blend_axes(out, r, inn, inn.law.r_sample(k_in));
-    let mut oat = st.oat;
-    match tcp(g, &mk, &mut oat) {
-        Ok(p) => finish(
-            st,
-            r,
-            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
-            mk,
-            0,
-            &out.law,
-            lim,
-        ),
-        Err(e) => failed(st, r, [0.0; 6], e),
-    }
+    axes_cycle(g, st, r, mk, 0, &out.law, lim)
 }
 
 /// One cycle of a blend between a PTP and a CP move, in joint space as KUKA blends PTP–LIN
@@ -148,18 +127,9 @@ pub fn mixed_blend_step(
     let r_cp = cp.law.r_sample(k_cp);
     let r = if ptp_first { r_ptp } else { r_cp };
     let t = cp.target(r_cp);
-    let eps_ca = g.VAR.v34().EPS_CA;
-    let target = match pose_rk(&t, &virt.oat, eps_ca) {
+    let (target, q_cp, iter) = match solve_pose(g, &t, virt, g.VAR.v34().EPS_CA) {
         Ok(x) => x,
-        Err(e) => return failed(st, r, [t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e),
-    };
-    let mut rk: REALFELD = [0.0; 20];
-    rk[..6].copy_from_slice(&target);
-    rk[AX_EXT..].copy_from_slice(&virt.mk[AX_EXT..]);
-    let mut q_cp = virt.mk;
-    let iter = match g.rtran(&rk, &mut q_cp) {
-        Ok(it) => it,
-        Err(e) => return failed(st, r, target, e),
+        Err((target, e)) => return failed(st, r, target, e),
     };
     virt.mk = q_cp;
     virt.oat = [target[3], target[4], target[5]];
@@ -169,19 +139,7 @@ pub fn mixed_blend_step(
     for i in 0..6 {
         mk[i] = q_ptp[i] + q_cp[i] - corner[i];
     }
-    let mut oat = st.oat;
-    match tcp(g, &mk, &mut oat) {
-        Ok(p) => finish(
-            st,
-            r,
-            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
-            mk,
-            iter,
-            &ptp.law,
-            lim,
-        ),
-        Err(e) => failed(st, r, [0.0; 6], e),
-    }
+    axes_cycle(g, st, r, mk, iter, &ptp.law, lim)
 }
 
 /// Deviation of a cycle's axes from a target frame `t`: the TCP of VTRANP35(`mk`) against it,

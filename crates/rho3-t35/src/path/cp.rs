@@ -230,6 +230,28 @@ impl CpMove {
     }
 }
 
+/// A solved CP target: the RK target (mm, deg), the axes and RTRANP35's iterations.
+pub(crate) type Solved = ([f64; 6], REALFELD, i16);
+
+/// RTRANP35 of the pose `t` from `seed` (its axes, external axes and O, A, T as the old
+/// values): the RK target (mm, deg), the axes and the iterations; on failure the target as far
+/// as it was formed (the position alone when `t` has no O, A, T) and the code.
+pub(crate) fn solve_pose(
+    g: &mut TTRAFO_GLOBAL,
+    t: &Frame,
+    seed: &AxisState,
+    eps_ca: f64,
+) -> Result<Solved, ([f64; 6], TransErr)> {
+    let target =
+        pose_rk(t, &seed.oat, eps_ca).map_err(|e| ([t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e))?;
+    let mut rk: REALFELD = [0.0; 20];
+    rk[..6].copy_from_slice(&target);
+    rk[AX_EXT..].copy_from_slice(&seed.mk[AX_EXT..]);
+    let mut mk = seed.mk;
+    let iter = g.rtran(&rk, &mut mk).map_err(|e| (target, e))?;
+    Ok((target, mk, iter))
+}
+
 /// The pose as RK X..T (mm, deg), its O, A, T unwrapped near `old` (deg); code 1 when the
 /// orientation has no O, A, T within `eps_ca` (the slot's `EPS_CA`). The one conversion of a
 /// frame to RK that the CP cycle, the blends and the motion layer's checks share.
@@ -267,17 +289,9 @@ pub fn cp_step(
     if mv.ori == Ori::Joint {
         return joint_step(g, mv, r, &t.p, st, lim);
     }
-    let target = match pose_rk(&t, &st.oat, eps_ca) {
-        Ok(x) => x,
-        Err(e) => return failed(st, r, [t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e),
-    };
-    let mut rk: REALFELD = [0.0; 20];
-    rk[..6].copy_from_slice(&target);
-    rk[AX_EXT..].copy_from_slice(&st.mk[AX_EXT..]);
-    let mut mk = st.mk;
-    match g.rtran(&rk, &mut mk) {
-        Ok(iter) => finish(st, r, target, mk, iter, &mv.law, lim),
-        Err(e) => failed(st, r, target, e),
+    match solve_pose(g, &t, st, eps_ca) {
+        Ok((target, mk, iter)) => finish(st, r, target, mk, iter, &mv.law, lim),
+        Err((target, e)) => failed(st, r, target, e),
     }
 }
 

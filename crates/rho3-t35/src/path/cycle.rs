@@ -232,6 +232,32 @@ pub(crate) fn failed(st: &AxisState, r: f64, target: [f64; 6], err: TransErr) ->
     }
 }
 
+/// A cycle on commanded axes `mk` (PTP and the blends in joint space): VTRANP35 for the
+/// record's target (O, A, T unwrapped to the previous target's), then [`finish`].
+pub(crate) fn axes_cycle(
+    g: &mut TTRAFO_GLOBAL,
+    st: &mut AxisState,
+    r: f64,
+    mk: REALFELD,
+    iter: i16,
+    law: &TimeLaw,
+    lim: &AxisLimits,
+) -> Step {
+    let mut oat = st.oat;
+    match tcp(g, &mk, &mut oat) {
+        Ok(p) => finish(
+            st,
+            r,
+            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
+            mk,
+            iter,
+            law,
+            lim,
+        ),
+        Err(e) => failed(st, r, [0.0; 6], e),
+    }
+}
+
 /// TCP position (mm) of `mk`, with `oat` as VTRAN's old O, A, T; the orientation to `oat`.
 pub(crate) fn tcp(
     g: &mut TTRAFO_GLOBAL,

@@ -5,7 +5,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::cp::PlanError;
-use super::cycle::{failed, finish, tcp, AxisLimits, AxisState, Step};
+use super::cycle::{axes_cycle, AxisLimits, AxisState, Step};
 use crate::consts::AX_EXT;
 use crate::layout::{REALFELD, TTRAFO_GLOBAL};
 use crate::timelaw::{Channel, Profile, TimeLaw, TimeLawError};
@@ -81,20 +81,7 @@ pub fn ptp_step(
     lim: &AxisLimits,
 ) -> Step {
     let r = mv.law.r_sample(k);
-    let mk = mv.axes(r);
-    let mut oat = st.oat;
-    match tcp(g, &mk, &mut oat) {
-        Ok(p) => finish(
-            st,
-            r,
-            [p[0], p[1], p[2], oat[0], oat[1], oat[2]],
-            mk,
-            0,
-            &mv.law,
-            lim,
-        ),
-        Err(e) => failed(st, r, [0.0; 6], e),
-    }
+    axes_cycle(g, st, r, mv.axes(r), 0, &mv.law, lim)
 }
 
 #[cfg(test)]
