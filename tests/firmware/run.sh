@@ -26,7 +26,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 cd "$root"
 
-# Budgets (bytes). The images measured 129,423 and 137,287 bytes of text with --gc-sections
+# Budgets (bytes). The images measure 129,551 and 137,415 bytes of text with --gc-sections
 # (rustc 1.95, gcc 12.2, x86-64; issue 16's singular sets added 19 KB, docs/ffi.md section 7);
 # a budget leaves about 10 % for growth, so a change that adds a lot shows here and is either
 # justified (raise the budget in the same commit) or removed.
