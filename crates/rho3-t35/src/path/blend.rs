@@ -66,7 +66,7 @@ pub fn cp_blend_step(
 ) -> Step {
     let r = out.law.r_sample(k_out);
     let t = cp_blend_target(out, r, inn, inn.law.r_sample(k_in), corner);
-    match solve_pose(g, &t, st, g.VAR.v34().EPS_CA) {
+    match solve_pose(g, &t, st) {
         Ok((target, mk, iter)) => finish(st, r, target, mk, iter, &out.law, lim),
         Err((target, e)) => failed(st, r, target, e),
     }
@@ -127,7 +127,7 @@ pub fn mixed_blend_step(
     let r_cp = cp.law.r_sample(k_cp);
     let r = if ptp_first { r_ptp } else { r_cp };
     let t = cp.target(r_cp);
-    let (target, q_cp, iter) = match solve_pose(g, &t, virt, g.VAR.v34().EPS_CA) {
+    let (target, q_cp, iter) = match solve_pose(g, &t, virt) {
         Ok(x) => x,
         Err((target, e)) => return failed(st, r, target, e),
     };

@@ -234,16 +234,16 @@ impl CpMove {
 pub(crate) type Solved = ([f64; 6], REALFELD, i16);
 
 /// RTRANP35 of the pose `t` from `seed` (its axes, external axes and O, A, T as the old
-/// values): the RK target (mm, deg), the axes and the iterations; on failure the target as far
-/// as it was formed (the position alone when `t` has no O, A, T) and the code.
+/// values), the orientation converted with the slot's `EPS_CA`: the RK target (mm, deg), the
+/// axes and the iterations; on failure the target as far as it was formed (the position alone
+/// when `t` has no O, A, T) and the code.
 pub(crate) fn solve_pose(
     g: &mut TTRAFO_GLOBAL,
     t: &Frame,
     seed: &AxisState,
-    eps_ca: f64,
 ) -> Result<Solved, ([f64; 6], TransErr)> {
-    let target =
-        pose_rk(t, &seed.oat, eps_ca).map_err(|e| ([t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e))?;
+    let target = pose_rk(t, &seed.oat, g.VAR.v34().EPS_CA)
+        .map_err(|e| ([t.p[0], t.p[1], t.p[2], 0.0, 0.0, 0.0], e))?;
     let mut rk: REALFELD = [0.0; 20];
     rk[..6].copy_from_slice(&target);
     rk[AX_EXT..].copy_from_slice(&seed.mk[AX_EXT..]);
@@ -285,11 +285,10 @@ pub fn cp_step(
 ) -> Step {
     let r = mv.law.r_sample(k);
     let t = mv.target(r);
-    let eps_ca = g.VAR.v34().EPS_CA;
     if mv.ori == Ori::Joint {
         return joint_step(g, mv, r, &t.p, st, lim);
     }
-    match solve_pose(g, &t, st, eps_ca) {
+    match solve_pose(g, &t, st) {
         Ok((target, mk, iter)) => finish(st, r, target, mk, iter, &mv.law, lim),
         Err((target, e)) => failed(st, r, target, e),
     }
