@@ -29,6 +29,7 @@
 //! assert_eq!(back.poses[99].rk, set.poses[99].rk);
 //! ```
 
+pub mod cp_cases;
 pub mod oracle;
 #[cfg(feature = "plot")]
 pub mod plot;

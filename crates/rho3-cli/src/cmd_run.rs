@@ -12,6 +12,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rho3_io::Outputs;
 use rho3_motion::program::{ori_from_name, SingleKey, PRESS_TENDING_NAME};
+use rho3_motion::var::CpVel;
 use rho3_motion::{Program, SingleMove, SingleMoveError, Start};
 use rho3_plot::Format;
 use rho3_t35::df_lin::Ori;
@@ -68,7 +69,56 @@ pub struct RunArgs {
     #[arg(long)]
     pub no_approx: bool,
     #[command(flatten)]
+    pub cp: CpArgs,
+    #[command(flatten)]
     pub out: OutArgs,
+}
+
+/// The path speed of CP moves and the wrist singularity, over the program's keys.
+#[derive(Args, Debug)]
+pub struct CpArgs {
+    /// Path speed of every CP move: `constant` (the programmed speed; an axis over its limit
+    /// stops the program) or `var` (planned ahead within every limit, reduced only where it
+    /// must be) [default: each move's cp_vel, else constant].
+    #[arg(long, value_enum, value_name = "MODE")]
+    pub cp_vel: Option<CpVelArg>,
+    /// Near θ5 = 0 the orientation of every CP move may leave the programmed one by up to DEG
+    /// degrees (0 < DEG <= 10) so that the wrist passes (position exact) [default: each
+    /// move's sing_ori_tol_deg, else none].
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    pub sing_ori_tol: Option<f64>,
+}
+
+/// `--cp-vel`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CpVelArg {
+    /// The programmed path speed throughout (KUKA #CONSTANT, the rho3 controller).
+    Constant,
+    /// The path speed planned within every limit (KUKA #VAR_ALL).
+    Var,
+}
+
+impl CpArgs {
+    /// The run options they set.
+    fn options(&self, no_approx: bool) -> Result<rho3_motion::RunOptions, CliError> {
+        if let Some(d) = self.sing_ori_tol {
+            if !rho3_motion::program::sing_tol_ok(d) {
+                return Err(CliError::Usage(format!(
+                    "--sing-ori-tol {}, got {}",
+                    rho3_motion::program::SING_TOL_RULE,
+                    rho3_md::tree::fmt_num(d)
+                )));
+            }
+        }
+        Ok(rho3_motion::RunOptions {
+            no_approx,
+            cp_vel: self.cp_vel.map(|v| match v {
+                CpVelArg::Constant => CpVel::Constant,
+                CpVelArg::Var => CpVel::Var,
+            }),
+            sing_ori_tol_deg: self.sing_ori_tol,
+        })
+    }
 }
 
 /// `rho3 lin` (and, with `--via`, `rho3 circ`).
@@ -118,6 +168,8 @@ pub struct MoveArgs {
         allow_negative_numbers = true
     )]
     pub override_pct: f64,
+    #[command(flatten)]
+    pub cp: CpArgs,
     #[command(flatten)]
     pub out: OutArgs,
 }
@@ -206,9 +258,7 @@ pub fn run_program(a: &RunArgs, quiet: bool) -> Result<bool, CliError> {
     if let Some(p) = a.profile {
         program.profile = profile_of(p);
     }
-    let opts = rho3_motion::RunOptions {
-        no_approx: a.no_approx,
-    };
+    let opts = a.cp.options(a.no_approx)?;
     execute(&program, &a.out, &opts, quiet)
 }
 
@@ -269,7 +319,8 @@ pub fn run_one(a: &MoveArgs, via: Option<[f64; 3]>, quiet: bool) -> Result<bool,
         SingleMoveError::Md(e) => CliError::Md(e),
         other => CliError::Usage(other.to_string()),
     })?;
-    execute(&program, &a.out, &rho3_motion::RunOptions::default(), quiet)
+    let opts = a.cp.options(false)?;
+    execute(&program, &a.out, &opts, quiet)
 }
 
 impl MoveArgs {

@@ -42,6 +42,7 @@ pub mod lookahead;
 pub mod program;
 pub mod report;
 pub mod run;
+pub mod var;
 
 pub use program::{
     load_program, parse_program, press_tending, Move, MoveKind, Program, PtpTarget, SingleMove,

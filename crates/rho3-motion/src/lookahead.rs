@@ -23,14 +23,13 @@
 //! reorientation rate. A window that fails them is halved until it passes or vanishes (an
 //! exact stop), so the limits hold by construction, not by hope.
 
+use crate::approx::Approx;
+use crate::var::{Cp, Law};
 use rho3_t35::consts::RAD_TO_DEG;
 use rho3_t35::cp::{CpMove, Geometry, PtpMove};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::Frame;
 use rho3_t35::geom::{norm, rot_angle_between, sub};
-use rho3_t35::timelaw::TimeLaw;
-
-use crate::approx::Approx;
 
 /// Relative slack of the window checks (dimensionless), as the axis checks'
 /// [`rho3_t35::cp::LIMIT_TOL_REL`]: rounding of the differences, not a margin.
@@ -61,27 +60,27 @@ fn ori_extent(m: &CpMove) -> f64 {
 }
 
 /// Peak dr/dt on the controller's clock (1/s): the planned peak, stretched as the samples are.
-fn peak_rate(l: &TimeLaw) -> f64 {
-    l.vel * l.scale
+fn peak_rate(l: &dyn Law) -> f64 {
+    l.peak_rate()
 }
 
 /// dr/dt at sample `k` on the controller's clock (1/s).
-fn rate_at(l: &TimeLaw, k: u32) -> f64 {
-    l.at(k as f64 * l.ipo * l.scale).1 * l.scale
+fn rate_at(l: &dyn Law, k: u32) -> f64 {
+    l.rate_at(k)
 }
 
 /// Most cycles a window may have from the phases alone: within the outgoing move's
 /// deceleration and the incoming move's acceleration, and after the outgoing move's own
 /// incoming window `b_in`.
-fn phase_bound(out: &TimeLaw, inn: &TimeLaw, b_in: u32) -> u32 {
+fn phase_bound(out: &dyn Law, inn: &dyn Law, ipo: f64, b_in: u32) -> u32 {
     let t = out.decel_time().min(inn.accel_time());
-    let b = (t / out.ipo * (1.0 + WINDOW_TOL_REL)).floor();
+    let b = (t / ipo * (1.0 + WINDOW_TOL_REL)).floor();
     let b = if b.is_finite() && b > 0.0 {
         b as u32
     } else {
         0
     };
-    b.min(out.cycles.saturating_sub(b_in)).min(inn.cycles)
+    b.min(out.cycles().saturating_sub(b_in)).min(inn.cycles())
 }
 
 /// A planned window and why it is smaller than asked, if it is.
@@ -99,7 +98,10 @@ pub struct Window {
 
 /// The window of a CP pair for `a` (the outgoing move's approximation); `b_in` the
 /// outgoing move's own incoming window.
-pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u32) -> Window {
+pub fn cp_window(cout: &Cp, cinn: &Cp, corner: &Frame, a: &Approx, b_in: u32) -> Window {
+    let (out, inn) = (&cout.mv, &cinn.mv);
+    let (lout, linn) = (cout.law(), cinn.law());
+    let ipo = out.law.ipo;
     let (l1, l2) = (length(out), length(inn));
     let half = 0.5 * l1.min(l2);
     let mut reduced = None;
@@ -114,12 +116,12 @@ pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u
         Some(d) => d,
         None => half,
     };
-    let phase = phase_bound(&out.law, &inn.law, b_in);
-    let n1 = out.law.cycles;
+    let phase = phase_bound(lout, linn, ipo, b_in);
+    let n1 = lout.cycles();
     let ok = |b: u32| {
         let k1 = n1 - b;
-        let r1 = out.law.r_sample(k1);
-        let r2 = inn.law.r_sample(b);
+        let r1 = lout.r_sample(k1);
+        let r2 = linn.r_sample(b);
         if l1 * (1.0 - r1) > radius * (1.0 + WINDOW_TOL_REL)
             || l2 * r2 > radius * (1.0 + WINDOW_TOL_REL)
         {
@@ -136,7 +138,7 @@ pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u
             }
         }
         if let Some(p) = a.vel_pct {
-            if rate_at(&out.law, k1) > p / 100.0 * peak_rate(&out.law) * (1.0 + WINDOW_TOL_REL) {
+            if rate_at(lout, k1) > p / 100.0 * peak_rate(lout) * (1.0 + WINDOW_TOL_REL) {
                 return false;
             }
         }
@@ -147,18 +149,18 @@ pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u
         b -= 1;
     }
     if b > 0 && reduced.is_none() && a.dis_mm.is_some() {
-        let left = l1 * (1.0 - out.law.r_sample(n1 - b));
+        let left = l1 * (1.0 - lout.r_sample(n1 - b));
         // The time laws' phases, not the radius, bound the window.
         if b == phase && left + 1e-6 < radius {
             reduced = Some(format!(
                 "window bound by braking and starting ({:.3} s)",
-                b as f64 * out.law.ipo
+                b as f64 * ipo
             ));
         }
     }
     Window {
         cycles: b,
-        at_start: l1 * (1.0 - out.law.r_sample(n1 - b)),
+        at_start: l1 * (1.0 - lout.r_sample(n1 - b)),
         reduced,
     }
 }
@@ -166,7 +168,7 @@ pub fn cp_window(out: &CpMove, inn: &CpMove, corner: &Frame, a: &Approx, b_in: u
 /// The window of a PTP pair for `ptp_pct` (percent of half of each move's travel).
 pub fn ptp_window(out: &PtpMove, inn: &PtpMove, ptp_pct: f64, b_in: u32) -> Window {
     let frac = 0.5 * ptp_pct / 100.0;
-    let phase = phase_bound(&out.law, &inn.law, b_in);
+    let phase = phase_bound(&out.law, &inn.law, out.law.ipo, b_in);
     let n1 = out.law.cycles;
     let ok = |b: u32| {
         1.0 - out.law.r_sample(n1 - b) <= frac * (1.0 + WINDOW_TOL_REL)
@@ -195,13 +197,14 @@ pub fn ptp_window(out: &PtpMove, inn: &PtpMove, ptp_pct: f64, b_in: u32) -> Wind
 /// The window of a PTP–CP pair (`ptp_first`) or CP–PTP pair, blended in joint space. The
 /// PTP side keeps `ptp_pct` of half its travel (PTP → CP; half when not given), the CP side
 /// `dis_mm`, `ori_deg` and `vel_pct` (CP → PTP) and at most half its path either way.
-pub fn mixed_window(ptp: &PtpMove, cp: &CpMove, ptp_first: bool, a: &Approx, b_in: u32) -> Window {
-    let (out, inn) = if ptp_first {
-        (&ptp.law, &cp.law)
+pub fn mixed_window(ptp: &PtpMove, ccp: &Cp, ptp_first: bool, a: &Approx, b_in: u32) -> Window {
+    let cp = &ccp.mv;
+    let (out, inn): (&dyn Law, &dyn Law) = if ptp_first {
+        (&ptp.law, ccp.law())
     } else {
-        (&cp.law, &ptp.law)
+        (ccp.law(), &ptp.law)
     };
-    let phase = phase_bound(out, inn, b_in);
+    let phase = phase_bound(out, inn, ptp.law.ipo, b_in);
     let l = length(cp);
     let frac = if ptp_first {
         0.5 * a.ptp_pct.unwrap_or(100.0) / 100.0
@@ -209,7 +212,7 @@ pub fn mixed_window(ptp: &PtpMove, cp: &CpMove, ptp_first: bool, a: &Approx, b_i
         0.5
     };
     let radius = a.dis_mm.unwrap_or(f64::INFINITY).min(0.5 * l);
-    let n1 = out.cycles;
+    let n1 = out.cycles();
     let ok = |b: u32| {
         let r1 = out.r_sample(n1 - b);
         let r2 = inn.r_sample(b);
@@ -281,16 +284,16 @@ pub enum WindowBounds {
 
 impl WindowBounds {
     /// The bounds of a CP window of `b` cycles.
-    pub fn cp(out: &CpMove, inn: &CpMove, corner: &Frame, b: u32) -> WindowBounds {
+    pub fn cp(cout: &Cp, cinn: &Cp, corner: &Frame, b: u32) -> WindowBounds {
+        let (out, inn) = (&cout.mv, &cinn.mv);
+        let (lout, linn) = (cout.law(), cinn.law());
         let (l1, l2) = (length(out), length(inn));
-        let zone =
-            (l1 * (1.0 - out.law.r_sample(out.law.cycles - b))).max(l2 * inn.law.r_sample(b));
+        let zone = (l1 * (1.0 - lout.r_sample(lout.cycles() - b))).max(l2 * linn.r_sample(b));
         WindowBounds::Cp {
             corner: corner.p,
             zone_mm: zone,
-            speed: (l1 * peak_rate(&out.law)).max(l2 * peak_rate(&inn.law)),
-            ori_rate: (ori_extent(out) * peak_rate(&out.law))
-                .max(ori_extent(inn) * peak_rate(&inn.law)),
+            speed: (l1 * peak_rate(lout)).max(l2 * peak_rate(linn)),
+            ori_rate: (ori_extent(out) * peak_rate(lout)).max(ori_extent(inn) * peak_rate(linn)),
         }
     }
 
@@ -389,23 +392,25 @@ mod tests {
         (g, mk, f)
     }
 
-    fn lin(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, a: &Frame, b: &Frame, v: f64) -> CpMove {
+    fn lin(g: &mut TTRAFO_GLOBAL, mk: &REALFELD, a: &Frame, b: &Frame, v: f64) -> Cp {
         let mut lim = crate::program::default_limits();
         lim.path.vel = v;
-        CpMove::plan(
-            g,
-            mk,
-            a,
-            None,
-            b,
-            Ori::Var,
-            &lim,
-            &AXES,
-            Profile::Trapezoid,
-            100.0,
-            0.012,
+        Cp::fixed(
+            CpMove::plan(
+                g,
+                mk,
+                a,
+                None,
+                b,
+                Ori::Var,
+                &lim,
+                &AXES,
+                Profile::Trapezoid,
+                100.0,
+                0.012,
+            )
+            .unwrap(),
         )
-        .unwrap()
     }
 
     fn shifted(f: &Frame, d: [f64; 3]) -> Frame {
@@ -437,7 +442,7 @@ mod tests {
             Some("radius reduced to half of the shorter neighbour (60.0 mm)")
         );
         // The incoming move's path in the window is within the radius too.
-        assert!(60.0 * m2.law.r_sample(w.cycles) <= 30.0 + 1e-9);
+        assert!(60.0 * m2.mv.law.r_sample(w.cycles) <= 30.0 + 1e-9);
         // A small radius is kept and bounds the window.
         let a = Approx {
             dis_mm: Some(10.0),
@@ -447,9 +452,9 @@ mod tests {
         assert!(w2.cycles < w.cycles && w2.at_start <= 10.0 + 1e-9, "{w2:?}");
         assert_eq!(w2.reduced, None);
         // One cycle more would break it.
-        let n1 = m1.law.cycles;
-        let left = 200.0 * (1.0 - m1.law.r_sample(n1 - w2.cycles - 1));
-        let done = 60.0 * m2.law.r_sample(w2.cycles + 1);
+        let n1 = m1.mv.law.cycles;
+        let left = 200.0 * (1.0 - m1.mv.law.r_sample(n1 - w2.cycles - 1));
+        let done = 60.0 * m2.mv.law.r_sample(w2.cycles + 1);
         assert!(left > 10.0 || done > 10.0, "{left} {done}");
     }
 
@@ -468,14 +473,14 @@ mod tests {
         };
         let w = cp_window(&m1, &m2, &c, &a, 0);
         let t = w.cycles as f64 * 0.012;
-        assert!(t <= m1.law.decel_time() + 1e-9 && t <= m2.law.accel_time() + 1e-9);
+        assert!(t <= m1.mv.law.decel_time() + 1e-9 && t <= m2.mv.law.accel_time() + 1e-9);
         let why = w.reduced.clone().unwrap_or_default();
         assert!(
             why.starts_with("window bound by braking and starting"),
             "{why}"
         );
         // A window already taken at the start of the outgoing move leaves no overlap of three.
-        let w3 = cp_window(&m1, &m2, &c, &a, m1.law.cycles - 3);
+        let w3 = cp_window(&m1, &m2, &c, &a, m1.mv.law.cycles - 3);
         assert!(w3.cycles <= 3);
         // C_VEL: the window starts once the braking move is down to the percentage.
         let v = Approx {
@@ -484,7 +489,7 @@ mod tests {
         };
         let wv = cp_window(&m1, &m2, &c, &v, 0);
         assert!(wv.cycles > 0 && wv.cycles < w.cycles, "{wv:?} {w:?}");
-        let k = m1.law.cycles - wv.cycles;
-        assert!(rate_at(&m1.law, k) <= 0.5 * peak_rate(&m1.law) * (1.0 + 1e-9));
+        let k = m1.mv.law.cycles - wv.cycles;
+        assert!(rate_at(m1.law(), k) <= 0.5 * peak_rate(m1.law()) * (1.0 + 1e-9));
     }
 }

@@ -83,9 +83,15 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
         } else {
             "-".into()
         };
+        // A reduced move says so on its own line, as KUKA's $CPVELREDMELD message.
+        let red = m
+            .var
+            .as_ref()
+            .and_then(|v| v.reduction.as_ref())
+            .map_or(String::new(), |r| format!("  {r}"));
         let _ = writeln!(
             s,
-            "{:>3}  {:<22} {:<14} {:>6} {:>7.3} {:>9} {:>11} {:>11} {:>4}  {}",
+            "{:>3}  {:<22} {:<14} {:>6} {:>7.3} {:>9} {:>11} {:>11} {:>4}  {}{red}",
             m.no,
             name,
             m.kind,
@@ -111,6 +117,33 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
                 applied_text(&m.applied)
             );
         }
+    }
+    let vars: Vec<_> = run.moves.iter().filter_map(|m| m.var.as_ref()).collect();
+    if !vars.is_empty() {
+        let reduced = vars.iter().filter(|v| v.reduction.is_some()).count();
+        let mut ns: Vec<u64> = vars.iter().map(|v| v.plan_ns).collect();
+        let (med, max) = median_max(&mut ns);
+        let _ = writeln!(
+            s,
+            "path speed planned ahead (cp_vel = var): {reduced} of {} moves reduced; planning per move median {:.2} ms, max {:.2} ms",
+            vars.len(),
+            med as f64 / 1e6,
+            max as f64 / 1e6
+        );
+    }
+    let bends: Vec<f64> = run
+        .moves
+        .iter()
+        .map(|m| m.patch_deg)
+        .filter(|d| *d > 0.0)
+        .collect();
+    if !bends.is_empty() {
+        let _ = writeln!(
+            s,
+            "wrist singularity (sing_ori_tol_deg): {} moves bent, largest orientation deviation {:.4} deg",
+            bends.len(),
+            bends.iter().copied().fold(0.0, f64::max)
+        );
     }
     let recs = &run.records[1.min(run.records.len())..];
     let cycles = recs.len();
@@ -233,7 +266,10 @@ pub fn csv_text(run: &Run) -> String {
             let _ = write!(s, ",{p}{i}");
         }
     }
-    s.push_str(",trans_err,iter,dev_mm,dev_deg,tcp_mm_s\n");
+    // The planned path speed only when a move plans it: a `constant` run's CSV is as before.
+    let plan = run.moves.iter().any(|m| m.var.is_some());
+    s.push_str(",trans_err,iter,dev_mm,dev_deg,tcp_mm_s");
+    s.push_str(if plan { ",plan_mm_s\n" } else { "\n" });
     for r in &run.records {
         let _ = write!(s, "c{:06},{},{}", r.cycle, r.move_no, r.k);
         for x in [r.time_s, r.r] {
@@ -250,6 +286,10 @@ pub fn csv_text(run: &Run) -> String {
         for x in [r.dev_mm, r.dev_deg, r.tcp_speed] {
             s.push(',');
             write_f64(&mut s, x);
+        }
+        if plan {
+            s.push(',');
+            write_f64(&mut s, r.plan_speed);
         }
         s.push('\n');
     }
@@ -288,7 +328,10 @@ mod tests {
         let exact = crate::run_with(
             &p,
             &rho3_md::piap120(),
-            &crate::RunOptions { no_approx: true },
+            &crate::RunOptions {
+                no_approx: true,
+                ..Default::default()
+            },
             &mut |_| {},
         )
         .unwrap();

@@ -267,7 +267,16 @@ where
     // 3. TCP speed, the blend windows shaded.
     let zones = blend_windows(run);
     {
-        let top = recs.iter().map(|r| r.tcp_speed).fold(1.0f64, f64::max) * 1.3;
+        let top = recs
+            .iter()
+            .map(|r| r.tcp_speed.max(r.plan_speed))
+            .chain(
+                run.moves
+                    .iter()
+                    .filter_map(|m| m.var.as_ref().map(|v| v.prog_speed_mm_s)),
+            )
+            .fold(1.0f64, f64::max)
+            * 1.3;
         let mut c = chart(&panels[2], "TCP speed along the path", 0.0..t_end, 0.0..top)?;
         mesh(&mut c, "time (s)", "TCP speed (mm/s)")?;
         if !zones.is_empty() {
@@ -279,6 +288,53 @@ where
             }))?
             .label("blend window (approximate positioning)")
             .legend(|(x, y)| Rectangle::new([(x, y - 8), (x + 24, y + 8)], ZONE.filled()));
+        }
+        // cp_vel = var: the programmed speed of each planned move and the planned speed, so
+        // that a reduction shows as the gap between them.
+        let planned: Vec<(f64, f64, f64)> = run
+            .moves
+            .iter()
+            .filter_map(|m| {
+                let v = m.var.as_ref()?;
+                let a = run.records.get(m.first)?.time_s - run.ipo_s;
+                let b = run.records.get(m.first + m.cycles as usize - 1)?.time_s;
+                Some((a, b, v.prog_speed_mm_s))
+            })
+            .collect();
+        if !planned.is_empty() {
+            let grey = RGBColor(120, 120, 120);
+            let mut first = true;
+            for &(a, b, v) in &planned {
+                let s = c.draw_series(DashedLineSeries::new(
+                    [(a, v), (b, v)],
+                    6,
+                    4,
+                    grey.stroke_width(2).into(),
+                ))?;
+                if first {
+                    s.label("programmed path speed (cp_vel = var)")
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 24, y)], grey.stroke_width(2))
+                        });
+                    first = false;
+                }
+            }
+            let orange = AXIS_COLOURS[1];
+            let mut first = true;
+            for m in run.moves.iter().filter(|m| m.var.is_some()) {
+                let end = (m.first + m.cycles as usize).min(run.records.len());
+                let pts = run.records[m.first.min(end)..end]
+                    .iter()
+                    .map(|r| (r.time_s, r.plan_speed));
+                let s = c.draw_series(LineSeries::new(pts, orange.stroke_width(2)))?;
+                if first {
+                    s.label("planned path speed (reduced where a limit binds)")
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 24, y)], orange.stroke_width(3))
+                        });
+                    first = false;
+                }
+            }
         }
         c.draw_series(LineSeries::new(
             t.iter().zip(recs).map(|(&t, r)| (t, r.tcp_speed)),

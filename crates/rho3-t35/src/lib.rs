@@ -74,7 +74,7 @@ mod trafo;
 
 pub use ik::Limits;
 pub use kin::{dk, domain, frame, geom};
-pub use path::{blend, cp, df_circ, df_lin, reach, timelaw};
+pub use path::{blend, cp, df_circ, df_lin, reach, sing, timelaw};
 pub use record::error::{trans_err_text, TransErr, TRANS_OK};
 pub use record::layout::*;
 pub use record::{consts, error, layout};

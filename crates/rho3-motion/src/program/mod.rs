@@ -15,8 +15,11 @@ use rho3_t35::timelaw::Profile;
 
 use crate::approx::Approx;
 use crate::limits::Pin;
+use crate::var::CpVel;
 
-pub use parse::{default_limits, load_program, parse_program};
+pub use parse::{
+    default_limits, load_program, parse_program, sing_tol_ok, SING_TOL_MAX_DEG, SING_TOL_RULE,
+};
 pub use single::{ipo_ms_ok, SingleKey, SingleMove, SingleMoveError, Start, COMMAND_LINE};
 
 /// Default path speed (mm/s): KUKA `$VEL.CP` 2 m/s.
@@ -69,6 +72,12 @@ pub struct Move {
     /// `approx` or `zone` of the move, else of `[defaults]`: the approximation of its end
     /// point into the next move; `None`: an exact stop.
     pub approx: Option<Approx>,
+    /// `cp_vel` (LIN, CIRC): the programmed path speed throughout (`constant`, the default)
+    /// or planned ahead within every limit (`var`).
+    pub cp_vel: CpVel,
+    /// `sing_ori_tol_deg` (LIN, CIRC): how far (deg) the orientation may leave the programmed
+    /// one near θ5 = 0 so that the wrist passes; `None`: exact everywhere.
+    pub sing_ori_tol_deg: Option<f64>,
 }
 
 /// A PTP target.

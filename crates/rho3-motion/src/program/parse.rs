@@ -16,6 +16,7 @@ use super::{
 };
 use crate::approx::{abb_zone, Approx, ABB_ZONES};
 use crate::limits::Pin;
+use crate::var::CpVel;
 
 const TOP: &[&str] = &["program", "start", "defaults", "move"];
 const PROGRAM_KEYS: &[&str] = &["name", "ipo_ms", "profile"];
@@ -36,6 +37,8 @@ const DEFAULTS_KEYS: &[&str] = &[
     "override_pct",
     "approx",
     "zone",
+    "cp_vel",
+    "sing_ori_tol_deg",
 ];
 const PTP_KEYS: &[&str] = &[
     "type",
@@ -70,6 +73,8 @@ const LIN_KEYS: &[&str] = &[
     "override_pct",
     "approx",
     "zone",
+    "cp_vel",
+    "sing_ori_tol_deg",
 ];
 const CIRC_KEYS: &[&str] = &[
     "type",
@@ -89,6 +94,8 @@ const CIRC_KEYS: &[&str] = &[
     "override_pct",
     "approx",
     "zone",
+    "cp_vel",
+    "sing_ori_tol_deg",
 ];
 const MOVE_TYPES: &[&str] = &["ptp", "lin", "circ"];
 
@@ -127,6 +134,15 @@ const SPEED_SETTERS: &[Setter] = &[
     ("override_pct", PERCENT, |s, x| s.override_pct = x),
 ];
 const PCT: &str = "a percentage in 0 < x <= 100";
+/// The rule of `sing_ori_tol_deg`.
+pub const SING_TOL_RULE: &str = "must be a tolerance in 0 < x <= 10 degrees";
+/// The largest orientation tolerance at the wrist singularity (deg): the bend stays a bend.
+pub const SING_TOL_MAX_DEG: f64 = 10.0;
+
+/// `sing_ori_tol_deg`'s range, 0 < x ≤ [`SING_TOL_MAX_DEG`].
+pub fn sing_tol_ok(x: f64) -> bool {
+    x > 0.0 && x <= SING_TOL_MAX_DEG
+}
 
 /// The speed settings of `[defaults]` or a move, over a base.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -135,6 +151,8 @@ struct Speeds {
     speed_pct: f64,
     accel_pct: f64,
     override_pct: f64,
+    cp_vel: CpVel,
+    sing_ori_tol_deg: Option<f64>,
 }
 
 impl Default for Speeds {
@@ -159,6 +177,8 @@ impl Default for Speeds {
             speed_pct: 100.0,
             accel_pct: 100.0,
             override_pct: 100.0,
+            cp_vel: CpVel::Constant,
+            sing_ori_tol_deg: None,
         }
     }
 }
@@ -184,6 +204,27 @@ impl Reader<'_> {
             if let Some(x) = self.num(t, path, key, expected, ok, &format!("must be {rule}")) {
                 set(&mut s, x);
             }
+        }
+        if let Some((name, span)) = self.string(t, path, "cp_vel") {
+            match CpVel::from_name(&name) {
+                Some(v) => s.cp_vel = v,
+                None => self.invalid(
+                    &span,
+                    &format!("{path}.cp_vel"),
+                    "must be constant or var",
+                    Some(format!("{name:?}")),
+                ),
+            }
+        }
+        if let Some(x) = self.num(
+            t,
+            path,
+            "sing_ori_tol_deg",
+            "a number (deg)",
+            sing_tol_ok,
+            SING_TOL_RULE,
+        ) {
+            s.sing_ori_tol_deg = Some(x);
         }
         s
     }
@@ -477,6 +518,8 @@ impl Reader<'_> {
             kind,
             override_pct: s.override_pct,
             approx,
+            cp_vel: s.cp_vel,
+            sing_ori_tol_deg: s.sing_ori_tol_deg,
         })
     }
 }

@@ -1,6 +1,7 @@
 //! The program of one LIN or CIRC move given by its values (`rho3 lin`, `rho3 circ`),
 //! checked as a program file is.
 
+use crate::var::CpVel;
 use rho3_md::{Loc, MdError};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::timelaw::{Profile, IPO_DEFAULT_S, IPO_MAX_S, IPO_MIN_S};
@@ -195,6 +196,8 @@ impl Program {
                 kind,
                 override_pct: m.override_pct,
                 approx: None,
+                cp_vel: CpVel::Constant,
+                sing_ori_tol_deg: None,
             }],
         })
     }

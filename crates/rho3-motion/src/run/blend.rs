@@ -4,9 +4,9 @@
 use std::time::Instant;
 
 use rho3_t35::blend::{
-    cp_blend_step, cp_blend_target, frame_deviation, mixed_blend_step, ptp_blend_step,
+    cp_blend_step_at, cp_blend_target, frame_deviation, mixed_blend_step_at, ptp_blend_step,
 };
-use rho3_t35::cp::{cp_step, ptp_step, AxisLimits, AxisState, Step};
+use rho3_t35::cp::{cp_step_at, ptp_step, AxisLimits, AxisState, Step};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::Frame;
 use rho3_t35::geom::{norm, sub};
@@ -20,7 +20,7 @@ use crate::lookahead::{cp_window, length, mixed_window, ptp_window, Window, Wind
 use crate::program::Move;
 
 /// A blend of the current move into the next, decided by the look-ahead.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(super) struct Blend {
     pub(super) next: Planned,
     /// The programmed corner (CP pairs).
@@ -36,7 +36,7 @@ impl Runner<'_> {
     /// the window.
     pub(super) fn window_start(&self, planned: &Planned, bl: &Blend) -> f64 {
         match planned {
-            Planned::Cp(c) => length(c) * (1.0 - c.law.r_sample(c.law.cycles - bl.b)),
+            Planned::Cp(c) => length(&c.mv) * (1.0 - c.r(c.cycles() - bl.b)),
             Planned::Ptp(p) => 200.0 * (1.0 - p.law.r_sample(p.law.cycles - bl.b)),
         }
     }
@@ -64,7 +64,7 @@ impl Runner<'_> {
         // The next move as planned from the programmed corner.
         let (corner, corner_st) = match cur {
             Planned::Cp(c) => {
-                let end = c.end();
+                let end = c.mv.end();
                 let mut w = self.g;
                 let mut st = self.st;
                 // The corner's axes: RTRANP35 of the end pose from the axes reached.
@@ -95,6 +95,10 @@ impl Runner<'_> {
                 }
             }
         };
+        // The next move starts from the corner at rest on its own time law (the window
+        // superposes the braking): its plan, the path-speed planner's dry run included,
+        // starts there at rest.
+        let corner_st = AxisState::at_rest(corner_st.mk, corner_st.oat);
         let from = Origin {
             st: &corner_st,
             pose: &corner,
@@ -106,6 +110,7 @@ impl Runner<'_> {
             &from,
             &self.limits,
             self.joints.as_ref(),
+            opts,
         ) {
             Ok(p) => p,
             Err(e) => {
@@ -117,7 +122,7 @@ impl Runner<'_> {
         };
         let w: Window = match (cur, &next) {
             (Planned::Cp(c1), Planned::Cp(c2)) => {
-                if c1.ori == Ori::Joint || c2.ori == Ori::Joint {
+                if c1.mv.ori == Ori::Joint || c2.mv.ori == Ori::Joint {
                     return (
                         None,
                         Applied::Ignored("`joint` orientation is not blended: exact stop".into()),
@@ -136,7 +141,7 @@ impl Runner<'_> {
                 None => return (None, Applied::Ignored("a PTP blends with ptp_pct".into())),
             },
             (Planned::Ptp(p), Planned::Cp(c)) | (Planned::Cp(c), Planned::Ptp(p)) => {
-                if c.ori == Ori::Joint {
+                if c.mv.ori == Ori::Joint {
                     return (
                         None,
                         Applied::Ignored("`joint` orientation is not blended: exact stop".into()),
@@ -199,11 +204,12 @@ impl Runner<'_> {
         let compute_ns = t0.elapsed().as_nanos() as u64;
         let dev = match (planned, &bl.next, step.cycle.trans_err) {
             (Planned::Cp(a), Planned::Cp(b), 0) => {
-                let t = cp_blend_target(a, step.cycle.r, b, b.law.r_sample(j), &bl.corner);
+                let t = cp_blend_target(&a.mv, step.cycle.r, &b.mv, b.r(j), &bl.corner);
                 frame_deviation(&mut self.g, &t, &step.cycle).unwrap_or((f64::NAN, f64::NAN))
             }
             _ => (0.0, 0.0),
         };
+        let plan = super::plan_speed(planned, k) + super::plan_speed(&bl.next, j);
         self.record(
             no,
             mv,
@@ -212,7 +218,7 @@ impl Runner<'_> {
             n,
             step,
             dev,
-            no + 1,
+            (no + 1, plan),
             compute_ns,
             progress,
         )
@@ -234,7 +240,7 @@ impl Runner<'_> {
                 let mut w = g;
                 let start = tcp_rk(&mut w, &p.axes(p.law.r_sample(n - bl.b)), &st.oat)
                     .map_err(|e| e.to_string())?;
-                let end = c.target(c.law.r_sample(bl.b)).p;
+                let end = c.mv.target(c.r(bl.b)).p;
                 let d0 = norm(&sub(&[start[0], start[1], start[2]], &bl.corner.p));
                 let d1 = norm(&sub(&end, &bl.corner.p));
                 WindowBounds::Mixed {
@@ -244,7 +250,7 @@ impl Runner<'_> {
             }
             (Planned::Cp(c), Planned::Ptp(p)) => {
                 let mut w = g;
-                let start = c.target(c.law.r_sample(n - bl.b)).p;
+                let start = c.mv.target(c.r(n - bl.b)).p;
                 let end = tcp_rk(&mut w, &p.axes(p.law.r_sample(bl.b)), &st.oat)
                     .map_err(|e| e.to_string())?;
                 let d0 = norm(&sub(&start, &bl.corner.p));
@@ -292,7 +298,7 @@ impl Runner<'_> {
         let after = bl.next.cycles().min(bl.b + AFTER_WINDOW);
         for k in bl.b + 1..=after {
             let step = match &bl.next {
-                Planned::Cp(c) => cp_step(&mut g, c, k, &mut st, &self.limits),
+                Planned::Cp(c) => cp_step_at(&mut g, &c.mv, c.r(k), &mut st, &self.limits),
                 Planned::Ptp(p) => ptp_step(&mut g, p, k, &mut st, &self.limits),
             };
             if let Some(s) = step.stop {
@@ -329,10 +335,18 @@ fn blend_step(
     lim: &AxisLimits,
 ) -> Step {
     match (planned, &bl.next) {
-        (Planned::Cp(a), Planned::Cp(b)) => cp_blend_step(g, a, k, b, j, &bl.corner, st, lim),
+        (Planned::Cp(a), Planned::Cp(b)) => {
+            cp_blend_step_at(g, &a.mv, a.r(k), &b.mv, b.r(j), &bl.corner, st, lim)
+        }
         (Planned::Ptp(a), Planned::Ptp(b)) => ptp_blend_step(g, a, k, b, j, st, lim),
-        (Planned::Ptp(p), Planned::Cp(c)) => mixed_blend_step(g, p, c, true, k, j, virt, st, lim),
-        (Planned::Cp(c), Planned::Ptp(p)) => mixed_blend_step(g, p, c, false, k, j, virt, st, lim),
+        (Planned::Ptp(p), Planned::Cp(c)) => {
+            let (rp, rc) = (p.law.r_sample(k), c.r(j));
+            mixed_blend_step_at(g, p, &c.mv, true, rp, rc, virt, st, lim)
+        }
+        (Planned::Cp(c), Planned::Ptp(p)) => {
+            let (rp, rc) = (p.law.r_sample(j), c.r(k));
+            mixed_blend_step_at(g, p, &c.mv, false, rp, rc, virt, st, lim)
+        }
     }
 }
 
@@ -367,7 +381,16 @@ mod tests {
                 parse_program(&chain(profile), "chain.toml").unwrap_or_else(|e| panic!("{}", e[0]));
             let r = run(&p, &md, &mut |_| {}).unwrap();
             assert!(r.stop.is_none(), "{profile}: {:?}", r.stop);
-            let exact = run_with(&p, &md, &RunOptions { no_approx: true }, &mut |_| {}).unwrap();
+            let exact = run_with(
+                &p,
+                &md,
+                &RunOptions {
+                    no_approx: true,
+                    ..Default::default()
+                },
+                &mut |_| {},
+            )
+            .unwrap();
             // Moves 2..20 blend, radius reduced to half of 10 mm.
             for m in &r.moves[1..20] {
                 match &m.applied {

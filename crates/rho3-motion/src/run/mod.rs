@@ -22,7 +22,7 @@ use std::time::Instant;
 
 use rho3_md::{Joints, Loc, MachineData, MdError};
 use rho3_t35::consts::{DEG_TO_RAD, RK_O, RK_T};
-use rho3_t35::cp::{cp_deviation, cp_step, ptp_step, AxisLimits, AxisState, Cycle, Step, Stop};
+use rho3_t35::cp::{cp_deviation, cp_step_at, ptp_step, AxisLimits, AxisState, Cycle, Step, Stop};
 use rho3_t35::frame::Frame;
 use rho3_t35::{TransErr, REALFELD, TTRAFO_GLOBAL};
 
@@ -30,11 +30,20 @@ use crate::approx::Applied;
 use crate::limits::{near_cause, soft_limit};
 use crate::lookahead::length;
 use crate::program::{Move, Program};
+use crate::var::CpVel;
 
 use blend::{virt_start, Blend};
 pub use plan::PlanFailure;
 use plan::{plan, Origin, Planned};
-pub use records::{MoveReport, Progress, Record, Run, RunOptions, RunStop};
+pub use records::{MoveReport, Progress, Record, Run, RunOptions, RunStop, VarReport};
+
+/// The planned path speed (mm/s) of sample `k` of a CP move: its length times dr/dt.
+fn plan_speed(planned: &Planned, k: u32) -> f64 {
+    match planned {
+        Planned::Cp(c) => length(&c.mv) * c.law().rate_at(k),
+        Planned::Ptp(_) => 0.0,
+    }
+}
 
 fn frame_of(rk: &[f64]) -> Frame {
     Frame::from_xyz_oat(
@@ -150,6 +159,7 @@ impl Runner<'_> {
             dev_mm: 0.0,
             dev_deg: 0.0,
             tcp_speed: 0.0,
+            plan_speed: 0.0,
             blend_into: 0,
             compute_ns: 0,
             vtran_ns: 0,
@@ -177,6 +187,7 @@ impl Runner<'_> {
                         &from,
                         &self.limits,
                         self.joints.as_ref(),
+                        opts,
                     ) {
                         Ok(p) => (p, 0),
                         Err(msg) => {
@@ -197,9 +208,9 @@ impl Runner<'_> {
                     format!(
                         "{}/{}",
                         mv.kind.type_name(),
-                        crate::program::ori_name(c.ori)
+                        crate::program::ori_name(c.mv.ori)
                     ),
-                    length(c),
+                    length(&c.mv),
                 ),
                 Planned::Ptp(_) => ("ptp".to_string(), 0.0),
             };
@@ -216,6 +227,33 @@ impl Runner<'_> {
                 length_mm: len,
                 approx: mv.approx.map(|a| a.describe(is_ptp)),
                 applied: Applied::ExactStop,
+                var: match &planned {
+                    Planned::Cp(c) if c.cp_vel == CpVel::Var => Some(match &c.var {
+                        Some(v) => VarReport {
+                            reduction: v.reduction.clone(),
+                            planned_s: v.duration,
+                            attempts: v.attempts,
+                            r_limits: (c.mv.law.vel_max, c.mv.law.acc, c.mv.law.dec),
+                            fixed_s: c.mv.law.duration,
+                            prog_speed_mm_s: c.mv.law.vel_max * length(&c.mv),
+                            plan_ns: c.plan_ns,
+                        },
+                        None => VarReport {
+                            reduction: None,
+                            planned_s: c.mv.law.duration,
+                            attempts: 1,
+                            r_limits: (c.mv.law.vel_max, c.mv.law.acc, c.mv.law.dec),
+                            fixed_s: c.mv.law.duration,
+                            prog_speed_mm_s: c.mv.law.vel_max * length(&c.mv),
+                            plan_ns: c.plan_ns,
+                        },
+                    }),
+                    _ => None,
+                },
+                patch_deg: match &planned {
+                    Planned::Cp(c) => crate::var::patch_deviation_deg(&c.mv),
+                    Planned::Ptp(_) => 0.0,
+                },
             });
             // The look-ahead: plan the next move and the window into it.
             let (mut blend, mut applied) = self.look_ahead(opts, i, &planned, b_in);
@@ -249,7 +287,7 @@ impl Runner<'_> {
                                 *pct = Some(w);
                             }
                         }
-                        pending = Some((bl.next, bl.b));
+                        pending = Some((bl.next.clone(), bl.b));
                         break;
                     }
                     Err(why) => {
@@ -261,7 +299,10 @@ impl Runner<'_> {
                             if let Applied::Blended { reduced, .. } = &mut applied {
                                 *reduced = Some(format!("window halved by the look-ahead: {why}"));
                             }
-                            blend = Some(Blend { b: b2, ..bl });
+                            blend = Some(Blend {
+                                b: b2,
+                                ..bl.clone()
+                            });
                         }
                     }
                 }
@@ -284,7 +325,7 @@ impl Runner<'_> {
                     }
                 }
             } else if let Planned::Cp(c) = &planned {
-                pose = c.end();
+                pose = c.mv.end();
             }
         }
     }
@@ -303,15 +344,29 @@ impl Runner<'_> {
         let g = &mut self.g;
         let t0 = Instant::now();
         let step: Step = match planned {
-            Planned::Cp(c) => cp_step(g, c, k, &mut self.st, &self.limits),
+            Planned::Cp(c) => cp_step_at(g, &c.mv, c.r(k), &mut self.st, &self.limits),
             Planned::Ptp(p) => ptp_step(g, p, k, &mut self.st, &self.limits),
         };
         let compute_ns = t0.elapsed().as_nanos() as u64;
         let dev = match (planned, step.cycle.trans_err) {
-            (Planned::Cp(m), 0) => cp_deviation(g, m, &step.cycle).unwrap_or((f64::NAN, f64::NAN)),
+            (Planned::Cp(m), 0) => {
+                cp_deviation(g, &m.mv, &step.cycle).unwrap_or((f64::NAN, f64::NAN))
+            }
             _ => (0.0, 0.0),
         };
-        self.record(no, mv, planned, k, n, step, dev, 0, compute_ns, progress)
+        let plan = plan_speed(planned, k);
+        self.record(
+            no,
+            mv,
+            planned,
+            k,
+            n,
+            step,
+            dev,
+            (0, plan),
+            compute_ns,
+            progress,
+        )
     }
 
     /// Records a cycle, checks the software limit switches; `false` when the run stops.
@@ -325,7 +380,7 @@ impl Runner<'_> {
         n: u32,
         step: Step,
         (dev_mm, dev_deg): (f64, f64),
-        blend_into: usize,
+        (blend_into, plan_speed): (usize, f64),
         compute_ns: u64,
         progress: &mut dyn FnMut(Progress),
     ) -> bool {
@@ -359,6 +414,7 @@ impl Runner<'_> {
             dev_mm,
             dev_deg,
             tcp_speed,
+            plan_speed,
             blend_into,
             compute_ns,
             vtran_ns,

@@ -1,6 +1,8 @@
 //! Planning one move from where the run is: the planned move of either kind, and why a
 //! move cannot be planned or must not start.
 
+use std::sync::Arc;
+
 use rho3_md::Joints;
 use rho3_t35::cp::{AxisLimits, AxisState, CpLimits, CpMove, PlanError, PtpMove};
 use rho3_t35::df_lin::Ori;
@@ -8,8 +10,11 @@ use rho3_t35::frame::{Frame, Vec3};
 use rho3_t35::TTRAFO_GLOBAL;
 
 use super::frame_of;
+use super::RunOptions;
 use crate::limits::{check_end, ptp_target, soft_limit, LimitHit, ReachError, TargetError};
+use crate::lookahead::length;
 use crate::program::{Move, MoveKind, Program, PtpTarget};
+use crate::var::{self, Cp, CpVel, VarError, VarInput};
 
 /// Why a move cannot be planned, or must not start.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -27,6 +32,9 @@ pub enum PlanFailure {
     /// The CP move's end pose fails the reach check.
     #[error(transparent)]
     Reach(ReachError),
+    /// `cp_vel = "var"`: no path speed within the limits passes the path.
+    #[error(transparent)]
+    Var(VarError),
 }
 
 /// The core's planning message, with a goal pose's code said once.
@@ -38,16 +46,16 @@ fn plan_text(e: &PlanError) -> String {
 }
 
 /// A planned move of either kind.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(super) enum Planned {
-    Cp(CpMove),
+    Cp(Cp),
     Ptp(PtpMove),
 }
 
 impl Planned {
     pub(super) fn cycles(&self) -> u32 {
         match self {
-            Planned::Cp(c) => c.law.cycles,
+            Planned::Cp(c) => c.cycles(),
             Planned::Ptp(p) => p.law.cycles,
         }
     }
@@ -69,15 +77,18 @@ pub(super) fn plan(
     from: &Origin<'_>,
     axis: &AxisLimits,
     joints: Option<&Joints>,
+    opts: &RunOptions,
 ) -> Result<Planned, PlanFailure> {
     let ipo = program.ipo_s;
+    let cp_vel = opts.cp_vel.unwrap_or(mv.cp_vel);
+    let sing_tol = opts.sing_ori_tol_deg.or(mv.sing_ori_tol_deg);
     let st = from.st;
     let plan_err = PlanFailure::Plan;
     // LIN (no via point) and CIRC, then the end pose's reach check.
     let plan_cp =
         |g: &mut TTRAFO_GLOBAL, via: Option<&Vec3>, to: &[f64; 6], ori: Ori, lim: &CpLimits| {
             let t2 = frame_of(to);
-            let c = CpMove::plan(
+            let mut c = CpMove::plan(
                 g,
                 &st.mk,
                 from.pose,
@@ -92,7 +103,33 @@ pub(super) fn plan(
             )
             .map_err(plan_err)?;
             check_end(g, &st.mk, &st.oat, &c.end(), joints).map_err(PlanFailure::Reach)?;
-            Ok(Planned::Cp(c))
+            if let (Some(tol), false) = (sing_tol, ori == Ori::Joint) {
+                let found = var::sing::find(g, &c, st, tol);
+                for (slot, p) in c.patches.iter_mut().zip(found) {
+                    *slot = Some(p);
+                }
+            }
+            let t0 = std::time::Instant::now();
+            let var = match cp_vel {
+                CpVel::Constant => None,
+                CpVel::Var => {
+                    let inp = VarInput {
+                        g,
+                        start: st,
+                        axis,
+                        joints,
+                        length_mm: length(&c),
+                    };
+                    var::plan(&inp, &c).map_err(PlanFailure::Var)?.map(Arc::new)
+                }
+            };
+            let plan_ns = t0.elapsed().as_nanos() as u64;
+            Ok(Planned::Cp(Cp {
+                mv: c,
+                var,
+                cp_vel,
+                plan_ns,
+            }))
         };
     match &mv.kind {
         MoveKind::Ptp {

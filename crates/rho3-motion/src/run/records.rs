@@ -5,6 +5,7 @@ use rho3_md::{Joints, Loc};
 use rho3_t35::cp::AxisLimits;
 
 use crate::approx::Applied;
+use crate::var::{CpVel, Reduction};
 
 /// One IPO cycle of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,6 +39,9 @@ pub struct Record {
     pub dev_deg: f64,
     /// TCP speed along the target path (mm/s), by backward difference.
     pub tcp_speed: f64,
+    /// The planned path speed (mm/s): a CP move's length times its planned dr/dt at the
+    /// sample (in a blend window, the sum of both moves'); 0 for PTP.
+    pub plan_speed: f64,
     /// In a blend window: the incoming move (1-based); 0 outside one.
     pub blend_into: usize,
     /// Wall time of the step (DF + RTRANP35 + axis checks; PTP: interpolation + VTRANP35),
@@ -73,6 +77,32 @@ pub struct MoveReport {
     pub approx: Option<String>,
     /// What the run did with it.
     pub applied: Applied,
+    /// The path-speed plan of a `cp_vel = "var"` move; `None` otherwise.
+    pub var: Option<VarReport>,
+    /// The largest orientation bend of its wrist patches (deg; `sing_ori_tol_deg`), 0 if none.
+    pub patch_deg: f64,
+}
+
+/// What the path-speed planner did for one move.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VarReport {
+    /// Where and why it is slower than programmed; `None`: the programmed speed holds.
+    pub reduction: Option<Reduction>,
+    /// The plan's duration before rounding to whole cycles (s).
+    pub planned_s: f64,
+    /// Dry runs the plan took.
+    pub attempts: usize,
+    /// The path parameter's own limits from the Cartesian channels: ṙ ≤ .0 (1/s), r̈ in
+    /// [−.2, .1] (1/s²); what a time-optimal reference needs besides the axes' limits.
+    pub r_limits: (f64, f64, f64),
+    /// The programmed speed's time law's duration (s): the time the Cartesian channels alone
+    /// need, a lower bound of any plan (under the S-curve, with their jerk).
+    pub fixed_s: f64,
+    /// The programmed path speed (mm/s): the path length times r's speed limit (the
+    /// programmed speed with the override, or less where an orientation channel binds).
+    pub prog_speed_mm_s: f64,
+    /// Wall time of the plan (ns; not deterministic, so only in the summary).
+    pub plan_ns: u64,
 }
 
 /// Why a run stopped early: `FILE:LINE:COL: move N: MESSAGE`.
@@ -128,6 +158,10 @@ pub struct RunOptions {
     /// Exact stops everywhere: every requested approximation is reported and ignored
     /// (`rho3 run --no-approx`).
     pub no_approx: bool,
+    /// `cp_vel` for every CP move, over the program's (`rho3 run --cp-vel`).
+    pub cp_vel: Option<CpVel>,
+    /// `sing_ori_tol_deg` for every CP move, over the program's (`--sing-ori-tol`).
+    pub sing_ori_tol_deg: Option<f64>,
 }
 
 impl Run {

@@ -64,8 +64,25 @@ pub fn cp_blend_step(
     st: &mut AxisState,
     lim: &AxisLimits,
 ) -> Step {
-    let r = out.law.r_sample(k_out);
-    let t = cp_blend_target(out, r, inn, inn.law.r_sample(k_in), corner);
+    let (r_out, r_in) = (out.law.r_sample(k_out), inn.law.r_sample(k_in));
+    cp_blend_step_at(g, out, r_out, inn, r_in, corner, st, lim)
+}
+
+/// [`cp_blend_step`] at the two moves' path parameters themselves (moves whose samples
+/// were planned ahead, `cp_vel = var`).
+#[allow(clippy::too_many_arguments)]
+pub fn cp_blend_step_at(
+    g: &mut TTRAFO_GLOBAL,
+    out: &CpMove,
+    r_out: f64,
+    inn: &CpMove,
+    r_in: f64,
+    corner: &Frame,
+    st: &mut AxisState,
+    lim: &AxisLimits,
+) -> Step {
+    let r = r_out;
+    let t = cp_blend_target(out, r, inn, r_in, corner);
     match solve_pose(g, &t, st) {
         Ok((target, mk, iter)) => finish(st, r, target, mk, iter, &out.law, lim),
         Err((target, e)) => failed(st, r, target, e),
@@ -123,8 +140,24 @@ pub fn mixed_blend_step(
     } else {
         (k_in, k_out)
     };
-    let r_ptp = ptp.law.r_sample(k_ptp);
-    let r_cp = cp.law.r_sample(k_cp);
+    let (r_ptp, r_cp) = (ptp.law.r_sample(k_ptp), cp.law.r_sample(k_cp));
+    mixed_blend_step_at(g, ptp, cp, ptp_first, r_ptp, r_cp, virt, st, lim)
+}
+
+/// [`mixed_blend_step`] at the PTP's and the CP move's path parameters themselves (a CP
+/// move whose samples were planned ahead, `cp_vel = var`).
+#[allow(clippy::too_many_arguments)]
+pub fn mixed_blend_step_at(
+    g: &mut TTRAFO_GLOBAL,
+    ptp: &PtpMove,
+    cp: &CpMove,
+    ptp_first: bool,
+    r_ptp: f64,
+    r_cp: f64,
+    virt: &mut AxisState,
+    st: &mut AxisState,
+    lim: &AxisLimits,
+) -> Step {
     let r = if ptp_first { r_ptp } else { r_cp };
     let t = cp.target(r_cp);
     let (target, q_cp, iter) = match solve_pose(g, &t, virt) {

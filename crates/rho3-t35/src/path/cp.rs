@@ -34,6 +34,7 @@ use crate::error::TransErr;
 use crate::frame::{oat_from_rot, rot_oat, Frame, Vec3};
 use crate::geom::{norm, rot_angle_between, sub};
 use crate::layout::{REALFELD, TTRAFO_GLOBAL};
+use crate::sing::{WristPatch, MAX_WRIST_PATCHES};
 use crate::timelaw::{Channel, Profile, TimeLaw, TimeLawError};
 
 /// Bound on the Newton iterations of a `joint` step (each: 4 VTRAN calls and a 3×3 solve).
@@ -126,6 +127,9 @@ pub struct CpMove {
     pub wrist_from: [f64; 3],
     /// Axes 4–6 of the goal solution (deg); `joint` only.
     pub wrist_to: [f64; 3],
+    /// Orientation patches through the wrist singularity ([`crate::sing`]), in order of r;
+    /// none unless the motion layer adds them (`sing_ori_tol_deg`).
+    pub patches: [Option<WristPatch>; MAX_WRIST_PATCHES],
 }
 
 fn wrist(mk: &REALFELD) -> [f64; 3] {
@@ -213,11 +217,23 @@ impl CpMove {
             law,
             wrist_from,
             wrist_to,
+            patches: [None; MAX_WRIST_PATCHES],
         })
     }
 
-    /// `T_POS(r)` (for `joint`, the orientation is the start's: the axes decide it).
+    /// The commanded `T_POS(r)`: the programmed pose, bent by the wrist patches where they
+    /// reach (for `joint`, the orientation is the start's: the axes decide it).
     pub fn target(&self, r: f64) -> Frame {
+        let mut t = self.programmed(r);
+        for p in self.patches.iter().flatten() {
+            t = p.apply(&t, r);
+        }
+        t
+    }
+
+    /// The programmed `T_POS(r)`, without the wrist patches: what deviations are measured
+    /// against.
+    pub fn programmed(&self, r: f64) -> Frame {
         match &self.geom {
             Geometry::Lin(p) => self.t1.mul(&df_lin(p, self.ori, r)),
             Geometry::Circ(c) => circ_pose(c, r),
@@ -283,7 +299,19 @@ pub fn cp_step(
     st: &mut AxisState,
     lim: &AxisLimits,
 ) -> Step {
-    let r = mv.law.r_sample(k);
+    cp_step_at(g, mv, mv.law.r_sample(k), st, lim)
+}
+
+/// [`cp_step`] at the path parameter `r` itself: the cycle of a move whose samples were
+/// planned ahead (`cp_vel = var`), or a point of its joint path. The same steps, the same
+/// checks (on the time law's IPO cycle and profile).
+pub fn cp_step_at(
+    g: &mut TTRAFO_GLOBAL,
+    mv: &CpMove,
+    r: f64,
+    st: &mut AxisState,
+    lim: &AxisLimits,
+) -> Step {
     let t = mv.target(r);
     if mv.ori == Ori::Joint {
         return joint_step(g, mv, r, &t.p, st, lim);
@@ -379,12 +407,13 @@ fn solve3(m: &[[f64; 3]; 3], b: &Vec3) -> Option<Vec3> {
     Some(x)
 }
 
-/// Path deviation of a cycle's axes against its target: the TCP of VTRANP35(`mk`) vs
-/// `T_POS(r)`, as (mm, deg). For `joint` the orientation has no target and reads 0.
+/// Path deviation of a cycle's axes against its programmed target: the TCP of
+/// VTRANP35(`mk`) vs `T_POS(r)` without the wrist patches, as (mm, deg); so a patch's bend
+/// shows as orientation deviation. For `joint` the orientation has no target and reads 0.
 pub fn cp_deviation(g: &mut TTRAFO_GLOBAL, mv: &CpMove, c: &Cycle) -> Result<(f64, f64), TransErr> {
     let mut oat = [c.target[3], c.target[4], c.target[5]];
     let pos = tcp(g, &c.mk, &mut oat)?;
-    let t = mv.target(c.r);
+    let t = mv.programmed(c.r);
     let mm = norm(&sub(&pos, &t.p));
     if mv.ori == Ori::Joint {
         return Ok((mm, 0.0));

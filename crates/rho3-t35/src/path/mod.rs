@@ -9,6 +9,7 @@ pub mod df_circ;
 pub mod df_lin;
 mod ptp;
 pub mod reach;
+pub mod sing;
 #[cfg(test)]
 mod testing;
 pub mod timelaw;

@@ -157,6 +157,9 @@ pub struct TimeLaw {
     pub profile: Profile,
     /// Peak speed of r (1/s).
     pub vel: f64,
+    /// The speed limit on r (1/s): the tightest channel's speed (with the override) over its
+    /// extent; the peak `vel` is below it when the move is too short to cruise.
+    pub vel_max: f64,
     /// Limits on r that bound it (1/s², 1/s², 1/s³; jerk infinite for the trapezoid).
     pub acc: f64,
     /// Deceleration limit on r (1/s²).
@@ -224,6 +227,7 @@ impl TimeLaw {
             return Ok(TimeLaw {
                 profile,
                 vel: 0.0,
+                vel_max: 0.0,
                 acc: 0.0,
                 dec: 0.0,
                 jerk: 0.0,
@@ -280,6 +284,7 @@ impl TimeLaw {
         Ok(TimeLaw {
             profile,
             vel: peak,
+            vel_max: v,
             acc: a,
             dec: d,
             jerk: j,
