@@ -6,6 +6,9 @@
 //! - var's time against an analytic time-optimal case;
 //! - θ5 = 0 crossings with the tolerance: position exact, orientation within it, the wrist slow.
 
+// Axis loops index the speeds, accelerations and limits in parallel.
+#![allow(clippy::needless_range_loop)]
+
 use rho3_bench::cp_cases::{generate, Near};
 use rho3_motion::var::CpVel;
 use rho3_motion::{csv_text, parse_program, run, run_with, Run, RunOptions};

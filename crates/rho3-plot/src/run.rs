@@ -309,7 +309,7 @@ where
                     [(a, v), (b, v)],
                     6,
                     4,
-                    grey.stroke_width(2).into(),
+                    grey.stroke_width(2),
                 ))?;
                 if first {
                     s.label("programmed path speed (cp_vel = var)")

@@ -46,6 +46,8 @@ fn plan_text(e: &PlanError) -> String {
 }
 
 /// A planned move of either kind.
+// One per move, not per cycle: the CP variant's size costs nothing worth a box.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub(super) enum Planned {
     Cp(Cp),

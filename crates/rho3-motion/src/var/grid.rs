@@ -44,7 +44,7 @@ pub struct Grid {
 }
 
 /// Why the joint path has no parameterisation at all.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum GridFailure {
     /// The transformation fails at `r` (the path leaves the workspace there).
     Trans {
@@ -62,7 +62,7 @@ pub enum GridFailure {
         /// The jump (deg).
         deg: f64,
         /// The axes before the jump.
-        at: AxisState,
+        at: Box<AxisState>,
     },
 }
 
@@ -113,7 +113,7 @@ impl Grid {
                     r,
                     axis,
                     deg: d,
-                    at: st[st.len() - 1],
+                    at: Box::new(st[st.len() - 1]),
                 });
             }
             let next = if r + h >= 1.0 - 1e-12 { 1.0 } else { r + h };
@@ -130,7 +130,7 @@ impl Grid {
                     r,
                     axis,
                     deg: d,
-                    at: cur,
+                    at: Box::new(cur),
                 });
             }
             s.push(next);

@@ -140,7 +140,7 @@ pub fn find(g: &TTRAFO_GLOBAL, mv: &CpMove, start: &AxisState, tol_deg: f64) -> 
             .find(|&i| th[i] >= want)
             .map_or(1.0, |i| s[i]);
         let w = (r0 - left).min(right - r0).min(r0).min(1.0 - r0);
-        if !(w > 1e-9) {
+        if w.is_nan() || w <= 1e-9 {
             continue;
         }
         if let Some(p) = out.last() {
