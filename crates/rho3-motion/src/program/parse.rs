@@ -724,6 +724,34 @@ mod tests {
     }
 
     #[test]
+    fn cp_vel_and_the_wrist_tolerance_are_read_from_defaults_and_moves() {
+        let text = GOOD.replace(
+            "[start]",
+            "[defaults]\ncp_vel = \"var\"\nsing_ori_tol_deg = 0.5\n\n[start]",
+        );
+        let text = text.replace("speed_mm_s = 500", "speed_mm_s = 500\ncp_vel = \"constant\"");
+        let p = parse_program(&text, "p.toml").unwrap();
+        assert_eq!(p.moves[1].cp_vel, CpVel::Constant);
+        assert_eq!(p.moves[2].cp_vel, CpVel::Var);
+        assert_eq!(p.moves[2].sing_ori_tol_deg, Some(0.5));
+        assert_eq!(parse_program(GOOD, "p.toml").unwrap().moves[1].cp_vel, CpVel::Constant);
+        let bad = GOOD.replace(
+            "speed_mm_s = 500",
+            "speed_mm_s = 500\ncp_vel = \"fast\"\nsing_ori_tol_deg = 20",
+        );
+        assert_eq!(
+            errs(&bad),
+            [
+                "p.toml:15:10: move[2].cp_vel: must be constant or var, got \"fast\"",
+                "p.toml:16:20: move[2].sing_ori_tol_deg: must be a tolerance in 0 < x <= 10 degrees, got 20",
+            ]
+        );
+        // A PTP move has neither.
+        let e = errs(&GOOD.replace("type = \"ptp\"", "type = \"ptp\"\ncp_vel = \"var\""));
+        assert!(e[0].contains("move[1].cp_vel: unknown key"), "{e:?}");
+    }
+
+    #[test]
     fn errors_name_file_line_column_and_key() {
         let bad = GOOD
             .replace("speed_mm_s = 500", "speed_mm_s = -5\ncolour = 1")
@@ -734,7 +762,7 @@ mod tests {
             [
                 "p.toml:9:12: move[1].axes_deg: must be an array of 6 numbers (MK1..MK6, deg), got an array of 3 elements",
                 "p.toml:14:14: move[2].speed_mm_s: must be a finite number > 0, got -5",
-                "p.toml:15:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct, approx, zone)",
+                "p.toml:15:1: move[2].colour: unknown key (allowed: type, name, to, ori, speed_mm_s, accel_mm_s2, decel_mm_s2, jerk_mm_s3, ori1_deg_s, ori1_deg_s2, ori2_deg_s, ori2_deg_s2, ori_jerk_deg_s3, override_pct, approx, zone, cp_vel, sing_ori_tol_deg)",
                 "p.toml:19:7: move[3].ori: must be one of path, var, constant, joint, got \"sideways\"",
             ]
         );
