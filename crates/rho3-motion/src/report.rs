@@ -125,10 +125,10 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
         let (med, max) = median_max(&mut ns);
         let _ = writeln!(
             s,
-            "path speed planned ahead (cp_vel = var): {reduced} of {} moves reduced; planning per move median {:.2} ms, max {:.2} ms",
+            "path speed planned ahead (cp_vel = var): {reduced} of {} moves reduced; planning per move median {}, max {}",
             vars.len(),
-            med as f64 / 1e6,
-            max as f64 / 1e6
+            us(med),
+            us(max)
         );
     }
     let bends: Vec<f64> = run

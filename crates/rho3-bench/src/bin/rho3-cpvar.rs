@@ -88,6 +88,12 @@ fn main() {
             .and_then(|m| m.var.as_ref())
             .and_then(|v| v.reduction.as_ref())
             .map_or(String::new(), |r| r.to_string());
+        let att = rv
+            .moves
+            .first()
+            .and_then(|m| m.var.as_ref())
+            .map_or(0, |v| v.attempts);
+        let red = format!("[{att}] {red}");
         let why = rv
             .stop
             .as_ref()

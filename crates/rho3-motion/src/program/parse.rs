@@ -729,12 +729,18 @@ mod tests {
             "[start]",
             "[defaults]\ncp_vel = \"var\"\nsing_ori_tol_deg = 0.5\n\n[start]",
         );
-        let text = text.replace("speed_mm_s = 500", "speed_mm_s = 500\ncp_vel = \"constant\"");
+        let text = text.replace(
+            "speed_mm_s = 500",
+            "speed_mm_s = 500\ncp_vel = \"constant\"",
+        );
         let p = parse_program(&text, "p.toml").unwrap();
         assert_eq!(p.moves[1].cp_vel, CpVel::Constant);
         assert_eq!(p.moves[2].cp_vel, CpVel::Var);
         assert_eq!(p.moves[2].sing_ori_tol_deg, Some(0.5));
-        assert_eq!(parse_program(GOOD, "p.toml").unwrap().moves[1].cp_vel, CpVel::Constant);
+        assert_eq!(
+            parse_program(GOOD, "p.toml").unwrap().moves[1].cp_vel,
+            CpVel::Constant
+        );
         let bad = GOOD.replace(
             "speed_mm_s = 500",
             "speed_mm_s = 500\ncp_vel = \"fast\"\nsing_ori_tol_deg = 20",

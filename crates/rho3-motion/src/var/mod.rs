@@ -461,9 +461,43 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
     };
     let m = grid.intervals();
     let mut factor = vec![1.0 - VAR_MARGIN; m + 1];
+    let d3 = third(&grid.s, &grid.d2);
     let mut last: Option<Violation> = None;
     for attempt in 1..=MAX_REPAIRS + 1 {
-        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, tf).map_err(|e| {
+        let caps = match law.profile {
+            Profile::Trapezoid => vec![f64::INFINITY; m + 1],
+            Profile::SCurve => jerk_caps(&d3, &inp.axis.jerk, &factor),
+        };
+        let plan_err = |e: topp::Empty| {
+            let st = &grid.st[e.node];
+            VarError::TooLong {
+                place: place(inp.g, mv, grid.s[e.node], len, &st.oat),
+                near: near_singularity(inp.g, &st.mk).map(|x| x.0),
+            }
+        };
+        let caps = if tf > 0.0 {
+            // The S-curve's filter averages the speed over tf: every node's cap lowered to the
+            // lowest plan within the distance the plan travels in tf either side.
+            let first =
+                topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps).map_err(plan_err)?;
+            let speed: Vec<f64> = (0..=m)
+                .map(|j| {
+                    let mut c = caps[j].min(lim.vel * lim.vel);
+                    for i in 0..6 {
+                        let d = grid.d1[j][i].abs();
+                        if d > 0.0 {
+                            let v = inp.axis.vel[i] * factor[j] / d;
+                            c = c.min(v * v);
+                        }
+                    }
+                    c
+                })
+                .collect();
+            erode(&grid.s, &speed, &first.x, tf)
+        } else {
+            caps
+        };
+        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps).map_err(|e| {
             let st = &grid.st[e.node];
             VarError::TooLong {
                 place: place(inp.g, mv, grid.s[e.node], len, &st.oat),
@@ -546,7 +580,8 @@ fn reduction(
         ..*lim
     };
     let ones = vec![1.0; factor.len()];
-    let c = topp(&grid.s, &grid.d1, &grid.d2, &ones, &cart, 0.0).ok()?;
+    let free = vec![f64::INFINITY; factor.len()];
+    let c = topp(&grid.s, &grid.d1, &grid.d2, &ones, &cart, &free).ok()?;
     let peak = c.x.iter().copied().fold(0.0, f64::max).sqrt();
     let mut share = 0.0;
     let mut worst: Option<(usize, f64)> = None;
@@ -592,6 +627,67 @@ fn reduction(
         near: near_singularity(inp.g, &st.mk).map(|x| x.0),
         at_mm: grid.s[jw] * inp.length_mm,
     })
+}
+
+/// The share of an axis's jerk limit the cubic term `|q'''|·ṙ³` of its jerk may take at the
+/// speed cap (dimensionless): cruising there leaves the rest for r's own jerk.
+pub const CUBIC_SHARE: f64 = 0.5;
+
+/// The speed caps `cap` lowered at every node to their lowest within the distance r travels
+/// in `tf` at the plan's speed √`x` there, either side.
+fn erode(s: &[f64], cap: &[f64], x: &[f64], tf: f64) -> Vec<f64> {
+    let m = s.len();
+    let mut out = vec![0.0; m];
+    for j in 0..m {
+        let w = x[j].max(0.0).sqrt() * tf;
+        let mut low = cap[j];
+        let mut k = j;
+        while k > 0 && s[j] - s[k - 1] <= w {
+            k -= 1;
+            low = low.min(cap[k]);
+        }
+        let mut k = j;
+        while k + 1 < m && s[k + 1] - s[j] <= w {
+            k += 1;
+            low = low.min(cap[k]);
+        }
+        out[j] = low;
+    }
+    out
+}
+
+/// q''' at the nodes from the differences of q''.
+fn third(s: &[f64], d2: &[[f64; 6]]) -> Vec<[f64; 6]> {
+    let m = s.len();
+    let mut d3 = vec![[0.0; 6]; m];
+    for j in 0..m {
+        let (a, b) = (j.saturating_sub(1), (j + 1).min(m - 1));
+        let h = s[b] - s[a];
+        if h > 0.0 {
+            for i in 0..6 {
+                d3[j][i] = (d2[b][i] - d2[a][i]) / h;
+            }
+        }
+    }
+    d3
+}
+
+/// Speed caps (on x = ṙ²) that keep the cubic jerk term `|q'''ᵢ|·ṙ³` within
+/// [`CUBIC_SHARE`] of each axis's jerk limit.
+fn jerk_caps(d3: &[[f64; 6]], axis_jerk: &[f64; 6], factor: &[f64]) -> Vec<f64> {
+    d3.iter()
+        .zip(factor)
+        .map(|(q3, f)| {
+            let mut cap = f64::INFINITY;
+            for i in 0..6 {
+                if q3[i].abs() > 0.0 {
+                    let v = (CUBIC_SHARE * axis_jerk[i] * f / q3[i].abs()).cbrt();
+                    cap = cap.min(v * v);
+                }
+            }
+            cap
+        })
+        .collect()
 }
 
 /// The largest orientation deviation (deg) the wrist patches of `mv` make.

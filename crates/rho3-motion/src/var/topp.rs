@@ -156,44 +156,22 @@ pub struct Empty {
 }
 
 /// TOPP-RA on the grid `s` with derivatives `d1`, `d2`; `factor[j]` (≤ 1) scales the axis
-/// limits at node j (the planner's margin and its repairs).
+/// limits at node j (the planner's margin and its repairs); `extra_cap[j]` bounds x there
+/// besides (the S-curve's caps; infinite for none).
 pub fn topp(
     s: &[f64],
     d1: &[[f64; 6]],
     d2: &[[f64; 6]],
     factor: &[f64],
     lim: &RLimits,
-    erode_s: f64,
+    extra_cap: &[f64],
 ) -> Result<Topp, Empty> {
     let m = s.len() - 1;
     let mut stages: Vec<Stage> = (0..=m)
         .map(|j| Stage::new(lim, &d1[j], &d2[j], factor[j]))
         .collect();
-    if erode_s > 0.0 {
-        // Each node's speed cap lowered to the lowest within the distance r travels at that
-        // cap in `erode_s` either side: a moving average over `erode_s` then stays below
-        // the cap wherever it is evaluated.
-        let caps: Vec<f64> = stages.iter().map(|st| st.xmax).collect();
-        let mut lo = 0;
-        let mut hi = 0;
-        for j in 0..=m {
-            let w = caps[j].sqrt() * erode_s;
-            while s[j] - s[lo] > w {
-                lo += 1;
-            }
-            while lo > 0 && s[j] - s[lo - 1] <= w {
-                lo -= 1;
-            }
-            hi = hi.max(j);
-            while hi < m && s[hi + 1] - s[j] <= w {
-                hi += 1;
-            }
-            while hi > j && s[hi] - s[j] > w {
-                hi -= 1;
-            }
-            let low = caps[lo..=hi].iter().copied().fold(f64::INFINITY, f64::min);
-            stages[j].xmax = stages[j].xmax.min(low);
-        }
+    for (st, cap) in stages.iter_mut().zip(extra_cap) {
+        st.xmax = st.xmax.min(*cap);
     }
     let mut lo = vec![0.0; m + 1];
     let mut hi = vec![0.0; m + 1];
@@ -256,7 +234,15 @@ mod tests {
             axis_vel: None,
             axis_acc: [0.0; 6],
         };
-        let p = topp(&s, &z, &z, &vec![1.0; m + 1], &lim, 0.0).unwrap();
+        let p = topp(
+            &s,
+            &z,
+            &z,
+            &vec![1.0; m + 1],
+            &lim,
+            &vec![f64::INFINITY; m + 1],
+        )
+        .unwrap();
         let t = p.times(&s);
         assert!((t[m] - 1.5).abs() < 1e-9, "{}", t[m]);
         assert!(p.x.iter().all(|&x| x <= 1.0 + 1e-12));
@@ -283,7 +269,15 @@ mod tests {
             axis_vel: Some([50.0, 1.0, 1.0, 1.0, 1.0, 1.0]),
             axis_acc: [1e9; 6],
         };
-        let p = topp(&s, &d1, &z, &vec![1.0; m + 1], &lim, 0.0).unwrap();
+        let p = topp(
+            &s,
+            &d1,
+            &z,
+            &vec![1.0; m + 1],
+            &lim,
+            &vec![f64::INFINITY; m + 1],
+        )
+        .unwrap();
         for j in 0..=m {
             if (0.4..=0.6).contains(&s[j]) {
                 assert!(p.x[j].sqrt() <= 0.5 + 1e-9, "r {}: {}", s[j], p.x[j].sqrt());
