@@ -238,3 +238,55 @@ fn wrist_crossings_bend_the_orientation_within_the_tolerance_and_keep_speed() {
         2 * cases.len()
     );
 }
+
+#[test]
+fn var_runs_through_blended_chains_within_every_limit() {
+    // Across the front of the robot and back, 450–900 mm from axis 1, blended at every
+    // corner: under constant axis 1 breaks its limits on the first LIN.
+    let chain = |profile: &str, cp_vel: &str| {
+        format!(
+            "[program]\nname = \"chain\"\nprofile = \"{profile}\"\n[start]\naxes_deg = [-45.0, 10.0, 20.0, 0.0, 60.0, 0.0]\n\
+             [defaults]\nspeed_mm_s = 1500\ncp_vel = \"{cp_vel}\"\napprox = {{ dis_mm = 100.0 }}\n\
+             [[move]]\ntype = \"ptp\"\npose = [450.0, -800.0, 1200.0, 0.0, 0.0, 180.0]\nspeed_pct = 60\n\
+             [[move]]\ntype = \"lin\"\nto = [450.0, 800.0, 1200.0, 0.0, 0.0, 180.0]\n\
+             [[move]]\ntype = \"lin\"\nto = [900.0, 800.0, 1000.0, 20.0, 0.0, 180.0]\n\
+             [[move]]\ntype = \"circ\"\nvia = [1100.0, 0.0, 1100.0]\nto = [600.0, -700.0, 1250.0, -10.0, 0.0, 180.0]\n\
+             [[move]]\ntype = \"lin\"\nto = [500.0, 600.0, 1200.0, 0.0, 0.0, 180.0]\n"
+        )
+    };
+    for profile in ["trapezoid", "scurve"] {
+        let rc = go(&chain(profile, "constant"));
+        assert!(rc.stop.is_some(), "{profile}: constant must stop");
+        let rv = go(&chain(profile, "var"));
+        assert!(rv.stop.is_none(), "{profile}: {:?}", rv.stop);
+        check_limits(&rv, &format!("{profile} chain"), profile == "scurve", None);
+        let blended = rv
+            .moves
+            .iter()
+            .filter(|m| matches!(m.applied, rho3_motion::approx::Applied::Blended { .. }))
+            .count();
+        let reduced = rv
+            .moves
+            .iter()
+            .filter(|m| m.var.as_ref().is_some_and(|v| v.reduction.is_some()))
+            .count();
+        eprintln!(
+            "{profile} chain: {blended} blends, {reduced} moves reduced, {:.3} s",
+            rv.duration_s()
+        );
+        assert!(
+            blended >= 3 && reduced >= 1,
+            "{profile}: {blended} {reduced}"
+        );
+        // The path speed of the CP moves never exceeds the programmed 1500 mm/s, their
+        // blends included (the PTP's TCP speed and its joint-space window are not bound).
+        for x in rv.records[1..].iter().filter(|x| x.move_no >= 2) {
+            assert!(
+                x.tcp_speed <= 1500.0 * (1.0 + TOL),
+                "cycle {}: {}",
+                x.cycle,
+                x.tcp_speed
+            );
+        }
+    }
+}

@@ -13,9 +13,11 @@
 //! 3. **TOPP-RA** on that grid ([`topp`]) with the axis limits less a margin of
 //!    [`VAR_MARGIN`]: the fastest x = ṙ² at every node.
 //! 4. **Samples.** The trapezoid: r(t) from the nodes (u constant between them). The S-curve:
-//!    that r(t) through a moving-average filter of length `T_f` ([`smooth_time`]), which
-//!    bounds r's jerk by the acceleration's range over `T_f` and adds `T_f` to the move.
-//!    Then, as every move, N = ceil(T/Δt) cycles, stretched to fit.
+//!    a jerk-limited tracker rides TOPP-RA's speed with a short look-ahead (`jerk`), TOPP-RA
+//!    carrying speed caps from the cubic jerk term `|q'''|·ṙ³`; should its plan still break
+//!    a limit after [`TRACK_REPAIRS`] repairs, the TOPP-RA profile through a moving average of
+//!    length `T_f` ([`smooth_time`]) instead, its speed caps eroded by `T_f`: slower, and
+//!    within every limit. Then, as every move, N = ceil(T/Δt) cycles, stretched to fit.
 //! 5. **Dry run** of every cycle, with the run's own checks (axis speed, acceleration, jerk,
 //!    `[joints]`) and three cycles at rest after the end. A cycle over a limit (the grid's
 //!    finite differences are not the cycle's) tightens the axis limits around its place by
@@ -29,6 +31,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod grid;
+mod jerk;
 pub mod law;
 pub mod sing;
 pub mod topp;
@@ -43,7 +46,7 @@ use rho3_t35::TTRAFO_GLOBAL;
 
 use crate::limits::soft_limit;
 use grid::{Grid, GridFailure};
-use topp::{topp, RLimits, Topp};
+use topp::{topp, RLimits, Stage, Topp};
 
 pub use law::{Cp, CpVel, Law};
 
@@ -57,6 +60,9 @@ pub const MAX_REPAIRS: usize = 24;
 /// A node counts as reduced when its planned path speed is below the programmed speed's
 /// plan by more than this fraction (dimensionless).
 pub const REDUCED_REL: f64 = 0.02;
+/// Repairs of the S-curve's jerk-limited tracker before the planner falls back to the
+/// filtered plan.
+pub const TRACK_REPAIRS: usize = 16;
 /// Cycles at rest after the end that the dry run checks (the backward differences of the
 /// S-curve jerk reach three cycles back).
 pub const HOLD_CYCLES: u32 = 3;
@@ -416,6 +422,29 @@ fn sample(pieces: &Pieces<'_>, tf: f64, ipo: f64) -> Option<(Vec<f64>, Vec<f64>,
     Some((r, rate, total))
 }
 
+/// The samples of a profile `at(t) → (r, ṙ)` of `total` s on the IPO grid: N = ceil(T/Δt)
+/// cycles, stretched to fit (r(N) = 1.0 exactly).
+fn sample_fn(
+    at: impl Fn(f64) -> (f64, f64),
+    total: f64,
+    ipo: f64,
+) -> Option<(Vec<f64>, Vec<f64>, f64)> {
+    let n = (total / ipo).ceil();
+    if !(n.is_finite() && n <= MAX_CYCLES as f64) {
+        return None;
+    }
+    let n = (n as u32).max(1);
+    let scale = total / (n as f64 * ipo);
+    let mut r = Vec::with_capacity(n as usize + 1);
+    let mut rate = Vec::with_capacity(n as usize + 1);
+    for k in 0..=n {
+        let (rk, vk) = at(k as f64 * ipo * scale);
+        r.push(if k == n { 1.0 } else { rk.clamp(0.0, 1.0) });
+        rate.push(if k == n { 0.0 } else { vk * scale });
+    }
+    Some((r, rate, total))
+}
+
 /// Plans the samples of `mv` under `cp_vel = "var"` (see the module text); `None` when the
 /// programmed speed holds (its time law is then the plan, unchanged).
 pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError> {
@@ -463,7 +492,17 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
     let mut factor = vec![1.0 - VAR_MARGIN; m + 1];
     let d3 = third(&grid.s, &grid.d2);
     let mut last: Option<Violation> = None;
-    for attempt in 1..=MAX_REPAIRS + 1 {
+    // Under the S-curve the jerk-limited tracker first; should its plan still break a limit
+    // after TRACK_REPAIRS repairs, the filtered plan (slower, and always within them).
+    let mut tracker = law.profile == Profile::SCurve;
+    let mut attempt = 0;
+    while attempt <= MAX_REPAIRS {
+        attempt += 1;
+        if tracker && attempt > TRACK_REPAIRS + 1 {
+            tracker = false;
+            attempt = 1;
+            factor.fill(1.0 - VAR_MARGIN);
+        }
         let caps = match law.profile {
             Profile::Trapezoid => vec![f64::INFINITY; m + 1],
             Profile::SCurve => jerk_caps(&d3, &inp.axis.jerk, &factor),
@@ -475,7 +514,7 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 near: near_singularity(inp.g, &st.mk).map(|x| x.0),
             }
         };
-        let caps = if tf > 0.0 {
+        let caps = if tf > 0.0 && !tracker {
             // The S-curve's filter averages the speed over tf: every node's cap lowered to the
             // lowest plan within the distance the plan travels in tf either side.
             let first =
@@ -505,7 +544,36 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
             }
         })?;
         let pieces = Pieces::new(&grid.s, &p);
-        let Some((r, rate, duration)) = sample(&pieces, tf, law.ipo) else {
+        let sampled = if tracker {
+            let stages: Vec<Stage> = (0..=m)
+                .map(|j| Stage::new(&lim, &grid.d1[j], &grid.d2[j], factor[j]))
+                .collect();
+            let bound = jerk::Bound {
+                s: &grid.s,
+                x: &p.x,
+                d1: &grid.d1,
+                d2: &grid.d2,
+                d3: &d3,
+                stages: &stages,
+                r_jerk: law.jerk,
+                axis_jerk: inp.axis.jerk,
+                factor: &factor,
+                end: end_stop(&grid, &lim, law.jerk, &inp.axis.jerk, &factor),
+            };
+            match jerk::plan(&bound, law.ipo) {
+                Some(tr) => sample_fn(|t| tr.at(t), tr.duration(), law.ipo),
+                None => {
+                    // It stalled: the filtered plan from here on.
+                    tracker = false;
+                    attempt = 0;
+                    factor.fill(1.0 - VAR_MARGIN);
+                    continue;
+                }
+            }
+        } else {
+            sample(&pieces, tf, law.ipo)
+        };
+        let Some((r, rate, duration)) = sampled else {
             let j = slowest(&p.x);
             let st = &grid.st[j];
             return Err(VarError::TooLong {
@@ -536,7 +604,11 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 // Tighten around the cycle, the three before it (its differences) and, under
                 // the S-curve, the filter's length before them (the average reaches back).
                 let k = v.k as usize;
-                let back = (tf / law.ipo).ceil() as usize;
+                let back = if law.profile == Profile::SCurve {
+                    (tf / law.ipo).ceil() as usize
+                } else {
+                    0
+                };
                 let lo_k = k.saturating_sub(4 + back);
                 let hi_k = (k + 2).min(r.len() - 1);
                 let (a, b) = (r[lo_k], r[hi_k]);
@@ -656,6 +728,28 @@ fn erode(s: &[f64], cap: &[f64], x: &[f64], tf: f64) -> Vec<f64> {
     out
 }
 
+/// The S-curve stop into the end (deceleration, jerk; r units): the end node's deceleration
+/// at rest (its axes' accelerations over q', r's own) and its jerk at rest.
+fn end_stop(
+    grid: &Grid,
+    lim: &RLimits,
+    r_jerk: f64,
+    axis_jerk: &[f64; 6],
+    factor: &[f64],
+) -> (f64, f64) {
+    let m = grid.intervals();
+    let st = Stage::new(lim, &grid.d1[m], &grid.d2[m], factor[m]);
+    let dd = (-st.u_range(0.0).0).max(1e-12);
+    let mut jj = r_jerk;
+    for i in 0..6 {
+        let c = grid.d1[m][i].abs();
+        if c > 1e-12 {
+            jj = jj.min(axis_jerk[i] * factor[m] / c);
+        }
+    }
+    (dd, jj)
+}
+
 /// q''' at the nodes from the differences of q''.
 fn third(s: &[f64], d2: &[[f64; 6]]) -> Vec<[f64; 6]> {
     let m = s.len();
@@ -681,7 +775,7 @@ fn jerk_caps(d3: &[[f64; 6]], axis_jerk: &[f64; 6], factor: &[f64]) -> Vec<f64> 
             let mut cap = f64::INFINITY;
             for i in 0..6 {
                 if q3[i].abs() > 0.0 {
-                    let v = (CUBIC_SHARE * axis_jerk[i] * f / q3[i].abs()).cbrt();
+                    let v = libm::cbrt(CUBIC_SHARE * axis_jerk[i] * f / q3[i].abs());
                     cap = cap.min(v * v);
                 }
             }

@@ -50,7 +50,7 @@ struct Line {
 }
 
 /// The bounds on u at one node as lines in x, and the bound on x alone.
-struct Stage {
+pub(super) struct Stage {
     lower: [Line; 8],
     nl: usize,
     upper: [Line; 8],
@@ -59,7 +59,7 @@ struct Stage {
 }
 
 impl Stage {
-    fn new(lim: &RLimits, d1: &[f64; 6], d2: &[f64; 6], factor: f64) -> Stage {
+    pub(super) fn new(lim: &RLimits, d1: &[f64; 6], d2: &[f64; 6], factor: f64) -> Stage {
         let mut st = Stage {
             lower: [Line { p: 0.0, s: 0.0 }; 8],
             nl: 0,
@@ -122,6 +122,19 @@ impl Stage {
             }
         }
         (xl <= xh).then_some((xl, xh))
+    }
+
+    /// The range of u the node's own constraints allow at x (lower, upper).
+    pub(super) fn u_range(&self, x: f64) -> (f64, f64) {
+        let mut lo = f64::NEG_INFINITY;
+        let mut hi = f64::INFINITY;
+        for h in &self.upper[..self.nu] {
+            hi = hi.min(h.p + h.s * x);
+        }
+        for l in &self.lower[..self.nl] {
+            lo = lo.max(l.p + l.s * x);
+        }
+        (lo, hi)
     }
 
     /// The largest u at x with `x + 2·ds·u` in `[lo, hi]`.
