@@ -15,7 +15,10 @@
 //! cycle 117"), keeping every cycle up to there; a CP target out of
 //! reach or range stops it before the move. Moves blend as the program asks ([`approx`]):
 //! the look-ahead ([`lookahead`]) sizes and dry-runs each blend window so that every limit
-//! holds. [`report`] gives the run's summary table and per-cycle CSV as `rho3 run` prints
+//! holds. Under `cp_vel = "var"` ([`var`]) a CP move's path speed is planned ahead within
+//! every limit (TOPP-RA on its joint path, every cycle dry-run) and reduced only where it must
+//! be, instead of stopping; `sing_ori_tol_deg` bends the orientation near θ5 = 0 within a
+//! tolerance so that the wrist passes. [`report`] gives the run's summary table and per-cycle CSV as `rho3 run` prints
 //! and writes them; [`Program::single_move`] makes the program of one LIN or CIRC move.
 //! Method and decisions: `docs/cp-motion.md`.
 //!

@@ -11,6 +11,7 @@
 //! limit or a software limit switch or whose transformation fails, or at a move that cannot
 //! be planned; everything up to there is kept, the stopping cycle included.
 //!
+//! [`cp_step`]: rho3_t35::cp::cp_step
 //! [`cp_blend_step`]: rho3_t35::blend::cp_blend_step
 //! [`ptp_blend_step`]: rho3_t35::blend::ptp_blend_step
 

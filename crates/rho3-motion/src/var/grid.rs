@@ -33,7 +33,7 @@ const UNLIMITED: AxisLimits = AxisLimits {
 /// The joint path at the nodes.
 #[derive(Clone, Debug)]
 pub struct Grid {
-    /// The path parameter of each node, 0 = s[0] < … < s[M] = 1.
+    /// The path parameter of each node, `0 = s[0] < … < s[M] = 1`.
     pub s: Vec<f64>,
     /// The state after each node's step (axes and O, A, T: the next node's old values).
     pub st: Vec<AxisState>,

@@ -10,10 +10,10 @@
 //!    refined until no axis moves more than 0.25° between nodes, with q'(r) and q''(r). A
 //!    transformation failure, a software limit switch or a jump of an axis on the path means
 //!    no speed passes: the move stops before it moves, naming the place and the cause.
-//! 3. **TOPP-RA** on that grid ([`topp`]) with the axis limits less a margin of
+//! 3. **TOPP-RA** on that grid ([`mod@topp`]) with the axis limits less a margin of
 //!    [`VAR_MARGIN`]: the fastest x = ṙ² at every node.
 //! 4. **Samples.** The trapezoid: r(t) from the nodes (u constant between them). The S-curve:
-//!    a jerk-limited tracker rides TOPP-RA's speed with a short look-ahead (`jerk`), TOPP-RA
+//!    a jerk-limited tracker rides TOPP-RA's speed with a short look-ahead (module `jerk`), TOPP-RA
 //!    carrying speed caps from the cubic jerk term `|q'''|·ṙ³`; should its plan still break
 //!    a limit after [`TRACK_REPAIRS`] repairs, the TOPP-RA profile through a moving average of
 //!    length `T_f` ([`smooth_time`]) instead, its speed caps eroded by `T_f`: slower, and
@@ -53,6 +53,9 @@ pub use law::{Cp, CpVel, Law};
 /// The margin (dimensionless) of the axis limits the planner plans to: 0.5 %, for the
 /// difference between the grid's derivatives and the cycles' backward differences.
 pub const VAR_MARGIN: f64 = 0.005;
+/// The S-curve tracker's margin (dimensionless): 3 %, for its look-ahead's approximations of
+/// the axes' acceleration and jerk between the nodes (fewer repairs).
+pub const TRACK_MARGIN: f64 = 0.03;
 /// Each repair scales the axis limits around a cycle that broke one by this factor.
 pub const REPAIR_FACTOR: f64 = 0.9;
 /// Most repairs of one plan.
@@ -70,7 +73,7 @@ pub const HOLD_CYCLES: u32 = 3;
 /// The samples the planner wrote for one move.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VarLaw {
-    /// r at every sample, r[0] = 0, r[N] = 1.0 exactly.
+    /// r at every sample, `r[0] = 0`, `r[N] = 1.0` exactly.
     pub r: Vec<f64>,
     /// dr/dt at every sample, controller clock (1/s).
     pub rate: Vec<f64>,
@@ -489,12 +492,13 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         Profile::SCurve => smooth_time(mv, inp.axis),
     };
     let m = grid.intervals();
-    let mut factor = vec![1.0 - VAR_MARGIN; m + 1];
+    let mut tracker = law.profile == Profile::SCurve;
+    let margin = if tracker { TRACK_MARGIN } else { VAR_MARGIN };
+    let mut factor = vec![1.0 - margin; m + 1];
     let d3 = third(&grid.s, &grid.d2);
     let mut last: Option<Violation> = None;
     // Under the S-curve the jerk-limited tracker first; should its plan still break a limit
     // after TRACK_REPAIRS repairs, the filtered plan (slower, and always within them).
-    let mut tracker = law.profile == Profile::SCurve;
     let mut attempt = 0;
     while attempt <= MAX_REPAIRS {
         attempt += 1;
