@@ -118,10 +118,11 @@ pub fn onto_wrist_set(g: &TTRAFO_GLOBAL, mk: &REALFELD) -> Option<REALFELD> {
     // Keep θ4 + θ6 (the orientation on the set depends on it alone) and θ4, set θ5 = 0.
     th[4] -= t5;
     let back = cp.decouple(&th, &m);
+    // Only MK5 and MK6 move (θ5, and θ6 through the coupling); axes 1–4 stay as given, bit
+    // for bit.
     let mut out = *mk;
-    for i in 0..6 {
-        out[i] = back[i] * RAD_TO_DEG;
-    }
+    out[4] = back[4] * RAD_TO_DEG;
+    out[5] = back[5] * RAD_TO_DEG;
     Some(out)
 }
 
@@ -164,12 +165,14 @@ mod tests {
             delta: [0.0, 0.01, 0.0],
         };
         assert_eq!(p.weight(0.5), 1.0);
-        assert_eq!(p.weight(0.6), 0.0);
+        // At the edge u = ±1 (up to the rounding of r − r0) and beyond it, nothing.
+        assert!(p.weight(0.6) < 1e-30);
+        assert_eq!(p.weight(0.61), 0.0);
         assert_eq!(p.weight(0.39), 0.0);
         // Symmetric, falling, and flat at the edges (β ~ (2·(1 − |u|))⁴ there).
         assert!((p.weight(0.45) - p.weight(0.55)).abs() < 1e-15);
-        assert!(p.weight(0.45) > p.weight(0.47 + 0.05));
-        assert!(p.weight(0.5999) < 1e-13);
+        assert!(p.weight(0.52) > p.weight(0.45) && p.weight(0.45) > p.weight(0.58));
+        assert!(p.weight(0.5999) < 2e-11);
         let t = Frame::IDENTITY;
         let bent = p.apply(&t, 0.5);
         assert!((rot_angle_between(&bent.r, &t.r) - 0.01).abs() < 1e-15);
