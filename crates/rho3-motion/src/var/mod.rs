@@ -399,30 +399,18 @@ pub fn smooth_time(mv: &CpMove, axis: &AxisLimits) -> f64 {
 }
 
 /// The samples of `pieces` (the S-curve: through the moving average of `tf` s) on the IPO
-/// grid: N = ceil(T/Δt) cycles, stretched to fit.
+/// grid, by [`sample_fn`].
 fn sample(pieces: &Pieces<'_>, tf: f64, ipo: f64) -> Option<(Vec<f64>, Vec<f64>, f64)> {
-    let total = pieces.duration() + tf;
-    let n = (total / ipo).ceil();
-    if !(n.is_finite() && n <= MAX_CYCLES as f64) {
-        return None;
-    }
-    let n = (n as u32).max(1);
-    let scale = total / (n as f64 * ipo);
-    let mut r = Vec::with_capacity(n as usize + 1);
-    let mut rate = Vec::with_capacity(n as usize + 1);
-    for k in 0..=n {
-        let t = k as f64 * ipo * scale;
-        let (rk, vk) = if tf > 0.0 {
+    let at = |t: f64| {
+        if tf > 0.0 {
             let a = (pieces.integral(t) - pieces.integral(t - tf)) / tf;
             let v = (pieces.at(t).0 - pieces.at(t - tf).0) / tf;
             (a, v)
         } else {
             pieces.at(t)
-        };
-        r.push(if k == n { 1.0 } else { rk.clamp(0.0, 1.0) });
-        rate.push(if k == n { 0.0 } else { vk * scale });
-    }
-    Some((r, rate, total))
+        }
+    };
+    sample_fn(at, pieces.duration() + tf, ipo)
 }
 
 /// The samples of a profile `at(t) → (r, ṙ)` of `total` s on the IPO grid: N = ceil(T/Δt)
