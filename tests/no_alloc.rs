@@ -12,7 +12,9 @@
 
 use rho3_t35::blend::{cp_blend_step, mixed_blend_step, ptp_blend_step};
 use rho3_t35::consts::{DEFAULT_MAX_ITER, DEFAULT_TOL_POS, DEG_TO_RAD};
-use rho3_t35::cp::{cp_step, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Dyn, PtpMove};
+use rho3_t35::cp::{
+    cp_step, cp_step_at, ptp_step, AxisLimits, AxisState, CpLimits, CpMove, Dyn, PtpMove,
+};
 use rho3_t35::df_lin::Ori;
 use rho3_t35::frame::Frame;
 use rho3_t35::timelaw::Profile;
@@ -308,5 +310,67 @@ fn one_interpolation_cycle_allocates_nothing() {
             std::hint::black_box(&s);
         });
         assert_eq!(m.count_total, 0, "a blend step allocated, window cycle {j}");
+    }
+}
+
+#[test]
+fn a_var_cycle_and_a_bent_cycle_allocate_nothing() {
+    // A LIN whose programmed speed breaks slow axis limits, planned ahead (cp_vel = var, the
+    // plan allocates before the move), with a wrist patch: every cycle from the table
+    // through cp_step_at allocates nothing.
+    let mut t35 = slot();
+    let mk1 = field(&[10.0, 20.0, -30.0, 40.0, 50.0, 60.0, 5.0, -7.0]);
+    let mk2 = field(&[25.0, 10.0, -15.0, 20.0, 65.0, 80.0, 5.0, -7.0]);
+    let (t1, oat1) = tcp(&mut t35, &mk1);
+    let (t2, _) = tcp(&mut t35, &mk2);
+    let axis = AxisLimits {
+        vel: [20.0; 6],
+        acc: [100.0; 6],
+        jerk: [1000.0; 6],
+    };
+    let lim = rho3_motion::program::default_limits();
+    let g = t35.slot_mut(1).unwrap();
+    for profile in [Profile::Trapezoid, Profile::SCurve] {
+        let mut mv = CpMove::plan(
+            g,
+            &mk1,
+            &t1,
+            None,
+            &t2,
+            Ori::Var,
+            &lim,
+            &axis,
+            profile,
+            100.0,
+            0.012,
+        )
+        .unwrap();
+        mv.patches[0] = Some(rho3_t35::sing::WristPatch {
+            r0: 0.5,
+            half_width: 0.2,
+            delta: [0.0, 1e-3, 0.0],
+        });
+        let st0 = AxisState::at_rest(mk1, oat1);
+        let inp = rho3_motion::var::VarInput {
+            g,
+            start: &st0,
+            axis: &axis,
+            joints: None,
+            length_mm: rho3_motion::lookahead::length(&mv),
+        };
+        let law = rho3_motion::var::plan(&inp, &mv)
+            .unwrap()
+            .expect("the programmed speed breaks the slow limits");
+        let mut st = st0;
+        for (k, r) in law.r.iter().enumerate().skip(1) {
+            let m = allocation_counter::measure(|| {
+                let step = cp_step_at(g, &mv, *r, &mut st, &axis);
+                std::hint::black_box(&step);
+            });
+            assert_eq!(
+                m.count_total, 0,
+                "{profile:?}: cp_step_at allocated at cycle {k}"
+            );
+        }
     }
 }
