@@ -102,6 +102,16 @@ fn cost(profile: Profile) {
             assert!(matches!(p, Ok(Some(_))));
         }
         plan_ms.push(median(&mut t));
+        if std::env::var("RHO3_COST_EACH").is_ok() {
+            eprintln!(
+                "case {} ({}): {:.3} ms, {} attempts, {:.3} s",
+                c.id,
+                c.near.name(),
+                plan_ms[plan_ms.len() - 1],
+                law.attempts,
+                law.duration
+            );
+        }
         for _ in 0..20 {
             let (mut gv, mut sv) = (g, st);
             for r in &law.r[1..] {
