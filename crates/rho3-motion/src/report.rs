@@ -140,8 +140,9 @@ pub fn summary(run: &Run, prog: &str, md: &str, profile: Profile) -> String {
     if !bends.is_empty() {
         let _ = writeln!(
             s,
-            "wrist singularity (sing_ori_tol_deg): {} moves bent, largest orientation deviation {:.4} deg",
+            "wrist singularity (sing_ori_tol_deg): {} of {} moves bent, largest orientation deviation {:.4} deg",
             bends.len(),
+            run.moves.len(),
             bends.iter().copied().fold(0.0, f64::max)
         );
     }
