@@ -300,20 +300,6 @@ fn place(g: &TTRAFO_GLOBAL, mv: &CpMove, r: f64, length_mm: f64, oat: &[f64; 3])
     }
 }
 
-/// The time-law samples of a move (its programmed speed) as a table.
-fn fixed_table(mv: &CpMove) -> VarLaw {
-    let law = &mv.law;
-    let n = law.cycles;
-    VarLaw {
-        r: (0..=n).map(|k| law.r_sample(k)).collect(),
-        rate: (0..=n).map(|k| Law::rate_at(law, k)).collect(),
-        ipo: law.ipo,
-        duration: law.duration,
-        reduction: None,
-        attempts: 1,
-    }
-}
-
 /// The profile between the grid's nodes: r(t) with u constant over each interval.
 struct Pieces<'a> {
     s: &'a [f64],
@@ -441,8 +427,8 @@ fn sample_fn(
 pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError> {
     let len = inp.length_mm;
     let oat0 = inp.start.oat;
-    let fixed = fixed_table(mv);
-    if dry_run(inp, mv, &fixed.r, false).is_ok() {
+    let fixed: Vec<f64> = (0..=mv.law.cycles).map(|k| mv.law.r_sample(k)).collect();
+    if dry_run(inp, mv, &fixed, false).is_ok() {
         return Ok(None);
     }
     let grid = Grid::build(inp.g, mv, inp.start, len).map_err(|e| match e {
@@ -499,18 +485,19 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
             Profile::Trapezoid => vec![f64::INFINITY; m + 1],
             Profile::SCurve => jerk_caps(&d3, &inp.axis.jerk, &factor),
         };
-        let plan_err = |e: topp::Empty| {
-            let st = &grid.st[e.node];
+        // A plan over MAX_CYCLES (or an empty controllable set), named at node j.
+        let too_long = |j: usize| {
+            let st = &grid.st[j];
             VarError::TooLong {
-                place: place(inp.g, mv, grid.s[e.node], len, &st.oat),
+                place: place(inp.g, mv, grid.s[j], len, &st.oat),
                 near: near_singularity(inp.g, &st.mk).map(|x| x.0),
             }
         };
         let caps = if tf > 0.0 && !tracker {
             // The S-curve's filter averages the speed over tf: every node's cap lowered to the
             // lowest plan within the distance the plan travels in tf either side.
-            let first =
-                topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps).map_err(plan_err)?;
+            let first = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps)
+                .map_err(|e| too_long(e.node))?;
             let speed: Vec<f64> = (0..=m)
                 .map(|j| {
                     let mut c = caps[j].min(lim.vel * lim.vel);
@@ -528,14 +515,8 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         } else {
             caps
         };
-        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps).map_err(|e| {
-            let st = &grid.st[e.node];
-            VarError::TooLong {
-                place: place(inp.g, mv, grid.s[e.node], len, &st.oat),
-                near: near_singularity(inp.g, &st.mk).map(|x| x.0),
-            }
-        })?;
-        let pieces = Pieces::new(&grid.s, &p);
+        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps)
+            .map_err(|e| too_long(e.node))?;
         let sampled = if tracker {
             let stages: Vec<Stage> = (0..=m)
                 .map(|j| Stage::new(&lim, &grid.d1[j], &grid.d2[j], factor[j]))
@@ -563,15 +544,10 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 }
             }
         } else {
-            sample(&pieces, tf, law.ipo)
+            sample(&Pieces::new(&grid.s, &p), tf, law.ipo)
         };
         let Some((r, rate, duration)) = sampled else {
-            let j = slowest(&p.x);
-            let st = &grid.st[j];
-            return Err(VarError::TooLong {
-                place: place(inp.g, mv, grid.s[j], len, &st.oat),
-                near: near_singularity(inp.g, &st.mk).map(|x| x.0),
-            });
+            return Err(too_long(slowest(&p.x)));
         };
         match dry_run(inp, mv, &r, true) {
             Ok(()) => {
@@ -596,11 +572,7 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 // Tighten around the cycle, the three before it (its differences) and, under
                 // the S-curve, the filter's length before them (the average reaches back).
                 let k = v.k as usize;
-                let back = if law.profile == Profile::SCurve {
-                    (tf / law.ipo).ceil() as usize
-                } else {
-                    0
-                };
+                let back = (tf / law.ipo).ceil() as usize;
                 let lo_k = k.saturating_sub(4 + back);
                 let hi_k = (k + 2).min(r.len() - 1);
                 let (a, b) = (r[lo_k], r[hi_k]);
@@ -615,13 +587,9 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
     }
     let v = last.expect("at least one attempt failed");
     Err(VarError::Unrepaired {
-        place: place(inp.g, mv, fixed_r(mv, v.k), len, &oat0),
+        place: place(inp.g, mv, mv.law.r_sample(v.k), len, &oat0),
         message: v.message,
     })
-}
-
-fn fixed_r(mv: &CpMove, k: u32) -> f64 {
-    mv.law.r_sample(k.min(mv.law.cycles))
 }
 
 fn slowest(x: &[f64]) -> usize {
