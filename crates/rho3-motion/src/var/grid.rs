@@ -66,7 +66,14 @@ pub enum GridFailure {
     },
 }
 
-fn node(g: &mut TTRAFO_GLOBAL, mv: &CpMove, r: f64, from: &AxisState) -> Result<AxisState, Stop> {
+/// The cycle's own step at `r` from `from`, with no axis limit: the state reached, or the
+/// transformation's stop.
+pub(super) fn node(
+    g: &mut TTRAFO_GLOBAL,
+    mv: &CpMove,
+    r: f64,
+    from: &AxisState,
+) -> Result<AxisState, Stop> {
     let mut st = *from;
     let step = cp_step_at(g, mv, r, &mut st, &UNLIMITED);
     match step.stop {

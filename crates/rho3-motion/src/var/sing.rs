@@ -15,7 +15,7 @@
 //!    move's ends (which stay exact). Over the patch the tilt axis turns by a few degrees
 //!    instead of half a turn; outside it the unbent path's own turn is slow.
 
-use rho3_t35::cp::{cp_step_at, pose_rk, AxisLimits, AxisState, CpMove};
+use rho3_t35::cp::{pose_rk, AxisState, CpMove};
 use rho3_t35::frame::{mat_mul, mat_tmul, normalise, Frame};
 use rho3_t35::geom::norm;
 use rho3_t35::sing::{
@@ -41,18 +41,9 @@ pub const GOLDEN_STEPS: usize = 80;
 /// Refinements of δ.
 pub const DELTA_STEPS: usize = 6;
 
-const UNLIMITED: AxisLimits = AxisLimits {
-    vel: [f64::INFINITY; 6],
-    acc: [f64::INFINITY; 6],
-    jerk: [f64::INFINITY; 6],
-};
-
+/// The joint path's state at `r` from `from` (the grid's own step), if it solves.
 fn solve(g: &mut TTRAFO_GLOBAL, mv: &CpMove, r: f64, from: &AxisState) -> Option<AxisState> {
-    let mut st = *from;
-    cp_step_at(g, mv, r, &mut st, &UNLIMITED)
-        .stop
-        .is_none()
-        .then_some(st)
+    super::grid::node(g, mv, r, from).ok()
 }
 
 fn tilt(g: &TTRAFO_GLOBAL, mk: &REALFELD) -> f64 {
