@@ -229,26 +229,23 @@ impl Runner<'_> {
                 approx: mv.approx.map(|a| a.describe(is_ptp)),
                 applied: Applied::ExactStop,
                 var: match &planned {
-                    Planned::Cp(c) if c.cp_vel == CpVel::Var => Some(match &c.var {
-                        Some(v) => VarReport {
-                            reduction: v.reduction.clone(),
-                            planned_s: v.duration,
-                            attempts: v.attempts,
-                            r_limits: (c.mv.law.vel_max, c.mv.law.acc, c.mv.law.dec),
-                            fixed_s: c.mv.law.duration,
-                            prog_speed_mm_s: c.mv.law.vel_max * length(&c.mv),
+                    Planned::Cp(c) if c.cp_vel == CpVel::Var => {
+                        let law = &c.mv.law;
+                        // No table: the programmed speed held, its time law is the plan.
+                        let (reduction, planned_s, attempts) = match &c.var {
+                            Some(v) => (v.reduction.clone(), v.duration, v.attempts),
+                            None => (None, law.duration, 1),
+                        };
+                        Some(VarReport {
+                            reduction,
+                            planned_s,
+                            attempts,
+                            r_limits: (law.vel_max, law.acc, law.dec),
+                            fixed_s: law.duration,
+                            prog_speed_mm_s: law.vel_max * length(&c.mv),
                             plan_ns: c.plan_ns,
-                        },
-                        None => VarReport {
-                            reduction: None,
-                            planned_s: c.mv.law.duration,
-                            attempts: 1,
-                            r_limits: (c.mv.law.vel_max, c.mv.law.acc, c.mv.law.dec),
-                            fixed_s: c.mv.law.duration,
-                            prog_speed_mm_s: c.mv.law.vel_max * length(&c.mv),
-                            plan_ns: c.plan_ns,
-                        },
-                    }),
+                        })
+                    }
                     _ => None,
                 },
                 patch_deg: match &planned {
