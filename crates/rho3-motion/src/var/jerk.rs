@@ -84,7 +84,7 @@ impl Bound<'_> {
     }
 
     /// V(r) and its acceleration ½·dx/dr, under the S-curve stop into the end.
-    fn v_at(&self, r: f64) -> (f64, f64) {
+    fn bound(&self, r: f64) -> (f64, f64) {
         let j = self.node(r);
         let h = self.s[j + 1] - self.s[j];
         let w = ((r - self.s[j]) / h).clamp(0.0, 1.0);
@@ -114,29 +114,13 @@ impl Bound<'_> {
         }
         jm.max(JERK_FLOOR * self.r_jerk)
     }
-}
-
-/// The tracker's view of the bound.
-struct View<'a, 'b> {
-    b: &'a Bound<'b>,
-}
-
-impl View<'_, '_> {
-    /// The speed bound and its acceleration at r.
-    fn bound(&self, rho: f64) -> (f64, f64) {
-        self.b.v_at(rho)
-    }
 
     /// The acceleration range at r and speed v: the tighter of the interval's two nodes'.
     fn acc(&self, rho: f64, v: f64) -> (f64, f64) {
-        let j = self.b.node(rho);
-        let (l0, h0) = self.b.stages[j].u_range(v * v);
-        let (l1, h1) = self.b.stages[j + 1].u_range(v * v);
+        let j = self.node(rho);
+        let (l0, h0) = self.stages[j].u_range(v * v);
+        let (l1, h1) = self.stages[j + 1].u_range(v * v);
         (l0.max(l1), h0.min(h1))
-    }
-
-    fn jerk(&self, rho: f64, v: f64, a: f64) -> f64 {
-        self.b.jerk(rho, v, a)
     }
 
     /// Whether (ρ, v, a) can bend r̈ down at jerk `jd` to the bound's acceleration and stay
@@ -220,7 +204,7 @@ fn advance(st: &Step, dt: f64) -> (f64, f64, f64) {
 }
 
 /// Tracks from rest at r = 0 to r = 1; `None` on stalling or past [`TRACK_MAX_STEPS`].
-fn track(view: &View<'_, '_>, dt: f64) -> Option<Vec<Step>> {
+fn track(b: &Bound<'_>, dt: f64) -> Option<Vec<Step>> {
     let mut steps = Vec::new();
     let (mut r, mut v, mut a) = (0.0f64, 0.0f64, 0.0f64);
     let mut idle = 0;
@@ -228,10 +212,10 @@ fn track(view: &View<'_, '_>, dt: f64) -> Option<Vec<Step>> {
         if steps.len() >= TRACK_MAX_STEPS {
             return None;
         }
-        let jm = view.jerk(r, v, a);
+        let jm = b.jerk(r, v, a);
         let ok = |j: f64| {
             let (r1, v1, a1) = advance(&Step { r, v, a, j }, dt);
-            v1 >= 0.0 && view.safe(r1.min(1.0), v1, a1, jm)
+            v1 >= 0.0 && b.safe(r1.min(1.0), v1, a1, jm)
         };
         let mut j = if ok(jm) {
             jm
@@ -304,6 +288,6 @@ impl Tracked {
 /// stalls or would take over [`TRACK_MAX_STEPS`].
 pub(super) fn plan(b: &Bound<'_>, ipo: f64) -> Option<Tracked> {
     let dt = ipo * TRACK_DT_FRAC;
-    let steps = track(&View { b }, dt)?;
+    let steps = track(b, dt)?;
     Some(Tracked { steps, dt })
 }
