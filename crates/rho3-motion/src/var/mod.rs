@@ -13,11 +13,13 @@
 //! 3. **TOPP-RA** on that grid ([`mod@topp`]) with the axis limits less a margin of
 //!    [`VAR_MARGIN`]: the fastest x = ṙ² at every node.
 //! 4. **Samples.** The trapezoid: r(t) from the nodes (u constant between them). The S-curve:
-//!    a jerk-limited tracker rides TOPP-RA's speed with a short look-ahead (module `jerk`), TOPP-RA
-//!    carrying speed caps from the cubic jerk term `|q'''|·ṙ³`; should its plan still break
-//!    a limit after [`TRACK_REPAIRS`] repairs, the TOPP-RA profile through a moving average of
-//!    length `T_f` ([`smooth_time`]) instead, its speed caps eroded by `T_f`: slower, and
-//!    within every limit. Then, as every move, N = ceil(T/Δt) cycles, stretched to fit.
+//!    TOPP-RA carries speed caps from the cubic jerk term `|q'''|·ṙ³`, then the stop-law
+//!    tracker (module `jerk`) rides a second TOPP-RA that knows the jerk room, and on the
+//!    first plan the riding tracker (module `ride`) too; the faster plan that passes is kept.
+//!    Should the stop-law tracker's plan still break a limit after [`TRACK_REPAIRS`] repairs,
+//!    the TOPP-RA profile through a moving average of length `T_f` ([`smooth_time`]) instead,
+//!    its speed caps eroded by `T_f`: slower, and within every limit. Then, as every move,
+//!    N = ceil(T/Δt) cycles, stretched to fit.
 //! 5. **Dry run** of every cycle, with the run's own checks (axis speed, acceleration, jerk,
 //!    `[joints]`) and three cycles at rest after the end. A cycle over a limit (the grid's
 //!    finite differences are not the cycle's) tightens the axis limits around its place by
@@ -25,7 +27,7 @@
 //!
 //! So every limit holds in every cycle by construction, and the move is as fast as the
 //! grid's problem allows less the margin. Work per plan: one transformation per grid node,
-//! two passes of 64 comparisons per node, one dry run per attempt.
+//! two passes of up to 100 comparisons per node, one dry run per attempt.
 
 // Axis loops index several arrays in parallel.
 #![allow(clippy::needless_range_loop)]
@@ -33,6 +35,7 @@
 pub mod grid;
 mod jerk;
 pub mod law;
+mod ride;
 pub mod sing;
 pub mod topp;
 
@@ -65,7 +68,7 @@ pub const MAX_REPAIRS: usize = 24;
 pub const REDUCED_REL: f64 = 0.02;
 /// Repairs of the S-curve's jerk-limited tracker before the planner falls back to the
 /// filtered plan.
-pub const TRACK_REPAIRS: usize = 16;
+pub const TRACK_REPAIRS: usize = 8;
 /// Cycles at rest after the end that the dry run checks (the backward differences of the
 /// S-curve jerk reach three cycles back).
 pub const HOLD_CYCLES: u32 = 3;
@@ -471,6 +474,8 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
     let mut factor = vec![1.0 - margin; m + 1];
     let d3 = third(&grid.s, &grid.d2);
     let mut last: Option<Violation> = None;
+    // The riding tracker's plan (once, at the first tracker attempt) if it passed its dry run.
+    let mut ride_plan: Option<(Vec<f64>, Vec<f64>, f64, usize)> = None;
     // Under the S-curve the jerk-limited tracker first; should its plan still break a limit
     // after TRACK_REPAIRS repairs, the filtered plan (slower, and always within them).
     let mut attempt = 0;
@@ -496,7 +501,7 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         let caps = if tf > 0.0 && !tracker {
             // The S-curve's filter averages the speed over tf: every node's cap lowered to the
             // lowest plan within the distance the plan travels in tf either side.
-            let first = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps)
+            let first = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps, None)
                 .map_err(|e| too_long(e.node))?;
             let speed: Vec<f64> = (0..=m)
                 .map(|j| {
@@ -515,13 +520,14 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         } else {
             caps
         };
-        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps)
+        let p = topp(&grid.s, &grid.d1, &grid.d2, &factor, &lim, &caps, None)
             .map_err(|e| too_long(e.node))?;
         let sampled = if tracker {
             let stages: Vec<Stage> = (0..=m)
                 .map(|j| Stage::new(&lim, &grid.d1[j], &grid.d2[j], factor[j]))
                 .collect();
-            let bound = jerk::Bound {
+            let end = end_stop(&grid, &lim, law.jerk, &inp.axis.jerk, &factor);
+            let first = jerk::Bound {
                 s: &grid.s,
                 x: &p.x,
                 d1: &grid.d1,
@@ -531,10 +537,45 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 r_jerk: law.jerk,
                 axis_jerk: inp.axis.jerk,
                 factor: &factor,
-                end: end_stop(&grid, &lim, law.jerk, &inp.axis.jerk, &factor),
+                end,
+                g: Vec::new(),
+            }
+            .with_guaranteed();
+            if attempt == 1 {
+                // The riding tracker once, on the first plan: kept if it passes.
+                ride_plan = ride::plan(&first, law.ipo)
+                    .and_then(|tr| sample_fn(|t| tr.at(t), tr.duration(), law.ipo))
+                    .filter(|(r, _, _)| dry_run(inp, mv, r, true).is_ok())
+                    .map(|(r, rate, d)| (r, rate, d, attempt));
+            }
+            // TOPP-RA again with the jerk room as an acceleration bound: a speed the tracker
+            // can follow. Its jerk shares stay those of the first, faster plan (conservative).
+            let u_cap = first.u_lines();
+            let p2 = topp(
+                &grid.s,
+                &grid.d1,
+                &grid.d2,
+                &factor,
+                &lim,
+                &caps,
+                Some(&u_cap),
+            )
+            .map_err(|e| too_long(e.node))?;
+            let mut capped = stages.clone();
+            for (st, lines) in capped.iter_mut().zip(&u_cap) {
+                for &(p, sl) in lines {
+                    st.cap_u(p, sl);
+                }
+            }
+            let bound = jerk::Bound {
+                x: &p2.x,
+                stages: &capped,
+                ..first
             };
             match jerk::plan(&bound, law.ipo) {
                 Some(tr) => sample_fn(|t| tr.at(t), tr.duration(), law.ipo),
+                // It stalled, but the riding plan passed (its dry run passes again).
+                None if ride_plan.is_some() => ride_plan.take().map(|rp| (rp.0, rp.1, rp.2)),
                 None => {
                     // It stalled: the filtered plan from here on.
                     tracker = false;
@@ -549,40 +590,47 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         let Some((r, rate, duration)) = sampled else {
             return Err(too_long(slowest(&p.x)));
         };
-        match dry_run(inp, mv, &r, true) {
-            Ok(()) => {
-                let reduction = reduction(inp, &grid, &p, &factor, &lim);
-                return Ok(Some(VarLaw {
-                    r,
-                    rate,
-                    ipo: law.ipo,
-                    duration,
-                    reduction,
-                    attempts: attempt,
-                }));
+        let checked = dry_run(inp, mv, &r, true);
+        // The riding plan where it passed and this one is slower or does not pass.
+        let ride_wins = ride_plan
+            .as_ref()
+            .is_some_and(|rp| checked.is_err() || rp.2 < duration);
+        if ride_wins || checked.is_ok() {
+            let (r, rate, duration, attempts) = match ride_plan.take() {
+                Some(rp) if ride_wins => rp,
+                _ => (r, rate, duration, attempt),
+            };
+            let reduction = reduction(inp, &grid, &p, &factor, &lim);
+            return Ok(Some(VarLaw {
+                r,
+                rate,
+                ipo: law.ipo,
+                duration,
+                reduction,
+                attempts,
+            }));
+        }
+        if let Err(v) = checked {
+            if matches!(v.stop, Some(Stop::Trans { .. })) {
+                let st = v.stop.expect("matched");
+                return Err(VarError::Workspace {
+                    place: place(inp.g, mv, r[v.k as usize], len, &oat0),
+                    stop: st,
+                });
             }
-            Err(v) => {
-                if matches!(v.stop, Some(Stop::Trans { .. })) {
-                    let st = v.stop.expect("matched");
-                    return Err(VarError::Workspace {
-                        place: place(inp.g, mv, r[v.k as usize], len, &oat0),
-                        stop: st,
-                    });
+            // Tighten around the cycle, the three before it (its differences) and, under
+            // the S-curve, the filter's length before them (the average reaches back).
+            let k = v.k as usize;
+            let back = (tf / law.ipo).ceil() as usize;
+            let lo_k = k.saturating_sub(4 + back);
+            let hi_k = (k + 2).min(r.len() - 1);
+            let (a, b) = (r[lo_k], r[hi_k]);
+            for (j, s) in grid.s.iter().enumerate() {
+                if *s >= a && *s <= b {
+                    factor[j] *= REPAIR_FACTOR;
                 }
-                // Tighten around the cycle, the three before it (its differences) and, under
-                // the S-curve, the filter's length before them (the average reaches back).
-                let k = v.k as usize;
-                let back = (tf / law.ipo).ceil() as usize;
-                let lo_k = k.saturating_sub(4 + back);
-                let hi_k = (k + 2).min(r.len() - 1);
-                let (a, b) = (r[lo_k], r[hi_k]);
-                for (j, s) in grid.s.iter().enumerate() {
-                    if *s >= a && *s <= b {
-                        factor[j] *= REPAIR_FACTOR;
-                    }
-                }
-                last = Some(v);
             }
+            last = Some(v);
         }
     }
     let v = last.expect("at least one attempt failed");
@@ -613,7 +661,7 @@ fn reduction(
     };
     let ones = vec![1.0; factor.len()];
     let free = vec![f64::INFINITY; factor.len()];
-    let c = topp(&grid.s, &grid.d1, &grid.d2, &ones, &cart, &free).ok()?;
+    let c = topp(&grid.s, &grid.d1, &grid.d2, &ones, &cart, &free, None).ok()?;
     let peak = c.x.iter().copied().fold(0.0, f64::max).sqrt();
     let mut share = 0.0;
     let mut worst: Option<(usize, f64)> = None;

@@ -26,6 +26,9 @@
 /// Below this |q'ᵢ| (deg per unit r) an axis's acceleration constraint bounds x alone.
 const EPS_D1: f64 = 1e-12;
 
+/// Lines per side of a stage: the path parameter's, six axes', two of the S-curve's room.
+const MAX_LINES: usize = 10;
+
 /// The limits of one plan: the path parameter's (from the Cartesian channels, with the
 /// override) and the axes'.
 #[derive(Clone, Copy, Debug)]
@@ -50,10 +53,11 @@ struct Line {
 }
 
 /// The bounds on u at one node as lines in x, and the bound on x alone.
+#[derive(Clone)]
 pub(super) struct Stage {
-    lower: [Line; 8],
+    lower: [Line; MAX_LINES],
     nl: usize,
-    upper: [Line; 8],
+    upper: [Line; MAX_LINES],
     nu: usize,
     xmax: f64,
 }
@@ -61,9 +65,9 @@ pub(super) struct Stage {
 impl Stage {
     pub(super) fn new(lim: &RLimits, d1: &[f64; 6], d2: &[f64; 6], factor: f64) -> Stage {
         let mut st = Stage {
-            lower: [Line { p: 0.0, s: 0.0 }; 8],
+            lower: [Line { p: 0.0, s: 0.0 }; MAX_LINES],
             nl: 0,
-            upper: [Line { p: 0.0, s: 0.0 }; 8],
+            upper: [Line { p: 0.0, s: 0.0 }; MAX_LINES],
             nu: 0,
             xmax: lim.vel * lim.vel,
         };
@@ -86,6 +90,15 @@ impl Stage {
             }
         }
         st
+    }
+
+    /// Adds |u| ≤ p + s·x (the S-curve's jerk room as a tangent from below); past
+    /// [`MAX_LINES`] it is left out (two fit beside the path parameter's and the axes').
+    pub(super) fn cap_u(&mut self, p: f64, s: f64) {
+        if self.nu < MAX_LINES && self.nl < MAX_LINES {
+            self.push_upper(p, s);
+            self.push_lower(-p, -s);
+        }
     }
 
     fn push_lower(&mut self, p: f64, s: f64) {
@@ -170,7 +183,8 @@ pub struct Empty {
 
 /// TOPP-RA on the grid `s` with derivatives `d1`, `d2`; `factor[j]` (≤ 1) scales the axis
 /// limits at node j (the planner's margin and its repairs); `extra_cap[j]` bounds x there
-/// besides (the S-curve's caps; infinite for none).
+/// besides (the S-curve's caps; infinite for none); `u_cap[j]`, up to two bounds
+/// |u| ≤ p + s·x there as (p, s) (p in 1/s², s dimensionless): the S-curve's jerk room.
 pub fn topp(
     s: &[f64],
     d1: &[[f64; 6]],
@@ -178,6 +192,7 @@ pub fn topp(
     factor: &[f64],
     lim: &RLimits,
     extra_cap: &[f64],
+    u_cap: Option<&[[(f64, f64); 2]]>,
 ) -> Result<Topp, Empty> {
     let m = s.len() - 1;
     let mut stages: Vec<Stage> = (0..=m)
@@ -185,6 +200,13 @@ pub fn topp(
         .collect();
     for (st, cap) in stages.iter_mut().zip(extra_cap) {
         st.xmax = st.xmax.min(*cap);
+    }
+    if let Some(uc) = u_cap {
+        for (st, lines) in stages.iter_mut().zip(uc) {
+            for &(p, sl) in lines {
+                st.cap_u(p, sl);
+            }
+        }
     }
     let mut lo = vec![0.0; m + 1];
     let mut hi = vec![0.0; m + 1];
@@ -254,6 +276,7 @@ mod tests {
             &vec![1.0; m + 1],
             &lim,
             &vec![f64::INFINITY; m + 1],
+            None,
         )
         .unwrap();
         let t = p.times(&s);
@@ -289,6 +312,7 @@ mod tests {
             &vec![1.0; m + 1],
             &lim,
             &vec![f64::INFINITY; m + 1],
+            None,
         )
         .unwrap();
         for j in 0..=m {
