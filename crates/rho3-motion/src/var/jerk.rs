@@ -27,11 +27,11 @@
 
 use super::topp::Stage;
 
-/// The tracker's time step as a fraction of the IPO cycle: 1/6 (2 ms at 12 ms).
-pub const TRACK_DT_FRAC: f64 = 1.0 / 6.0;
+/// The trackers' time step as a fraction of the IPO cycle: 1/4 (3 ms at 12 ms).
+pub const TRACK_DT_FRAC: f64 = 1.0 / 4.0;
 /// Bisection steps for each step's jerk.
-pub const TRACK_BISECTION: usize = 10;
-/// Most tracker steps (bounds the work: about an hour of motion at 12 ms).
+pub const TRACK_BISECTION: usize = 6;
+/// Most tracker steps (bounds the work: about 1.7 hours of motion at 12 ms).
 pub const TRACK_MAX_STEPS: usize = 2_000_000;
 /// Points of the stop law's run that are checked, over its estimated length.
 const STOP_STEPS: usize = 16;
@@ -48,9 +48,14 @@ const JERK_FLOOR: f64 = 0.02;
 /// The share of each axis's jerk limit kept for r's own jerk `q'·r⃛`: a safe state's other
 /// terms, `3q''·ṙ·r̈ + q'''·ṙ³`, take at most the rest (dimensionless).
 pub const JERK_RESERVE: f64 = 0.3;
+/// The stop law aims this share of the acceleration range's low end's magnitude above it
+/// (dimensionless): the low end moves with r and ṙ along the stop.
+pub const LO_MARGIN: f64 = 0.1;
+/// The stop law holds r̈ once within this share of the low end's magnitude of it.
+pub const HOLD_BAND: f64 = 1e-3;
 /// The share of the guaranteed jerk the stop law's rest curve is built for, while a state
 /// passes with the whole of it: the margin for the jerk that falls along the stop.
-pub const REST_SHARE: f64 = 0.7;
+pub const REST_SHARE: f64 = 0.6;
 
 /// What the tracker rides: the nodes, TOPP-RA's x = ṙ² at them, the axes' derivatives and
 /// the nodes' acceleration constraints.
@@ -290,7 +295,9 @@ impl Bound<'_> {
         let c = REST_SHARE;
         let gc = c * g;
         let v = v.max(0.0);
+        // The range's low end, less a margin: it moves along the stop.
         let (lo, _) = self.acc(rho, v);
+        let lo = lo + LO_MARGIN * lo.abs();
         let floor = -(2.0 * gc * v).sqrt();
         let eps = 1e-9 * g.max(1.0) * h.max(1e-6);
         if floor >= lo - eps {
@@ -309,12 +316,13 @@ impl Bound<'_> {
             } else {
                 (gc, h.min(-a / gc).max(1e-9), true)
             }
-        } else if a > lo + eps {
+        } else if a > lo + HOLD_BAND * lo.abs() + eps {
             (-g, h.min((a - lo) / g).max(1e-9), false)
-        } else if a < lo - eps {
+        } else if a < lo - HOLD_BAND * lo.abs() - eps {
             (g, h.min((lo - a) / g).max(1e-9), false)
         } else {
-            // Held at the low end until the rest curve rises to it.
+            // Held at the low end (within HOLD_BAND of it: it moves, and chasing it by a
+            // hair would take steps without end) until the rest curve rises to it.
             let v_switch = lo * lo / (2.0 * gc);
             let t = if lo < 0.0 { (v - v_switch) / -lo } else { h };
             (0.0, h.min(t.max(1e-9)), false)
@@ -336,9 +344,10 @@ impl Bound<'_> {
         let (mut r, mut vt, mut at) = (rho, v, a);
         // The step: the stop's own length over the check points (ramp, hold, rest curve).
         let g = self.guaranteed(rho);
-        let (lo, _) = self.acc(rho, v);
-        let lo = lo.min(-1e-12);
-        let t_stop = a.max(0.0) / g + v / -lo + 2.0 * (-lo / g);
+        // (Where the range's low end is positive, braking waits: its width sets the pace.)
+        let (lo, hi) = self.acc(rho, v);
+        let dec = (-lo).max(0.25 * (hi - lo)).max(1e-9);
+        let t_stop = a.max(0.0) / g + v / dec + 2.0 * (dec / g);
         let h = (t_stop / STOP_STEPS as f64).max(1e-6);
         for _ in 0..STOP_MAX_POINTS {
             if !self.ok(r, vt, at) {
