@@ -113,10 +113,7 @@ impl Bound<'_> {
         let m = self.s.len();
         let mut g = vec![0.0; m];
         for j in 0..m {
-            let xs = self.x[j.saturating_sub(1)]
-                .max(self.x[j])
-                .max(self.x[(j + 1).min(m - 1)])
-                .max(0.0);
+            let xs = self.x_near(j);
             let v = xs.sqrt();
             let (l0, h0) = self.stages[j].u_range(0.0);
             let (l1, h1) = self.stages[j].u_range(xs);
@@ -139,6 +136,16 @@ impl Bound<'_> {
         }
         self.g = g;
         self
+    }
+
+    /// TOPP-RA's x at node k and its neighbours, the largest (≥ 0): the speed the node's
+    /// jerk shares are made for.
+    fn x_near(&self, k: usize) -> f64 {
+        let m = self.s.len();
+        self.x[k.saturating_sub(1)]
+            .max(self.x[k])
+            .max(self.x[(k + 1).min(m - 1)])
+            .max(0.0)
     }
 
     fn node(&self, r: f64) -> usize {
@@ -211,14 +218,8 @@ impl Bound<'_> {
     /// stays within the room at its own speed.
     pub fn u_lines(&self) -> Vec<[(f64, f64); 2]> {
         let m = self.s.len();
-        let x0 = |k: usize| {
-            self.x[k.saturating_sub(1)]
-                .max(self.x[k])
-                .max(self.x[(k + 1).min(m - 1)])
-                .max(0.0)
-        };
         let line = |k: usize| -> (f64, f64) {
-            let x = x0(k);
+            let x = self.x_near(k);
             if x <= 0.0 {
                 return (f64::INFINITY, 0.0);
             }
@@ -604,7 +605,7 @@ pub(super) fn plan(b: &Bound<'_>, ipo: f64) -> Option<Tracked> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::topp::{topp, RLimits};
+    use super::super::topp::{topp_plain, RLimits};
     use super::*;
 
     /// A1 turns 100° linearly over the path: q'' = q''' = 0, so r's limits are constant and
@@ -624,7 +625,7 @@ mod tests {
             axis_vel: Some([120.0; 6]),
             axis_acc: [400.0; 6],
         };
-        let p = topp(&s, &d1, &d2, &factor, &lim, &vec![f64::INFINITY; n], None).expect("plan");
+        let p = topp_plain(&s, &d1, &d2, &lim);
         let stages: Vec<Stage> = (0..n)
             .map(|j| Stage::new(&lim, &d1[j], &d2[j], factor[j]))
             .collect();

@@ -563,9 +563,7 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
             .map_err(|e| too_long(e.node))?;
             let mut capped = stages.clone();
             for (st, lines) in capped.iter_mut().zip(&u_cap) {
-                for &(p, sl) in lines {
-                    st.cap_u(p, sl);
-                }
+                st.cap_u(lines);
             }
             let bound = jerk::Bound {
                 x: &p2.x,
@@ -574,9 +572,14 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
             };
             match jerk::plan(&bound, law.ipo) {
                 Some(tr) => sample_fn(|t| tr.at(t), tr.duration(), law.ipo),
-                // It stalled, but the riding plan passed (its dry run passes again).
-                None if ride_plan.is_some() => ride_plan.take().map(|rp| (rp.0, rp.1, rp.2)),
                 None => {
+                    if let Some((r, rate, duration, attempts)) = ride_plan.take() {
+                        // It stalled, but the riding plan passed its dry run.
+                        let reduction = reduction(inp, &grid, &p, &factor, &lim);
+                        return Ok(Some(var_law(
+                            r, rate, law.ipo, duration, reduction, attempts,
+                        )));
+                    }
                     // It stalled: the filtered plan from here on.
                     tracker = false;
                     attempt = 0;
@@ -601,14 +604,9 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
                 _ => (r, rate, duration, attempt),
             };
             let reduction = reduction(inp, &grid, &p, &factor, &lim);
-            return Ok(Some(VarLaw {
-                r,
-                rate,
-                ipo: law.ipo,
-                duration,
-                reduction,
-                attempts,
-            }));
+            return Ok(Some(var_law(
+                r, rate, law.ipo, duration, reduction, attempts,
+            )));
         }
         if let Err(v) = checked {
             if matches!(v.stop, Some(Stop::Trans { .. })) {
@@ -638,6 +636,25 @@ pub fn plan(inp: &VarInput<'_>, mv: &CpMove) -> Result<Option<VarLaw>, VarError>
         place: place(inp.g, mv, mv.law.r_sample(v.k), len, &oat0),
         message: v.message,
     })
+}
+
+/// The plan of a move from its samples (see [`VarLaw`]).
+fn var_law(
+    r: Vec<f64>,
+    rate: Vec<f64>,
+    ipo: f64,
+    duration: f64,
+    reduction: Option<Reduction>,
+    attempts: usize,
+) -> VarLaw {
+    VarLaw {
+        r,
+        rate,
+        ipo,
+        duration,
+        reduction,
+        attempts,
+    }
 }
 
 fn slowest(x: &[f64]) -> usize {

@@ -6,9 +6,6 @@
 //! stall; the planner runs it once beside the stop-law tracker and keeps the faster of the
 //! plans that pass the dry run.
 
-// Axis loops index several arrays in parallel.
-#![allow(clippy::needless_range_loop)]
-
 use super::jerk::{drive, Bound, Policy, Tracked, TRACK_DT_FRAC};
 
 /// Points of the look-ahead transient that are checked.

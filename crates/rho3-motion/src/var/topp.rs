@@ -92,12 +92,15 @@ impl Stage {
         st
     }
 
-    /// Adds |u| ≤ p + s·x (the S-curve's jerk room as a tangent from below); past
-    /// [`MAX_LINES`] it is left out (two fit beside the path parameter's and the axes').
-    pub(super) fn cap_u(&mut self, p: f64, s: f64) {
-        if self.nu < MAX_LINES && self.nl < MAX_LINES {
-            self.push_upper(p, s);
-            self.push_lower(-p, -s);
+    /// Adds |u| ≤ p + s·x for each (p, s) of `lines` (the S-curve's jerk room as tangents
+    /// from below); past [`MAX_LINES`] a line is left out (two fit beside the path
+    /// parameter's and the axes').
+    pub(super) fn cap_u(&mut self, lines: &[(f64, f64); 2]) {
+        for &(p, s) in lines {
+            if self.nu < MAX_LINES && self.nl < MAX_LINES {
+                self.push_upper(p, s);
+                self.push_lower(-p, -s);
+            }
         }
     }
 
@@ -203,9 +206,7 @@ pub fn topp(
     }
     if let Some(uc) = u_cap {
         for (st, lines) in stages.iter_mut().zip(uc) {
-            for &(p, sl) in lines {
-                st.cap_u(p, sl);
-            }
+            st.cap_u(lines);
         }
     }
     let mut lo = vec![0.0; m + 1];
@@ -252,6 +253,13 @@ impl Topp {
     }
 }
 
+/// [`topp`] with unit factors, no caps and no jerk room: the tests' plain problem.
+#[cfg(test)]
+pub(super) fn topp_plain(s: &[f64], d1: &[[f64; 6]], d2: &[[f64; 6]], lim: &RLimits) -> Topp {
+    let n = s.len();
+    topp(s, d1, d2, &vec![1.0; n], lim, &vec![f64::INFINITY; n], None).expect("plan")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -269,16 +277,7 @@ mod tests {
             axis_vel: None,
             axis_acc: [0.0; 6],
         };
-        let p = topp(
-            &s,
-            &z,
-            &z,
-            &vec![1.0; m + 1],
-            &lim,
-            &vec![f64::INFINITY; m + 1],
-            None,
-        )
-        .unwrap();
+        let p = topp_plain(&s, &z, &z, &lim);
         let t = p.times(&s);
         assert!((t[m] - 1.5).abs() < 1e-9, "{}", t[m]);
         assert!(p.x.iter().all(|&x| x <= 1.0 + 1e-12));
@@ -305,16 +304,7 @@ mod tests {
             axis_vel: Some([50.0, 1.0, 1.0, 1.0, 1.0, 1.0]),
             axis_acc: [1e9; 6],
         };
-        let p = topp(
-            &s,
-            &d1,
-            &z,
-            &vec![1.0; m + 1],
-            &lim,
-            &vec![f64::INFINITY; m + 1],
-            None,
-        )
-        .unwrap();
+        let p = topp_plain(&s, &d1, &z, &lim);
         for j in 0..=m {
             if (0.4..=0.6).contains(&s[j]) {
                 assert!(p.x[j].sqrt() <= 0.5 + 1e-9, "r {}: {}", s[j], p.x[j].sqrt());
